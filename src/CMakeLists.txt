@@ -1,0 +1,1 @@
+/usr/share/catkin/cmake/toplevel.cmake

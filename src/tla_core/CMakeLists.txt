@@ -1,0 +1,71 @@
+cmake_minimum_required(VERSION 3.10)
+project(tla_core)
+
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+
+find_package(catkin REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_library(OPENBLAS_LIBRARY NAMES openblas REQUIRED)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES tla_core
+  DEPENDS EIGEN3
+  CFG_EXTRAS tla_core-extras.cmake)
+
+add_library(tla_core
+  src/common/rng.cpp
+  src/envs/env.cpp
+  src/envs/pendulum.cpp
+  src/envs/registry.cpp
+  src/nn/mlp.cpp
+  src/nn/adam.cpp
+  src/replay/replay_buffer.cpp
+  src/agents/td3.cpp
+  src/agents/gate_q.cpp
+  src/agents/actor_policy.cpp
+  src/tla/switch.cpp
+  src/tla/transition_builder.cpp
+  src/tla/learner.cpp
+  src/metrics/episode_metrics.cpp
+  src/metrics/evaluation.cpp
+  src/run/sim_driver.cpp
+  src/run/train_config.cpp
+  src/run/run_directory.cpp
+  src/run/trainer.cpp)
+target_include_directories(tla_core PUBLIC include)
+# Every product of the networks goes to OpenBLAS (4x plain Eigen on this machine); every
+# translation unit must agree on EIGEN_USE_BLAS, hence PUBLIC.
+target_compile_definitions(tla_core PUBLIC EIGEN_USE_BLAS)
+# GCC 12 reports a false -Wmaybe-uninitialized inside its AVX-512 intrinsics when inlining Eigen.
+target_compile_options(tla_core PUBLIC -Wall -Wextra -Wno-maybe-uninitialized -O3 -march=native)
+target_link_libraries(tla_core PUBLIC Eigen3::Eigen ${OPENBLAS_LIBRARY} yaml-cpp)
+
+add_executable(tla_train apps/tla_train.cpp)
+target_compile_definitions(tla_train PRIVATE TLA_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../tla_ros/config")
+target_link_libraries(tla_train tla_core CLI11::CLI11)
+
+install(TARGETS tla_core tla_train
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/tla_core DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  set(TLA_CORE_TESTS common/rng envs/pendulum nn/mlp nn/adam replay/replay_buffer agents/td3 agents/gate_q
+      agents/actor_policy tla/switch tla/transition_builder tla/learner metrics/episode_metrics
+      run/sim_driver run/train_config run/trainer)
+  foreach(test_path ${TLA_CORE_TESTS})
+    string(REPLACE "/" "_" test_name ${test_path})
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test/${test_path}_test.cpp)
+      catkin_add_gtest(${test_name}_test test/${test_path}_test.cpp)
+      target_link_libraries(${test_name}_test tla_core gtest_main)
+    endif()
+  endforeach()
+endif()

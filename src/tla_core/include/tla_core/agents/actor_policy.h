@@ -1,0 +1,44 @@
+// How an actor network is turned into actions: uniform random during warm-up, the actor's
+// action plus Gaussian exploration noise (clipped to the bounds) while training, the actor's
+// action alone in evaluation. Owns the random stream of one policy (slow or fast).
+#pragma once
+
+#include "tla_core/common/observation.h"
+#include "tla_core/common/rng.h"
+#include "tla_core/nn/mlp.h"
+
+namespace tla {
+
+class ActorPolicy {
+ public:
+  ActorPolicy(int action_dim, float max_action, float exploration_noise, Rng rng);
+  Vector act(const Mlp& actor, const Vector& state, ActMode mode);
+  // Forward passes this policy actually ran (warm-up draws run none).
+  std::uint64_t passes() const { return passes_; }
+
+ private:
+  int action_dim_;
+  float max_action_;
+  float exploration_noise_;
+  Rng rng_;
+  std::uint64_t passes_ = 0;
+};
+
+struct GateChoice {
+  bool open = false;     // the fast policy acts for the window
+  bool explored = false;
+  Vector q_values;       // empty during warm-up
+};
+
+// Epsilon-greedy over the gate Q-network's two outputs (ties keep the slow action).
+class GatePolicy {
+ public:
+  GatePolicy(float epsilon, Rng rng);
+  GateChoice choose(const Mlp& gate_q, const Vector& state, const Vector& slow_action, ActMode mode);
+
+ private:
+  float epsilon_;
+  Rng rng_;
+};
+
+}  // namespace tla

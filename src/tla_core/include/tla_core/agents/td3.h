@@ -1,0 +1,68 @@
+// TD3 (Fujimoto et al. 2018): deterministic actor, twin critics, target policy smoothing,
+// delayed actor and target updates.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "tla_core/common/rng.h"
+#include "tla_core/nn/adam.h"
+#include "tla_core/nn/mlp.h"
+#include "tla_core/replay/replay_buffer.h"
+
+namespace tla {
+
+struct Td3Config {
+  std::vector<int> hidden = {400, 300};
+  float learning_rate = 3e-4f;
+  float discount = 0.99f;
+  float polyak = 0.005f;        // target update rate (the paper's TD3 tau)
+  float policy_noise = 0.2f;    // times max_action
+  float noise_clip = 0.5f;      // times max_action
+  int policy_frequency = 2;
+};
+
+struct Td3Losses {
+  float critic = 0.0f;
+  float actor = 0.0f;
+};
+
+class Td3 {
+ public:
+  // init_rng draws the initial weights, noise_rng the target policy noise.
+  Td3(int state_dim, int action_dim, float max_action, const Td3Config& config, Rng init_rng,
+      Rng noise_rng);
+
+  void update(const TransitionBatch& batch);
+  // y = r + not_done * discount * min(Q1', Q2')(s', clip(pi'(s') + clip(noise)))
+  Matrix critic_target(const TransitionBatch& batch);
+
+  const Mlp& actor() const { return actor_; }
+  const Mlp& actor_target() const { return actor_target_; }
+  const Mlp& critic1() const { return critic1_; }
+  const Mlp& critic1_target() const { return critic1_target_; }
+  const Mlp& critic2_target() const { return critic2_target_; }
+  Mlp& mutable_actor() { return actor_; }
+  long iterations() const { return iterations_; }
+  const Td3Losses& last_losses() const { return losses_; }
+  float max_action() const { return max_action_; }
+
+ private:
+  Td3Config config_;
+  float max_action_;
+  Rng noise_rng_;
+  Mlp actor_, actor_target_;
+  Mlp critic1_, critic2_, critic1_target_, critic2_target_;
+  Adam actor_optimizer_, critic1_optimizer_, critic2_optimizer_;
+  long iterations_ = 0;
+  Td3Losses losses_;
+  // Reused between updates so an update allocates little.
+  Mlp::Trace trace_a_, trace_b_, trace_c_;
+  MlpGradients critic1_grads_, critic2_grads_, actor_grads_;
+  Matrix joint_;
+};
+
+// Stacks state (rows on top) and action into one critic input.
+void concat_rows(const Matrix& top, const Matrix& bottom, Matrix& out);
+
+}  // namespace tla

@@ -1,0 +1,46 @@
+// The environment interface every task implements (Gym semantics: a terminal state ends the
+// episode without bootstrapping; reaching the time limit is a truncation and bootstraps).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "tla_core/common/types.h"
+
+namespace tla {
+
+struct BoxSpec {
+  Vector low;
+  Vector high;
+  int size() const { return static_cast<int>(low.size()); }
+};
+
+struct StepResult {
+  Vector observation;
+  double reward = 0.0;
+  bool terminal = false;
+  bool truncated = false;
+};
+
+class Env {
+ public:
+  virtual ~Env() = default;
+  virtual std::string name() const = 0;
+  virtual const BoxSpec& observation_spec() const = 0;
+  virtual const BoxSpec& action_spec() const = 0;
+  virtual int max_episode_steps() const = 0;
+  virtual double dt() const = 0;
+  // Reseeds the env's own random stream, then resets.
+  virtual Vector reset(std::uint64_t seed) = 0;
+  // Resets, continuing the env's random stream.
+  virtual Vector reset() = 0;
+  // Throws InvalidInput for an action of the wrong size or with non-finite entries.
+  virtual StepResult step(const Vector& action) = 0;
+};
+
+// Checks an action against a spec; throws InvalidInput naming what is wrong.
+void validate_action(const Vector& action, const BoxSpec& spec);
+
+}  // namespace tla

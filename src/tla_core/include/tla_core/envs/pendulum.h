@@ -1,0 +1,45 @@
+// Pendulum-v1: swing a frictionless pendulum up and keep it upright (Gym classic control).
+#pragma once
+
+#include "tla_core/common/rng.h"
+#include "tla_core/envs/env.h"
+
+namespace tla {
+
+class Pendulum final : public Env {
+ public:
+  static constexpr double kMaxSpeed = 8.0;
+  static constexpr double kMaxTorque = 2.0;
+  static constexpr double kDt = 0.05;
+  static constexpr double kGravity = 10.0;
+  static constexpr double kMass = 1.0;
+  static constexpr double kLength = 1.0;
+  static constexpr int kMaxSteps = 200;
+
+  Pendulum();
+  std::string name() const override { return "Pendulum-v1"; }
+  const BoxSpec& observation_spec() const override { return observation_spec_; }
+  const BoxSpec& action_spec() const override { return action_spec_; }
+  int max_episode_steps() const override { return kMaxSteps; }
+  double dt() const override { return kDt; }
+  Vector reset(std::uint64_t seed) override;
+  Vector reset() override;
+  StepResult step(const Vector& action) override;
+
+  // For tests: place the pendulum in a known state.
+  void set_state(double theta, double theta_dot);
+  double theta() const { return theta_; }
+  double theta_dot() const { return theta_dot_; }
+
+ private:
+  Vector observe() const;
+
+  BoxSpec observation_spec_;
+  BoxSpec action_spec_;
+  Rng rng_{0};
+  double theta_ = 0.0;
+  double theta_dot_ = 0.0;
+  int steps_ = 0;
+};
+
+}  // namespace tla

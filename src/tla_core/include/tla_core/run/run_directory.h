@@ -1,0 +1,37 @@
+// A run's directory: config.yaml (the resolved config), progress.csv (one row per
+// evaluation), episodes.csv (one row per episode), weights/<agent>.bin (final) and checkpoints.
+#pragma once
+
+#include <fstream>
+#include <string>
+
+#include "tla_core/metrics/evaluation.h"
+#include "tla_core/nn/mlp.h"
+
+namespace tla {
+
+// Network files: "TLAW1" header line, then layer sizes, output activation and scale, then the
+// float32 parameters in the PolicyWeights layout.
+void save_network(const Mlp& network, const std::string& path);
+Mlp load_network(const std::string& path);
+
+class RunDirectory {
+ public:
+  // Creates the directory (and parents); throws InvalidInput if it cannot.
+  explicit RunDirectory(std::string path);
+  const std::string& path() const { return path_; }
+  void write_config(const std::string& yaml) const;
+  // Appends a row to progress.csv (writing the header first if the file is new).
+  void append_progress(const EvaluationResult& result, double wall_seconds);
+  // Appends a row to episodes.csv (every training and evaluation episode).
+  void append_episode(const EpisodeSummary& episode);
+  void save_weights(const Mlp& slow_actor, const Mlp& fast_actor, const Mlp& gate, const std::string& subdir) const;
+  std::string weights_path(const std::string& subdir, const std::string& agent) const;
+
+ private:
+  std::string path_;
+  std::ofstream progress_;
+  std::ofstream episodes_;
+};
+
+}  // namespace tla

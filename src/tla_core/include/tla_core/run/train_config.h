@@ -1,0 +1,62 @@
+// The resolved configuration of a run: every key with its default, loaded from a YAML file,
+// overridden by key=value pairs, and validated with errors that name the key and the value
+// expected. The trainer CLI and every node resolve their configuration through this one class.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "tla_core/tla/learner.h"
+#include "tla_core/run/sim_driver.h"
+
+namespace tla {
+
+struct TrainConfig {
+  std::string env = "Pendulum-v1";
+  std::string algo = "tla";
+  std::uint64_t seed = 0;
+  std::uint64_t steps = 30000;
+  std::uint64_t start_steps = 1000;
+  std::uint64_t eval_frequency = 2500;
+  int eval_episodes = 10;
+  int slow_period = 6;
+  double energy_penalty = 1.0;
+  double consistency_penalty = 1.0;
+  double exploration_noise = 0.1;
+  double gate_epsilon = 0.1;
+  int batch_size = 256;
+  std::uint64_t replay_capacity = 1000000;
+  double discount = 0.99;
+  double polyak = 0.005;
+  double policy_noise = 0.2;
+  double noise_clip = 0.5;
+  int policy_frequency = 2;
+  double learning_rate = 3e-4;
+  std::vector<int> hidden = {400, 300};
+  std::string gate_target = "slow_critic";
+  bool zero_slow_action_when_fast = false;
+  bool sync = true;
+
+  // Sets one key from its text form; throws InvalidInput naming the key.
+  void set(const std::string& key, const std::string& value);
+  // "key=value" (also "key:=value").
+  void apply_override(const std::string& assignment);
+  // Applies every key of a YAML mapping; unknown keys are rejected.
+  void load_yaml_file(const std::string& path);
+  void load_yaml_text(const std::string& text);
+  // Throws InvalidInput for values out of range (tau < 1, negative batch size...).
+  void validate() const;
+  std::string to_yaml() const;
+  static std::vector<std::string> keys();
+
+  LearnerConfig learner_config(float max_action) const;
+  SimConfig sim_config() const;
+};
+
+// Config file + overrides, resolved and validated: the one way nodes and the CLI load a config.
+TrainConfig resolve_config(const std::string& config_file, const std::vector<std::string>& overrides);
+// Splits "a=1 b=2" or "a=1;b=2" into assignments.
+std::vector<std::string> split_overrides(const std::string& text);
+
+}  // namespace tla

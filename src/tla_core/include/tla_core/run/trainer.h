@@ -1,0 +1,57 @@
+// The in-process trainer: the sim driver, the slow, fast and gate policies, the switch and the
+// learner of the node graph, called in the graph's sync-mode order inside one process.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "tla_core/agents/actor_policy.h"
+#include "tla_core/metrics/evaluation.h"
+#include "tla_core/run/run_directory.h"
+#include "tla_core/run/sim_driver.h"
+#include "tla_core/run/train_config.h"
+#include "tla_core/tla/learner.h"
+#include "tla_core/tla/switch.h"
+
+namespace tla {
+
+struct TrainResult {
+  std::vector<EvaluationResult> evaluations;
+  std::vector<EpisodeSummary> episodes;  // training and evaluation, in order
+  LearnerStats learner;
+  double wall_seconds = 0.0;
+};
+
+// Component names that seed each random stream (shared with the nodes).
+namespace streams {
+inline constexpr const char* kSlowPolicy = "slow_policy";
+inline constexpr const char* kFastPolicy = "fast_policy";
+inline constexpr const char* kSwitch = "switch";
+}  // namespace streams
+
+MacCosts mac_costs(const Mlp& slow_actor, const Mlp& gate, const Mlp& fast_actor);
+
+class Trainer {
+ public:
+  using Log = std::function<void(const std::string&)>;
+  // run_dir empty: write nothing.
+  Trainer(const TrainConfig& config, const std::string& run_dir);
+  TrainResult run(const Log& log);
+  const TlaLearner& learner() const { return *learner_; }
+
+ private:
+  ExecutedAction act(const Observation& obs);
+
+  TrainConfig config_;
+  std::unique_ptr<RunDirectory> run_dir_;
+  std::unique_ptr<SimDriver> sim_;
+  std::unique_ptr<TlaLearner> learner_;
+  std::unique_ptr<TlaSwitch> switch_;
+  std::unique_ptr<ActorPolicy> slow_policy_;
+  std::unique_ptr<ActorPolicy> fast_policy_;
+  std::unique_ptr<GatePolicy> gate_policy_;
+};
+
+}  // namespace tla

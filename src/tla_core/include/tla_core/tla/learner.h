@@ -1,0 +1,80 @@
+// The TLA learner: three replay buffers fed by the TransitionBuilder, and from start_steps on
+// one update of each of slow TD3, gate and fast TD3 (in that order) per training step.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "tla_core/agents/gate_q.h"
+#include "tla_core/agents/td3.h"
+#include "tla_core/replay/replay_buffer.h"
+#include "tla_core/tla/transition_builder.h"
+
+namespace tla {
+
+struct LearnerConfig {
+  Td3Config td3;
+  GateConfig gate;
+  RewardConfig rewards;
+  int batch_size = 256;
+  std::size_t replay_capacity = 1000000;
+  std::uint64_t start_steps = 1000;
+};
+
+struct LearnerStats {
+  std::uint64_t transitions = 0;
+  std::uint64_t updates = 0;
+  std::uint64_t rejected = 0;
+  Td3Losses slow;
+  Td3Losses fast;
+  float gate_loss = 0.0f;
+};
+
+class TlaLearner {
+ public:
+  TlaLearner(int state_dim, int action_dim, float max_action, const LearnerConfig& config,
+             std::uint64_t seed);
+
+  // Stores the step and runs this step's updates. Throws InvalidInput (and changes nothing)
+  // for a record with wrong dimensions, non-finite values or out of sequence.
+  void observe(const StepRecord& record);
+  // The weights version the policies use at a training step in sync mode: updates done after
+  // total_steps training steps.
+  static std::uint64_t expected_version(std::uint64_t total_steps, std::uint64_t start_steps);
+
+  std::uint64_t version() const { return stats_.updates; }
+  const LearnerStats& stats() const { return stats_; }
+  const Mlp& slow_actor() const { return slow_.actor(); }
+  const Mlp& fast_actor() const { return fast_.actor(); }
+  const Mlp& gate_network() const { return gate_.network(); }
+  const ReplayBuffer& slow_buffer() const { return slow_buffer_; }
+  const ReplayBuffer& fast_buffer() const { return fast_buffer_; }
+  const ReplayBuffer& gate_buffer() const { return gate_buffer_; }
+  void count_rejected() { ++stats_.rejected; }
+
+ private:
+  void validate(const StepRecord& record) const;
+
+  int state_dim_;
+  int action_dim_;
+  LearnerConfig config_;
+  Td3 slow_;
+  Td3 fast_;
+  GateQ gate_;
+  ReplayBuffer slow_buffer_;
+  ReplayBuffer fast_buffer_;
+  ReplayBuffer gate_buffer_;
+  Rng slow_sampler_;
+  Rng fast_sampler_;
+  Rng gate_sampler_;
+  TransitionBuilder builder_;
+  LearnerStats stats_;
+  bool has_last_ = false;
+  std::uint64_t last_episode_ = 0;
+  int last_step_ = 0;
+  bool last_ended_ = true;
+  std::uint64_t last_total_step_ = 0;
+  TransitionBatch batch_;
+};
+
+}  // namespace tla

@@ -1,0 +1,67 @@
+// The TLA step logic shared by the in-process trainer and the switch node: slow windows of
+// slow_period steps, the gate held for a window, which action is executed, the decision and
+// MAC accounting of every step, and the per-step record handed to the learner.
+//
+// Training and evaluation episodes are kept in separate lanes, because the sim pauses a
+// training episode (possibly mid-window) to run an evaluation and then resumes it.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+
+#include "tla_core/common/observation.h"
+
+namespace tla {
+
+inline bool is_window_start(int episode_step, int slow_period) { return episode_step % slow_period == 0; }
+
+// Multiply-accumulates of one forward pass of each network (one sample).
+struct MacCosts {
+  std::uint64_t slow_actor = 0;
+  std::uint64_t gate = 0;
+  std::uint64_t fast_actor = 0;
+};
+
+struct EpisodeCounts {
+  int decisions = 0;
+  int slow_steps = 0;
+  int fast_steps = 0;
+};
+
+class TlaSwitch {
+ public:
+  TlaSwitch(int slow_period, MacCosts costs);
+
+  int slow_period() const { return slow_period_; }
+  // At a window start: the slow action and the gate choice held for the window.
+  void begin_window(const Observation& obs, const Vector& slow_action, bool open);
+  // Whether the fast policy must act on this observation (the window's gate).
+  bool fast_active(const Observation& obs) const;
+  bool has_window(const Observation& obs) const;
+  // The executed action for the observation's step; fast_action is needed when the gate is open.
+  // Throws InvalidInput if the step has no window or the fast action is missing.
+  ExecutedAction execute(const Observation& obs, const Vector* fast_action);
+  // The learner's record of the step executed last, once its post-step observation arrives.
+  std::optional<StepRecord> complete(const Observation& next);
+  EpisodeCounts counts(const Observation& obs) const;
+
+ private:
+  struct Lane {
+    std::uint64_t episode = 0;
+    bool has_window = false;
+    int window_step = -1;
+    Vector slow_action;
+    bool open = false;
+    EpisodeCounts counts;
+    std::optional<StepRecord> pending;
+  };
+  Lane& lane(const Observation& obs) { return obs.mode == ActMode::kEval ? eval_ : train_; }
+  const Lane& lane(const Observation& obs) const { return obs.mode == ActMode::kEval ? eval_ : train_; }
+
+  int slow_period_;
+  MacCosts costs_;
+  Lane train_;
+  Lane eval_;
+};
+
+}  // namespace tla

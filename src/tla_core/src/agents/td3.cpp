@@ -1,0 +1,100 @@
+#include "tla_core/agents/td3.h"
+
+#include <algorithm>
+
+namespace tla {
+namespace {
+
+std::vector<int> sizes(int in, const std::vector<int>& hidden, int out) {
+  std::vector<int> result{in};
+  result.insert(result.end(), hidden.begin(), hidden.end());
+  result.push_back(out);
+  return result;
+}
+
+}  // namespace
+
+void concat_rows(const Matrix& top, const Matrix& bottom, Matrix& out) {
+  out.resize(top.rows() + bottom.rows(), top.cols());
+  out.topRows(top.rows()) = top;
+  out.bottomRows(bottom.rows()) = bottom;
+}
+
+Td3::Td3(int state_dim, int action_dim, float max_action, const Td3Config& config, Rng init_rng,
+         Rng noise_rng)
+    : config_(config),
+      max_action_(max_action),
+      noise_rng_(noise_rng),
+      actor_(sizes(state_dim, config.hidden, action_dim), OutputActivation::kTanh, max_action),
+      critic1_(sizes(state_dim + action_dim, config.hidden, 1), OutputActivation::kLinear),
+      critic2_(sizes(state_dim + action_dim, config.hidden, 1), OutputActivation::kLinear) {
+  actor_.init_uniform(init_rng);
+  critic1_.init_uniform(init_rng);
+  critic2_.init_uniform(init_rng);
+  actor_target_ = actor_;
+  critic1_target_ = critic1_;
+  critic2_target_ = critic2_;
+  const AdamConfig adam{config.learning_rate};
+  actor_optimizer_ = Adam(actor_, adam);
+  critic1_optimizer_ = Adam(critic1_, adam);
+  critic2_optimizer_ = Adam(critic2_, adam);
+  critic1_grads_ = critic1_.zero_gradients();
+  critic2_grads_ = critic2_.zero_gradients();
+  actor_grads_ = actor_.zero_gradients();
+}
+
+Matrix Td3::critic_target(const TransitionBatch& batch) {
+  const int n = static_cast<int>(batch.state.cols());
+  Matrix next_action = actor_target_.forward(batch.next_state, trace_a_);
+  const float noise_scale = config_.policy_noise * max_action_;
+  const float clip = config_.noise_clip * max_action_;
+  for (Eigen::Index i = 0; i < next_action.size(); ++i) {
+    const float noise = std::clamp(static_cast<float>(noise_rng_.normal()) * noise_scale, -clip, clip);
+    next_action.data()[i] = std::clamp(next_action.data()[i] + noise, -max_action_, max_action_);
+  }
+  concat_rows(batch.next_state, next_action, joint_);
+  const Matrix q1 = critic1_target_.forward(joint_, trace_a_);
+  const Matrix q2 = critic2_target_.forward(joint_, trace_b_);
+  Matrix target(1, n);
+  target = batch.reward.array() + batch.not_done.array() * config_.discount * q1.cwiseMin(q2).array();
+  return target;
+}
+
+void Td3::update(const TransitionBatch& batch) {
+  ++iterations_;
+  const int n = static_cast<int>(batch.state.cols());
+  const Matrix target = critic_target(batch);
+
+  // Critic loss: mse(Q1, y) + mse(Q2, y).
+  concat_rows(batch.state, batch.action, joint_);
+  const Matrix& q1 = critic1_.forward(joint_, trace_a_);
+  const Matrix& q2 = critic2_.forward(joint_, trace_b_);
+  const Matrix d1 = q1 - target;
+  const Matrix d2 = q2 - target;
+  losses_.critic = (d1.squaredNorm() + d2.squaredNorm()) / static_cast<float>(n);
+  const float scale = 2.0f / static_cast<float>(n);
+  critic1_.backward(trace_a_, scale * d1, &critic1_grads_, nullptr);
+  critic2_.backward(trace_b_, scale * d2, &critic2_grads_, nullptr);
+  critic1_optimizer_.step(critic1_, critic1_grads_);
+  critic2_optimizer_.step(critic2_, critic2_grads_);
+
+  if (iterations_ % config_.policy_frequency != 0) return;
+
+  // Actor loss: -mean Q1(s, pi(s)); the gradient reaches the actor through the critic's input.
+  const Matrix& action = actor_.forward(batch.state, trace_c_);
+  concat_rows(batch.state, action, joint_);
+  const Matrix& q = critic1_.forward(joint_, trace_a_);
+  losses_.actor = -q.mean();
+  Matrix joint_grad;
+  critic1_.backward(trace_a_, Matrix::Constant(1, n, -1.0f / static_cast<float>(n)), nullptr,
+                    &joint_grad);
+  const Matrix action_grad = joint_grad.bottomRows(action.rows());
+  actor_.backward(trace_c_, action_grad, &actor_grads_, nullptr);
+  actor_optimizer_.step(actor_, actor_grads_);
+
+  critic1_target_.soft_update_from(critic1_, config_.polyak);
+  critic2_target_.soft_update_from(critic2_, config_.polyak);
+  actor_target_.soft_update_from(actor_, config_.polyak);
+}
+
+}  // namespace tla

@@ -1,0 +1,34 @@
+#include "tla_core/common/rng.h"
+
+#include <cmath>
+
+namespace tla {
+
+std::uint64_t derive_seed(std::uint64_t run_seed, std::string_view component) {
+  std::uint64_t hash = 1469598103934665603ULL;
+  for (const char c : component) {
+    hash ^= static_cast<unsigned char>(c);
+    hash *= 1099511628211ULL;
+  }
+  std::uint64_t z = run_seed * 0x9E3779B97F4A7C15ULL + hash;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  return z ^ (z >> 31);
+}
+
+std::uint64_t Rng::uniform_int(std::uint64_t n) {
+  // Rejection sampling keeps the draw unbiased for any n.
+  const std::uint64_t limit = UINT64_MAX - UINT64_MAX % n;
+  std::uint64_t x = engine_();
+  while (x >= limit) x = engine_();
+  return x % n;
+}
+
+double Rng::normal() {
+  double u1 = uniform();
+  while (u1 <= 0.0) u1 = uniform();
+  const double u2 = uniform();
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
+}
+
+}  // namespace tla

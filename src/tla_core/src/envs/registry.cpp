@@ -1,0 +1,37 @@
+#include "tla_core/envs/registry.h"
+
+#include <functional>
+#include <map>
+
+#include "tla_core/common/error.h"
+#include "tla_core/envs/pendulum.h"
+
+namespace tla {
+namespace {
+
+const std::map<std::string, std::function<std::unique_ptr<Env>()>>& factories() {
+  static const std::map<std::string, std::function<std::unique_ptr<Env>()>> table = {
+      {"Pendulum-v1", [] { return std::make_unique<Pendulum>(); }},
+  };
+  return table;
+}
+
+}  // namespace
+
+std::vector<std::string> known_envs() {
+  std::vector<std::string> names;
+  for (const auto& entry : factories()) names.push_back(entry.first);
+  return names;
+}
+
+std::unique_ptr<Env> make_env(const std::string& name) {
+  const auto it = factories().find(name);
+  if (it == factories().end()) {
+    std::string list;
+    for (const auto& known : known_envs()) list += (list.empty() ? "" : ", ") + known;
+    throw InvalidInput("env: unknown environment '" + name + "'; known: " + list);
+  }
+  return it->second();
+}
+
+}  // namespace tla

@@ -1,0 +1,77 @@
+#include "tla_core/metrics/evaluation.h"
+
+#include <cmath>
+#include <cstdio>
+
+namespace tla {
+
+EvaluationResult summarize_evaluation(const std::vector<EpisodeSummary>& episodes) {
+  EvaluationResult r;
+  r.episodes = static_cast<int>(episodes.size());
+  if (episodes.empty()) return r;
+  for (const auto& e : episodes) {
+    r.total_steps = e.total_steps;
+    r.return_mean += e.episode_return;
+    r.length += e.length;
+    r.decisions += e.decisions;
+    r.slow_steps += e.slow_steps;
+    r.fast_steps += e.fast_steps;
+    r.action_repetition += e.action_repetition;
+    r.jerk += e.jerk;
+    r.macs += static_cast<double>(e.macs);
+  }
+  const double n = static_cast<double>(episodes.size());
+  r.return_mean /= n;
+  r.length /= n;
+  r.decisions /= n;
+  r.slow_steps /= n;
+  r.fast_steps /= n;
+  r.action_repetition /= n;
+  r.jerk /= n;
+  r.macs /= n;
+  double var = 0.0;
+  for (const auto& e : episodes) var += (e.episode_return - r.return_mean) * (e.episode_return - r.return_mean);
+  r.return_std = std::sqrt(var / n);
+  return r;
+}
+
+bool EvaluationCollector::add(const EpisodeSummary& episode) {
+  if (!episode.evaluation) return false;
+  pending_.push_back(episode);
+  if (static_cast<int>(pending_.size()) < per_evaluation_) return false;
+  result_ = summarize_evaluation(pending_);
+  history_.push_back(result_);
+  pending_.clear();
+  return true;
+}
+
+std::string csv_header() {
+  return "total_steps,return_mean,return_std,length,decisions,slow_steps,fast_steps,action_repetition,jerk,macs,"
+         "wall_seconds\n";
+}
+
+std::string csv_row(const EvaluationResult& r, double wall_seconds) {
+  char line[512];
+  std::snprintf(line, sizeof(line), "%llu,%.6f,%.6f,%.3f,%.3f,%.3f,%.3f,%.4f,%.6f,%.1f,%.2f\n",
+                static_cast<unsigned long long>(r.total_steps), r.return_mean, r.return_std, r.length, r.decisions,
+                r.slow_steps, r.fast_steps, r.action_repetition, r.jerk, r.macs, wall_seconds);
+  return line;
+}
+
+std::string format_table(const std::vector<std::string>& labels, const std::vector<EvaluationResult>& results) {
+  std::string out;
+  char line[512];
+  std::snprintf(line, sizeof(line), "%-24s %8s %10s %9s %10s %10s %10s %9s %9s %10s\n", "run", "episodes", "return",
+                "(std)", "decisions", "fast_steps", "repeat_%", "jerk", "MMACs", "length");
+  out += line;
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    const auto& r = results[i];
+    std::snprintf(line, sizeof(line), "%-24s %8d %10.2f %9.2f %10.2f %10.2f %10.2f %9.4f %9.3f %10.1f\n",
+                  labels[i].c_str(), r.episodes, r.return_mean, r.return_std, r.decisions, r.fast_steps,
+                  r.action_repetition, r.jerk, r.macs / 1e6, r.length);
+    out += line;
+  }
+  return out;
+}
+
+}  // namespace tla

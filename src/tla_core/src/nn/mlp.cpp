@@ -1,0 +1,161 @@
+#include "tla_core/nn/mlp.h"
+
+#include <cmath>
+
+#include "tla_core/common/error.h"
+
+namespace tla {
+
+std::string to_string(OutputActivation activation) {
+  return activation == OutputActivation::kTanh ? "tanh" : "linear";
+}
+
+OutputActivation output_activation_from_string(const std::string& name) {
+  if (name == "tanh") return OutputActivation::kTanh;
+  if (name == "linear") return OutputActivation::kLinear;
+  throw InvalidInput("output: expected 'tanh' or 'linear', got '" + name + "'");
+}
+
+Mlp::Mlp(std::vector<int> layer_sizes, OutputActivation output, float output_scale)
+    : layer_sizes_(std::move(layer_sizes)), output_(output), output_scale_(output_scale) {
+  if (layer_sizes_.size() < 2) throw InvalidInput("layer_sizes: expected at least 2 sizes");
+  for (const int size : layer_sizes_) {
+    if (size < 1) throw InvalidInput("layer_sizes: expected sizes >= 1, got " + std::to_string(size));
+  }
+  for (std::size_t i = 0; i + 1 < layer_sizes_.size(); ++i) {
+    weights_.push_back(Matrix::Zero(layer_sizes_[i + 1], layer_sizes_[i]));
+    biases_.push_back(Vector::Zero(layer_sizes_[i + 1]));
+  }
+}
+
+void Mlp::init_uniform(Rng& rng) {
+  for (int l = 0; l < layer_count(); ++l) {
+    const double bound = 1.0 / std::sqrt(static_cast<double>(weights_[l].cols()));
+    for (Eigen::Index i = 0; i < weights_[l].size(); ++i) {
+      weights_[l].data()[i] = static_cast<float>(rng.uniform(-bound, bound));
+    }
+    for (Eigen::Index i = 0; i < biases_[l].size(); ++i) {
+      biases_[l][i] = static_cast<float>(rng.uniform(-bound, bound));
+    }
+  }
+}
+
+Matrix Mlp::forward(const Matrix& input) const {
+  Trace trace;
+  return forward(input, trace);
+}
+
+Vector Mlp::forward(const Vector& input) const {
+  Vector x = input;
+  for (int l = 0; l < layer_count(); ++l) {
+    Vector z = biases_[l];
+    z.noalias() += weights_[l] * x;
+    if (l + 1 < layer_count()) {
+      x = z.cwiseMax(0.0f);
+    } else {
+      x = std::move(z);
+    }
+  }
+  if (output_ == OutputActivation::kTanh) x = output_scale_ * x.array().tanh();
+  return x;
+}
+
+const Matrix& Mlp::forward(const Matrix& input, Trace& trace) const {
+  trace.inputs.resize(weights_.size());
+  trace.inputs[0] = input;
+  for (int l = 0; l < layer_count(); ++l) {
+    Matrix& z = (l + 1 < layer_count()) ? trace.inputs[l + 1] : trace.output;
+    z.resize(weights_[l].rows(), input.cols());
+    z.noalias() = weights_[l] * trace.inputs[l];
+    z.colwise() += biases_[l];
+    if (l + 1 < layer_count()) z = z.cwiseMax(0.0f);
+  }
+  if (output_ == OutputActivation::kTanh) trace.output = output_scale_ * trace.output.array().tanh();
+  return trace.output;
+}
+
+void Mlp::backward(const Trace& trace, const Matrix& output_grad, MlpGradients* grads,
+                   Matrix* input_grad) const {
+  Matrix delta;
+  if (output_ == OutputActivation::kTanh) {
+    // y = s*tanh(z): dy/dz = s * (1 - (y/s)^2)
+    const float inv = 1.0f / output_scale_;
+    delta = output_grad.array() * (output_scale_ * (1.0f - (trace.output.array() * inv).square()));
+  } else {
+    delta = output_grad;
+  }
+  Matrix previous;
+  for (int l = layer_count() - 1; l >= 0; --l) {
+    if (grads != nullptr) {
+      grads->weight[l].noalias() = delta * trace.inputs[l].transpose();
+      grads->bias[l] = delta.rowwise().sum();
+    }
+    if (l == 0 && input_grad == nullptr) break;
+    previous.resize(weights_[l].cols(), delta.cols());
+    previous.noalias() = weights_[l].transpose() * delta;
+    if (l > 0) {
+      // ReLU: the gradient passes where the activation was positive.
+      delta = (trace.inputs[l].array() > 0.0f).select(previous.array(), 0.0f).matrix();
+    }
+  }
+  if (input_grad != nullptr) *input_grad = std::move(previous);
+}
+
+void Mlp::soft_update_from(const Mlp& source, float tau) {
+  const float keep = 1.0f - tau;
+  for (int l = 0; l < layer_count(); ++l) {
+    weights_[l] = tau * source.weights_[l] + keep * weights_[l];
+    biases_[l] = tau * source.biases_[l] + keep * biases_[l];
+  }
+}
+
+std::size_t Mlp::parameter_count() const {
+  std::size_t count = 0;
+  for (int l = 0; l < layer_count(); ++l) count += weights_[l].size() + biases_[l].size();
+  return count;
+}
+
+std::vector<float> Mlp::parameters() const {
+  std::vector<float> flat;
+  flat.reserve(parameter_count());
+  for (int l = 0; l < layer_count(); ++l) {
+    flat.insert(flat.end(), weights_[l].data(), weights_[l].data() + weights_[l].size());
+    flat.insert(flat.end(), biases_[l].data(), biases_[l].data() + biases_[l].size());
+  }
+  return flat;
+}
+
+void Mlp::set_parameters(const float* data, std::size_t size) {
+  if (size != parameter_count()) {
+    throw InvalidInput("parameters: expected " + std::to_string(parameter_count()) +
+                       " floats, got " + std::to_string(size));
+  }
+  for (std::size_t i = 0; i < size; ++i) {
+    if (!std::isfinite(data[i])) {
+      throw InvalidInput("parameters[" + std::to_string(i) + "]: expected a finite number");
+    }
+  }
+  for (int l = 0; l < layer_count(); ++l) {
+    std::copy(data, data + weights_[l].size(), weights_[l].data());
+    data += weights_[l].size();
+    std::copy(data, data + biases_[l].size(), biases_[l].data());
+    data += biases_[l].size();
+  }
+}
+
+std::uint64_t Mlp::macs_per_sample() const {
+  std::uint64_t macs = 0;
+  for (int l = 0; l < layer_count(); ++l) macs += static_cast<std::uint64_t>(weights_[l].size());
+  return macs;
+}
+
+MlpGradients Mlp::zero_gradients() const {
+  MlpGradients grads;
+  for (int l = 0; l < layer_count(); ++l) {
+    grads.weight.push_back(Matrix::Zero(weights_[l].rows(), weights_[l].cols()));
+    grads.bias.push_back(Vector::Zero(biases_[l].size()));
+  }
+  return grads;
+}
+
+}  // namespace tla

@@ -1,0 +1,105 @@
+#include "tla_core/run/run_directory.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+#include "tla_core/common/error.h"
+
+namespace tla {
+
+void save_network(const Mlp& network, const std::string& path) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    if (!out) throw InvalidInput("weights: cannot write '" + tmp + "'");
+    out << "TLAW1";
+    for (const int size : network.layer_sizes()) out << ' ' << size;
+    out << " | " << to_string(network.output_activation()) << ' ' << network.output_scale() << '\n';
+    const std::vector<float> params = network.parameters();
+    out.write(reinterpret_cast<const char*>(params.data()), static_cast<std::streamsize>(params.size() * sizeof(float)));
+    if (!out) throw InvalidInput("weights: failed writing '" + tmp + "'");
+  }
+  // Rename so a reader never sees half a file.
+  std::filesystem::rename(tmp, path);
+}
+
+Mlp load_network(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InvalidInput("weights: cannot read '" + path + "'");
+  std::string header;
+  std::getline(in, header);
+  std::istringstream fields(header);
+  std::string magic;
+  fields >> magic;
+  if (magic != "TLAW1") throw InvalidInput("weights '" + path + "': not a TLAW1 network file");
+  std::vector<int> sizes;
+  std::string item;
+  while (fields >> item && item != "|") sizes.push_back(std::stoi(item));
+  std::string output;
+  float scale = 1.0f;
+  fields >> output >> scale;
+  Mlp network(sizes, output_activation_from_string(output), scale);
+  std::vector<float> params(network.parameter_count());
+  in.read(reinterpret_cast<char*>(params.data()), static_cast<std::streamsize>(params.size() * sizeof(float)));
+  if (!in) throw InvalidInput("weights '" + path + "': truncated parameter data");
+  network.set_parameters(params.data(), params.size());
+  return network;
+}
+
+RunDirectory::RunDirectory(std::string path) : path_(std::move(path)) {
+  std::error_code error;
+  std::filesystem::create_directories(path_, error);
+  if (error) throw InvalidInput("run_dir: cannot create '" + path_ + "': " + error.message());
+}
+
+void RunDirectory::write_config(const std::string& yaml) const {
+  std::ofstream out(path_ + "/config.yaml");
+  out << yaml;
+}
+
+void RunDirectory::append_progress(const EvaluationResult& result, double wall_seconds) {
+  if (!progress_.is_open()) {
+    const std::string file = path_ + "/progress.csv";
+    const bool fresh = !std::filesystem::exists(file);
+    progress_.open(file, std::ios::app);
+    if (fresh) progress_ << csv_header();
+  }
+  progress_ << csv_row(result, wall_seconds);
+  progress_.flush();
+}
+
+void RunDirectory::append_episode(const EpisodeSummary& e) {
+  if (!episodes_.is_open()) {
+    const std::string file = path_ + "/episodes.csv";
+    const bool fresh = !std::filesystem::exists(file);
+    episodes_.open(file, std::ios::app);
+    if (fresh) {
+      episodes_ << "episode,evaluation,total_steps,return,length,decisions,slow_steps,fast_steps,action_repetition,jerk,"
+                   "macs,terminal,truncated\n";
+    }
+  }
+  char line[512];
+  // %.17g keeps every bit of the doubles, so two runs can be compared exactly.
+  std::snprintf(line, sizeof(line), "%llu,%d,%llu,%.17g,%d,%d,%d,%d,%.17g,%.17g,%llu,%d,%d\n",
+                static_cast<unsigned long long>(e.episode), e.evaluation ? 1 : 0,
+                static_cast<unsigned long long>(e.total_steps), e.episode_return, e.length, e.decisions, e.slow_steps,
+                e.fast_steps, e.action_repetition, e.jerk, static_cast<unsigned long long>(e.macs), e.terminal ? 1 : 0,
+                e.truncated ? 1 : 0);
+  episodes_ << line;
+  episodes_.flush();
+}
+
+std::string RunDirectory::weights_path(const std::string& subdir, const std::string& agent) const {
+  return path_ + "/" + subdir + "/" + agent + ".bin";
+}
+
+void RunDirectory::save_weights(const Mlp& slow_actor, const Mlp& fast_actor, const Mlp& gate,
+                                const std::string& subdir) const {
+  std::filesystem::create_directories(path_ + "/" + subdir);
+  save_network(slow_actor, weights_path(subdir, "slow"));
+  save_network(fast_actor, weights_path(subdir, "fast"));
+  save_network(gate, weights_path(subdir, "gate"));
+}
+
+}  // namespace tla

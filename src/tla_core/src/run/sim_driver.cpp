@@ -1,0 +1,136 @@
+#include "tla_core/run/sim_driver.h"
+
+#include <string>
+
+#include "tla_core/common/error.h"
+#include "tla_core/tla/learner.h"
+
+namespace tla {
+
+SimDriver::SimDriver(std::unique_ptr<Env> train_env, std::unique_ptr<Env> eval_env, const SimConfig& config)
+    : train_env_(std::move(train_env)), eval_env_(std::move(eval_env)), config_(config) {
+  if (config.eval_episodes < 1) {
+    throw InvalidInput("eval_episodes: expected >= 1, got " + std::to_string(config.eval_episodes));
+  }
+}
+
+ActMode SimDriver::train_mode() const {
+  return total_steps_ < config_.start_steps ? ActMode::kWarmup : ActMode::kExplore;
+}
+
+Observation SimDriver::make_observation(const Vector& state, int step, ActMode mode, std::uint64_t episode) const {
+  Observation obs;
+  obs.episode = episode;
+  obs.step = step;
+  obs.state = state;
+  obs.mode = mode;
+  obs.total_steps = total_steps_;
+  obs.weights_version = config_.sync ? TlaLearner::expected_version(total_steps_, config_.start_steps) : 0;
+  return obs;
+}
+
+void SimDriver::publish_current(std::vector<SimEvent>& out) {
+  current_.act = true;
+  current_.total_steps = total_steps_;
+  current_.weights_version =
+      config_.sync ? TlaLearner::expected_version(total_steps_, config_.start_steps) : 0;
+  if (!evaluating_) current_.mode = train_mode();
+  out.emplace_back(current_);
+}
+
+void SimDriver::begin_train_episode() {
+  const Vector state = started_ ? train_env_->reset() : train_env_->reset(config_.seed);
+  started_ = true;
+  current_ = make_observation(state, 0, train_mode(), next_episode_++);
+  train_metrics_.reset();
+}
+
+void SimDriver::begin_eval_episode(std::vector<SimEvent>& out) {
+  const Vector state = eval_done_ == 0 ? eval_env_->reset(config_.seed + 100) : eval_env_->reset();
+  current_ = make_observation(state, 0, ActMode::kEval, next_episode_++);
+  eval_metrics_.reset();
+  publish_current(out);
+}
+
+void SimDriver::begin_evaluation(std::vector<SimEvent>& out) {
+  train_current_ = current_;
+  evaluating_ = true;
+  eval_done_ = 0;
+  begin_eval_episode(out);
+}
+
+std::vector<SimEvent> SimDriver::start() {
+  std::vector<SimEvent> out;
+  if (started_) return out;
+  begin_train_episode();
+  begin_evaluation(out);
+  return out;
+}
+
+std::vector<SimEvent> SimDriver::on_action(const ExecutedAction& action) {
+  if (finished_) throw InvalidInput("action: the run has finished");
+  // Content first, so a malformed action is reported as such whatever its ids.
+  validate_action(action.action, (evaluating_ ? *eval_env_ : *train_env_).action_spec());
+  if (action.episode != current_.episode || action.step != current_.step) {
+    throw InvalidInput("episode/step: expected episode " + std::to_string(current_.episode) + " step " +
+                       std::to_string(current_.step) + ", got episode " + std::to_string(action.episode) +
+                       " step " + std::to_string(action.step) + " (stale or out of order)");
+  }
+  Env& env = evaluating_ ? *eval_env_ : *train_env_;
+  const StepResult result = env.step(action.action);
+
+  std::vector<SimEvent> out;
+  EpisodeMetrics& metrics = evaluating_ ? eval_metrics_ : train_metrics_;
+  metrics.add_step(action, result.reward);
+  if (!evaluating_) ++total_steps_;
+
+  Observation next = make_observation(result.observation, current_.step + 1, current_.mode, current_.episode);
+  next.reward = result.reward;
+  next.terminal = result.terminal;
+  next.truncated = result.truncated;
+  const bool ended = next.ended();
+  // The post-step observation is acted on next unless the episode ended or an evaluation starts.
+  const bool eval_due = !evaluating_ && ((config_.eval_frequency > 0 && total_steps_ % config_.eval_frequency == 0) ||
+                                         total_steps_ >= config_.total_steps);
+  next.act = !ended && !eval_due;
+  if (!evaluating_) next.mode = train_mode();
+  out.emplace_back(next);
+  current_ = next;
+
+  if (ended) {
+    EpisodeSummary summary = metrics.summary();
+    summary.episode = next.episode;
+    summary.evaluation = evaluating_;
+    summary.total_steps = total_steps_;
+    summary.terminal = next.terminal;
+    summary.truncated = next.truncated;
+    out.emplace_back(summary);
+  }
+
+  if (evaluating_) {
+    if (!ended) return out;
+    ++eval_done_;
+    if (eval_done_ < config_.eval_episodes) {
+      begin_eval_episode(out);
+      return out;
+    }
+    evaluating_ = false;
+    if (total_steps_ >= config_.total_steps) {
+      finished_ = true;
+      return out;
+    }
+    current_ = train_current_;
+    publish_current(out);
+    return out;
+  }
+
+  if (ended) begin_train_episode();
+  if (eval_due) {
+    begin_evaluation(out);
+  } else if (ended) {
+    publish_current(out);
+  }
+  return out;
+}
+
+}  // namespace tla

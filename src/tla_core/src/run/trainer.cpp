@@ -1,0 +1,104 @@
+#include "tla_core/run/trainer.h"
+
+#include <chrono>
+#include <cstdio>
+
+#include "tla_core/envs/registry.h"
+
+namespace tla {
+
+MacCosts mac_costs(const Mlp& slow_actor, const Mlp& gate, const Mlp& fast_actor) {
+  return MacCosts{slow_actor.macs_per_sample(), gate.macs_per_sample(), fast_actor.macs_per_sample()};
+}
+
+Trainer::Trainer(const TrainConfig& config, const std::string& run_dir) : config_(config) {
+  config_.validate();
+  auto train_env = make_env(config_.env);
+  auto eval_env = make_env(config_.env);
+  const int state_dim = train_env->observation_spec().size();
+  const int action_dim = train_env->action_spec().size();
+  const float max_action = train_env->action_spec().high[0];
+  learner_ = std::make_unique<TlaLearner>(state_dim, action_dim, max_action, config_.learner_config(max_action),
+                                          config_.seed);
+  switch_ = std::make_unique<TlaSwitch>(
+      config_.slow_period, mac_costs(learner_->slow_actor(), learner_->gate_network(), learner_->fast_actor()));
+  const auto noise = static_cast<float>(config_.exploration_noise);
+  slow_policy_ = std::make_unique<ActorPolicy>(action_dim, max_action, noise, Rng(config_.seed, streams::kSlowPolicy));
+  fast_policy_ = std::make_unique<ActorPolicy>(action_dim, max_action, noise, Rng(config_.seed, streams::kFastPolicy));
+  gate_policy_ = std::make_unique<GatePolicy>(static_cast<float>(config_.gate_epsilon), Rng(config_.seed, streams::kSwitch));
+  sim_ = std::make_unique<SimDriver>(std::move(train_env), std::move(eval_env), config_.sim_config());
+  if (!run_dir.empty()) {
+    run_dir_ = std::make_unique<RunDirectory>(run_dir);
+    run_dir_->write_config(config_.to_yaml());
+  }
+}
+
+ExecutedAction Trainer::act(const Observation& obs) {
+  if (is_window_start(obs.step, config_.slow_period)) {
+    const Vector slow_action = slow_policy_->act(learner_->slow_actor(), obs.state, obs.mode);
+    const GateChoice gate = gate_policy_->choose(learner_->gate_network(), obs.state, slow_action, obs.mode);
+    switch_->begin_window(obs, slow_action, gate.open);
+  }
+  if (switch_->fast_active(obs)) {
+    const Vector fast_action = fast_policy_->act(learner_->fast_actor(), obs.state, obs.mode);
+    return switch_->execute(obs, &fast_action);
+  }
+  return switch_->execute(obs, nullptr);
+}
+
+TrainResult Trainer::run(const Log& log) {
+  using Clock = std::chrono::steady_clock;
+  const auto started = Clock::now();
+  const auto seconds_since = [](Clock::time_point t) {
+    return std::chrono::duration<double>(Clock::now() - t).count();
+  };
+  TrainResult result;
+  EvaluationCollector evaluations(config_.eval_episodes);
+  Observation to_act;
+  auto last_report = started;
+
+  const auto handle = [&](std::vector<SimEvent> events) {
+    for (auto& event : events) {
+      if (auto* obs = std::get_if<Observation>(&event)) {
+        if (auto record = switch_->complete(*obs)) learner_->observe(*record);
+        if (obs->act) to_act = *obs;
+      } else {
+        const auto& episode = std::get<EpisodeSummary>(event);
+        result.episodes.push_back(episode);
+        if (run_dir_) run_dir_->append_episode(episode);
+        if (evaluations.add(episode)) {
+          const EvaluationResult& eval = evaluations.result();
+          if (run_dir_) run_dir_->append_progress(eval, seconds_since(started));
+          char line[256];
+          std::snprintf(line, sizeof(line), "evaluation at %llu steps: return %.2f (std %.2f), decisions %.1f, fast steps %.1f",
+                        static_cast<unsigned long long>(eval.total_steps), eval.return_mean, eval.return_std,
+                        eval.decisions, eval.fast_steps);
+          log(line);
+        }
+      }
+    }
+  };
+
+  handle(sim_->start());
+  while (!sim_->finished()) {
+    handle(sim_->on_action(act(to_act)));
+    if (seconds_since(last_report) >= 10.0) {
+      last_report = Clock::now();
+      const double elapsed = seconds_since(started);
+      const double rate = static_cast<double>(sim_->total_steps()) / elapsed;
+      const double eta = rate > 0 ? static_cast<double>(config_.steps - sim_->total_steps()) / rate : 0.0;
+      char line[256];
+      std::snprintf(line, sizeof(line), "step %llu/%llu  %.1f steps/s  last eval %.2f  ETA %.0f s",
+                    static_cast<unsigned long long>(sim_->total_steps()), static_cast<unsigned long long>(config_.steps),
+                    rate, evaluations.history().empty() ? 0.0 : evaluations.result().return_mean, eta);
+      log(line);
+    }
+  }
+  result.evaluations = evaluations.history();
+  result.learner = learner_->stats();
+  result.wall_seconds = seconds_since(started);
+  if (run_dir_) run_dir_->save_weights(learner_->slow_actor(), learner_->fast_actor(), learner_->gate_network(), "weights");
+  return result;
+}
+
+}  // namespace tla

@@ -1,0 +1,107 @@
+#include "tla_core/tla/learner.h"
+
+#include <cmath>
+#include <string>
+
+#include "tla_core/common/error.h"
+
+namespace tla {
+namespace {
+
+void check_vector(const Vector& v, int expected, const char* field) {
+  if (v.size() != expected) {
+    throw InvalidInput(std::string(field) + ": expected " + std::to_string(expected) + " values, got " +
+                       std::to_string(v.size()));
+  }
+  for (int i = 0; i < v.size(); ++i) {
+    if (!std::isfinite(v[i])) {
+      throw InvalidInput(std::string(field) + "[" + std::to_string(i) + "]: expected a finite number");
+    }
+  }
+}
+
+}  // namespace
+
+TlaLearner::TlaLearner(int state_dim, int action_dim, float max_action, const LearnerConfig& config,
+                       std::uint64_t seed)
+    : state_dim_(state_dim),
+      action_dim_(action_dim),
+      config_(config),
+      slow_(state_dim, action_dim, max_action, config.td3, Rng(seed, "learner/slow/init"),
+            Rng(seed, "learner/slow/target_noise")),
+      fast_(state_dim, action_dim, max_action, config.td3, Rng(seed, "learner/fast/init"),
+            Rng(seed, "learner/fast/target_noise")),
+      gate_(state_dim, action_dim, config.gate, Rng(seed, "learner/gate/init")),
+      slow_buffer_(state_dim, action_dim, config.replay_capacity),
+      fast_buffer_(state_dim, action_dim, config.replay_capacity),
+      gate_buffer_(state_dim, action_dim, config.replay_capacity),
+      slow_sampler_(seed, "learner/slow/replay"),
+      fast_sampler_(seed, "learner/fast/replay"),
+      gate_sampler_(seed, "learner/gate/replay"),
+      builder_(config.rewards) {
+  if (config.batch_size < 1) {
+    throw InvalidInput("batch_size: expected >= 1, got " + std::to_string(config.batch_size));
+  }
+}
+
+std::uint64_t TlaLearner::expected_version(std::uint64_t total_steps, std::uint64_t start_steps) {
+  return total_steps > start_steps ? total_steps - start_steps : 0;
+}
+
+void TlaLearner::validate(const StepRecord& r) const {
+  check_vector(r.state, state_dim_, "state");
+  check_vector(r.next_state, state_dim_, "next_state");
+  check_vector(r.slow_action, action_dim_, "slow_action");
+  check_vector(r.action, action_dim_, "action");
+  if (r.gate) check_vector(r.fast_action, action_dim_, "fast_action");
+  if (!std::isfinite(r.reward)) throw InvalidInput("reward: expected a finite number");
+  if (r.step < 0) throw InvalidInput("step: expected >= 0, got " + std::to_string(r.step));
+  if (has_last_ && r.total_step <= last_total_step_) {
+    throw InvalidInput("total_step: expected > " + std::to_string(last_total_step_) + " (stale or duplicate), got " +
+                       std::to_string(r.total_step));
+  }
+  if (r.step > 0) {
+    const bool continues = has_last_ && !last_ended_ && r.episode == last_episode_ && r.step == last_step_ + 1;
+    if (!continues) {
+      throw InvalidInput("step: expected step 0 or the step after episode " + std::to_string(last_episode_) +
+                         " step " + std::to_string(last_step_) + ", got episode " + std::to_string(r.episode) +
+                         " step " + std::to_string(r.step));
+    }
+  }
+}
+
+void TlaLearner::observe(const StepRecord& record) {
+  validate(record);
+  has_last_ = true;
+  last_episode_ = record.episode;
+  last_step_ = record.step;
+  last_ended_ = record.terminal || record.truncated;
+  last_total_step_ = record.total_step;
+
+  const BuiltTransitions built = builder_.add(record);
+  const auto store = [](ReplayBuffer& buffer, const LearningTransition& t) {
+    buffer.add(t.state, t.action, t.next_state, t.reward, t.done, t.choice);
+  };
+  store(fast_buffer_, built.fast);
+  for (const auto& t : built.slow) store(slow_buffer_, t);
+  for (const auto& t : built.gate) store(gate_buffer_, t);
+  ++stats_.transitions;
+
+  if (record.total_step < config_.start_steps) return;
+  if (slow_buffer_.size() > 0) {
+    slow_buffer_.sample(config_.batch_size, slow_sampler_, batch_);
+    slow_.update(batch_);
+  }
+  if (gate_buffer_.size() > 0) {
+    gate_buffer_.sample(config_.batch_size, gate_sampler_, batch_);
+    gate_.update(batch_, slow_);
+  }
+  fast_buffer_.sample(config_.batch_size, fast_sampler_, batch_);
+  fast_.update(batch_);
+  ++stats_.updates;
+  stats_.slow = slow_.last_losses();
+  stats_.fast = fast_.last_losses();
+  stats_.gate_loss = gate_.last_loss();
+}
+
+}  // namespace tla

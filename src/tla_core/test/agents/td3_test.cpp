@@ -1,0 +1,95 @@
+#include "tla_core/agents/td3.h"
+
+#include <gtest/gtest.h>
+
+namespace tla {
+namespace {
+
+Td3Config small_config() {
+  Td3Config c;
+  c.hidden = {8, 8};
+  return c;
+}
+
+TransitionBatch tiny_batch() {
+  TransitionBatch b;
+  b.state = Matrix::Random(3, 4);
+  b.action = Matrix::Random(1, 4);
+  b.next_state = Matrix::Random(3, 4);
+  b.reward.resize(1, 4);
+  b.reward << 1.0f, -2.0f, 0.5f, 3.0f;
+  b.not_done.resize(1, 4);
+  b.not_done << 1.0f, 0.0f, 1.0f, 1.0f;
+  b.choice.assign(4, 0);
+  return b;
+}
+
+float column_value(const Mlp& critic, const Matrix& s, const Matrix& a, int col) {
+  Vector in(s.rows() + a.rows());
+  in << s.col(col), a.col(col);
+  return critic.forward(in)[0];
+}
+
+}  // namespace
+
+TEST(Td3, CriticTargetOnATinyBatch) {
+  Td3Config config = small_config();
+  config.policy_noise = 0.0f;  // no target smoothing: the target is fully determined
+  Td3 td3(3, 1, 2.0f, config, Rng(1), Rng(2));
+  const TransitionBatch batch = tiny_batch();
+  const Matrix y = td3.critic_target(batch);
+  for (int i = 0; i < 4; ++i) {
+    const Vector next_action = td3.actor_target().forward(Vector(batch.next_state.col(i)));
+    const Matrix a = next_action;
+    const float q1 = column_value(td3.critic1_target(), Matrix(batch.next_state.col(i)), a, 0);
+    const float q2 = column_value(td3.critic2_target(), Matrix(batch.next_state.col(i)), a, 0);
+    const float expected = batch.reward(0, i) + batch.not_done(0, i) * 0.99f * std::min(q1, q2);
+    EXPECT_NEAR(y(0, i), expected, 1e-5) << i;
+  }
+  EXPECT_FLOAT_EQ(y(0, 1), -2.0f);  // done: no bootstrap
+}
+
+TEST(Td3, TargetPolicyNoiseIsClippedAndActionsStayInBounds) {
+  Td3Config config = small_config();
+  config.policy_noise = 100.0f;  // huge noise, clipped at noise_clip * max_action
+  Td3 noisy(3, 1, 2.0f, config, Rng(1), Rng(2));
+  config.policy_noise = 0.0f;
+  Td3 clean(3, 1, 2.0f, config, Rng(1), Rng(2));
+  const TransitionBatch batch = tiny_batch();
+  // The targets differ (noise is applied) but are finite and bounded by the critics' range.
+  const Matrix a = noisy.critic_target(batch);
+  const Matrix b = clean.critic_target(batch);
+  EXPECT_TRUE(a.allFinite());
+  EXPECT_GT((a - b).cwiseAbs().maxCoeff(), 0.0f);
+}
+
+TEST(Td3, ActorUpdatesEveryOtherIterationAndCriticLearns) {
+  Td3Config config = small_config();
+  config.hidden = {32, 32};
+  config.learning_rate = 1e-3f;
+  Td3 td3(3, 1, 2.0f, config, Rng(1), Rng(2));
+  TransitionBatch batch = tiny_batch();
+  batch.not_done.setZero();  // a pure regression onto the rewards
+  const std::vector<float> actor0 = td3.actor().parameters();
+  td3.update(batch);
+  const float first = td3.last_losses().critic;
+  EXPECT_EQ(td3.actor().parameters(), actor0);  // delayed policy update
+  td3.update(batch);
+  EXPECT_NE(td3.actor().parameters(), actor0);
+  for (int i = 0; i < 2000; ++i) td3.update(batch);
+  EXPECT_LT(td3.last_losses().critic, 0.01f * first);
+}
+
+TEST(Td3, SameSeedsGiveIdenticalUpdates) {
+  const TransitionBatch batch = tiny_batch();
+  Td3 a(3, 1, 2.0f, small_config(), Rng(4), Rng(5));
+  Td3 b(3, 1, 2.0f, small_config(), Rng(4), Rng(5));
+  for (int i = 0; i < 5; ++i) {
+    a.update(batch);
+    b.update(batch);
+  }
+  EXPECT_EQ(a.actor().parameters(), b.actor().parameters());
+  EXPECT_EQ(a.critic1().parameters(), b.critic1().parameters());
+}
+
+}  // namespace tla

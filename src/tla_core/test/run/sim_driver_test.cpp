@@ -1,0 +1,115 @@
+#include "tla_core/run/sim_driver.h"
+
+#include <gtest/gtest.h>
+
+#include <limits>
+
+#include "tla_core/common/error.h"
+#include "tla_core/envs/pendulum.h"
+
+namespace tla {
+namespace {
+
+SimDriver make_driver(std::uint64_t steps, std::uint64_t eval_frequency, int eval_episodes) {
+  SimConfig c;
+  c.seed = 3;
+  c.total_steps = steps;
+  c.start_steps = 100;
+  c.eval_frequency = eval_frequency;
+  c.eval_episodes = eval_episodes;
+  return SimDriver(std::make_unique<Pendulum>(), std::make_unique<Pendulum>(), c);
+}
+
+const Observation* last_actable(const std::vector<SimEvent>& events) {
+  const Observation* found = nullptr;
+  for (const auto& e : events) {
+    if (const auto* o = std::get_if<Observation>(&e); o && o->act) found = o;
+  }
+  return found;
+}
+
+ExecutedAction action_for(const Observation& o) {
+  ExecutedAction a;
+  a.episode = o.episode;
+  a.step = o.step;
+  a.action = Vector::Constant(1, 0.1f);
+  return a;
+}
+
+}  // namespace
+
+TEST(SimDriver, EvaluatesAtStartEveryFrequencyAndAtTheEnd) {
+  SimDriver sim = make_driver(450, 200, 1);
+  std::vector<SimEvent> events = sim.start();
+  std::vector<std::uint64_t> eval_steps;
+  int train_episodes = 0;
+  while (!sim.finished()) {
+    const Observation* o = last_actable(events);
+    ASSERT_NE(o, nullptr);
+    EXPECT_EQ(o->mode == ActMode::kEval, sim.evaluating());
+    if (!sim.evaluating()) {
+      EXPECT_EQ(o->mode, o->total_steps < 100 ? ActMode::kWarmup : ActMode::kExplore);
+    }
+    events = sim.on_action(action_for(*o));
+    for (const auto& e : events) {
+      if (const auto* s = std::get_if<EpisodeSummary>(&e)) {
+        if (s->evaluation) {
+          eval_steps.push_back(s->total_steps);
+        } else {
+          ++train_episodes;
+        }
+      }
+    }
+  }
+  EXPECT_EQ(eval_steps, (std::vector<std::uint64_t>{0, 200, 400, 450}));
+  EXPECT_EQ(train_episodes, 2);  // 450 steps of 200-step episodes
+  EXPECT_EQ(sim.total_steps(), 450u);
+}
+
+TEST(SimDriver, TrainingEpisodeResumesAfterAnEvaluation) {
+  SimDriver sim = make_driver(300, 50, 1);
+  std::vector<SimEvent> events = sim.start();
+  // Skip the first evaluation.
+  while (sim.evaluating()) events = sim.on_action(action_for(*last_actable(events)));
+  for (int t = 0; t < 50; ++t) events = sim.on_action(action_for(*last_actable(events)));
+  // Step 50 ended with an evaluation starting: the post-step observation is not acted on.
+  const Observation post = std::get<Observation>(events.front());
+  EXPECT_EQ(post.step, 50);
+  EXPECT_FALSE(post.act);
+  EXPECT_TRUE(sim.evaluating());
+  while (sim.evaluating()) events = sim.on_action(action_for(*last_actable(events)));
+  const Observation* resumed = last_actable(events);
+  EXPECT_EQ(resumed->episode, post.episode);
+  EXPECT_EQ(resumed->step, 50);
+  EXPECT_EQ(resumed->state, post.state);
+}
+
+TEST(SimDriver, RejectsStaleWrongSizeAndNonFiniteActionsWithoutStepping) {
+  SimDriver sim = make_driver(100, 0, 1);
+  std::vector<SimEvent> events = sim.start();
+  const Observation o = *last_actable(events);
+  ExecutedAction stale = action_for(o);
+  stale.step = o.step + 3;
+  EXPECT_THROW(sim.on_action(stale), InvalidInput);
+  ExecutedAction wrong = action_for(o);
+  wrong.action = Vector::Zero(2);
+  EXPECT_THROW(sim.on_action(wrong), InvalidInput);
+  ExecutedAction nan = action_for(o);
+  nan.action[0] = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_THROW(sim.on_action(nan), InvalidInput);
+  EXPECT_EQ(sim.current().step, o.step);
+  events = sim.on_action(action_for(o));  // the right one is still accepted
+  EXPECT_EQ(sim.current().step, o.step + 1);
+}
+
+TEST(SimDriver, SyncModeStampsTheWeightsVersionThePoliciesNeed) {
+  SimDriver sim = make_driver(300, 0, 1);
+  std::vector<SimEvent> events = sim.start();
+  while (sim.evaluating()) events = sim.on_action(action_for(*last_actable(events)));
+  for (int t = 0; t < 150; ++t) events = sim.on_action(action_for(*last_actable(events)));
+  const Observation* o = last_actable(events);
+  EXPECT_EQ(o->total_steps, 150u);
+  EXPECT_EQ(o->weights_version, 50u);  // updates after steps 100..149
+}
+
+}  // namespace tla

@@ -1,0 +1,59 @@
+#include "tla_core/run/train_config.h"
+
+#include <gtest/gtest.h>
+
+#include "tla_core/common/error.h"
+
+namespace tla {
+namespace {
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InvalidInput& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(TrainConfig, YamlThenOverrides) {
+  TrainConfig c;
+  c.load_yaml_text("slow_period: 4\nhidden: [64, 32]\nenergy_penalty: 0.5\nsync: false\n");
+  c.apply_override("batch_size=32");
+  c.apply_override("seed:=9");
+  EXPECT_EQ(c.slow_period, 4);
+  EXPECT_EQ(c.hidden, (std::vector<int>{64, 32}));
+  EXPECT_DOUBLE_EQ(c.energy_penalty, 0.5);
+  EXPECT_FALSE(c.sync);
+  EXPECT_EQ(c.batch_size, 32);
+  EXPECT_EQ(c.seed, 9u);
+  // The resolved YAML reads back to the same config.
+  TrainConfig back;
+  back.load_yaml_text(c.to_yaml());
+  EXPECT_EQ(back.to_yaml(), c.to_yaml());
+}
+
+TEST(TrainConfig, BadValuesNameTheKeyAndTheExpectation) {
+  EXPECT_NE(error_of([] { resolve_config("", {"slow_period=0"}); }).find("slow_period: expected an integer >= 1, got 0"),
+            std::string::npos);
+  EXPECT_NE(error_of([] { resolve_config("", {"batch_size=-5"}); }).find("batch_size: expected an integer >= 1, got -5"),
+            std::string::npos);
+  EXPECT_NE(error_of([] { resolve_config("", {"env=Nope-v9"}); }).find("unknown environment 'Nope-v9'"),
+            std::string::npos);
+  EXPECT_NE(error_of([] { resolve_config("", {"seed=-1"}); }).find("seed: expected a non-negative integer"),
+            std::string::npos);
+  EXPECT_NE(error_of([] { resolve_config("", {"learning_rate=abc"}); }).find("learning_rate: expected a finite number"),
+            std::string::npos);
+  EXPECT_NE(error_of([] { resolve_config("", {"no_such_key=1"}); }).find("config key 'no_such_key' is unknown"),
+            std::string::npos);
+  EXPECT_NE(error_of([] { resolve_config("/nonexistent.yaml", {}); }).find("cannot read"), std::string::npos);
+  EXPECT_NE(error_of([] { resolve_config("", {"algo=ppo"}); }).find("algo: expected"), std::string::npos);
+}
+
+TEST(TrainConfig, SplitsOverrideText) {
+  EXPECT_EQ(split_overrides(" a=1  b=[2,3];c=4 "), (std::vector<std::string>{"a=1", "b=[2,3]", "c=4"}));
+}
+
+}  // namespace tla

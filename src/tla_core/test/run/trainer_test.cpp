@@ -1,0 +1,57 @@
+#include "tla_core/run/trainer.h"
+
+#include <gtest/gtest.h>
+
+namespace tla {
+namespace {
+
+TrainConfig small_config(std::uint64_t seed) {
+  TrainConfig c = resolve_config("", {"steps=700", "start_steps=300", "eval_frequency=350", "eval_episodes=2",
+                                      "hidden=[16,16]", "batch_size=16"});
+  c.seed = seed;
+  return c;
+}
+
+}  // namespace
+
+TEST(Trainer, SameSeedReproducesAndAnotherSeedDiffers) {
+  const auto quiet = [](const std::string&) {};
+  Trainer a(small_config(1), "");
+  Trainer b(small_config(1), "");
+  Trainer c(small_config(2), "");
+  const TrainResult ra = a.run(quiet);
+  const TrainResult rb = b.run(quiet);
+  const TrainResult rc = c.run(quiet);
+  ASSERT_EQ(ra.episodes.size(), rb.episodes.size());
+  for (std::size_t i = 0; i < ra.episodes.size(); ++i) {
+    EXPECT_EQ(ra.episodes[i].episode_return, rb.episodes[i].episode_return);
+    EXPECT_EQ(ra.episodes[i].decisions, rb.episodes[i].decisions);
+  }
+  EXPECT_EQ(a.learner().gate_network().parameters(), b.learner().gate_network().parameters());
+  EXPECT_NE(ra.episodes.front().episode_return, rc.episodes.front().episode_return);
+  // Evaluations at 0, 350 and 700 steps; 400 updates.
+  ASSERT_EQ(ra.evaluations.size(), 3u);
+  EXPECT_EQ(ra.evaluations.back().total_steps, 700u);
+  EXPECT_EQ(ra.learner.updates, 400u);
+  EXPECT_EQ(ra.learner.transitions, 700u);
+}
+
+TEST(Trainer, EpisodesCountDecisionsOfTheTlaSchedule) {
+  Trainer trainer(small_config(3), "");
+  const TrainResult r = trainer.run([](const std::string&) {});
+  int with_fast = 0;
+  for (const auto& e : r.episodes) {
+    // 200-step Pendulum episodes with tau = 6: 34 windows, the last one 2 steps long.
+    ASSERT_EQ(e.length, 200);
+    EXPECT_EQ(e.slow_steps, 34);
+    // decisions = windows kept slow + steps the fast policy acted.
+    const int closed = e.decisions - e.fast_steps;
+    const int open = 34 - closed;
+    ASSERT_GE(closed, 0);
+    EXPECT_TRUE(e.fast_steps == 6 * open || e.fast_steps == 6 * open - 4) << e.fast_steps << " " << open;
+    with_fast += e.fast_steps > 0;
+  }
+  EXPECT_GT(with_fast, 0);  // warm-up opens the gate at random
+}
+
+}  // namespace tla

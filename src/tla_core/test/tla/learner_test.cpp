@@ -1,0 +1,84 @@
+#include "tla_core/tla/learner.h"
+
+#include <gtest/gtest.h>
+
+#include <limits>
+
+#include "tla_core/common/error.h"
+
+namespace tla {
+namespace {
+
+LearnerConfig small_config() {
+  LearnerConfig c;
+  c.td3.hidden = {8, 8};
+  c.gate.hidden = {8, 8};
+  c.rewards.slow_period = 2;
+  c.rewards.max_action = 2.0f;
+  c.batch_size = 4;
+  c.replay_capacity = 100;
+  c.start_steps = 3;
+  return c;
+}
+
+StepRecord record(std::uint64_t total, int step, std::uint64_t episode = 0) {
+  StepRecord r;
+  r.episode = episode;
+  r.step = step;
+  r.total_step = total;
+  r.state = Vector::Constant(3, 0.1f * static_cast<float>(step));
+  r.slow_action = Vector::Constant(1, 0.5f);
+  r.action = r.slow_action;
+  r.next_state = Vector::Constant(3, 0.1f * static_cast<float>(step + 1));
+  r.reward = -1.0;
+  return r;
+}
+
+}  // namespace
+
+TEST(TlaLearner, UpdatesFromStartStepsOnAndVersionsCount) {
+  TlaLearner learner(3, 1, 2.0f, small_config(), 0);
+  const std::vector<float> before = learner.gate_network().parameters();
+  for (int t = 0; t < 3; ++t) learner.observe(record(t, t));
+  EXPECT_EQ(learner.version(), 0u);
+  EXPECT_EQ(learner.gate_network().parameters(), before);
+  for (int t = 3; t < 8; ++t) learner.observe(record(t, t));
+  EXPECT_EQ(learner.version(), 5u);
+  EXPECT_EQ(learner.version(), TlaLearner::expected_version(8, 3));
+  EXPECT_NE(learner.gate_network().parameters(), before);
+  EXPECT_EQ(learner.fast_buffer().size(), 8u);
+  EXPECT_EQ(learner.slow_buffer().size(), 3u);  // windows [0,1] [2,3] [4,5] stored when the next starts
+}
+
+TEST(TlaLearner, RejectsMalformedRecordsAndKeepsWhatItLearned) {
+  TlaLearner learner(3, 1, 2.0f, small_config(), 0);
+  for (int t = 0; t < 5; ++t) learner.observe(record(t, t));
+  const std::vector<float> weights = learner.slow_actor().parameters();
+  const std::size_t stored = learner.fast_buffer().size();
+
+  StepRecord wrong = record(5, 5);
+  wrong.state = Vector::Zero(4);
+  EXPECT_THROW(learner.observe(wrong), InvalidInput);
+  StepRecord nan = record(5, 5);
+  nan.reward = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(learner.observe(nan), InvalidInput);
+  EXPECT_THROW(learner.observe(record(4, 5)), InvalidInput);  // stale total_step
+  EXPECT_THROW(learner.observe(record(5, 9)), InvalidInput);  // skipped steps
+  StepRecord gate_without_fast = record(5, 5);
+  gate_without_fast.gate = true;
+  EXPECT_THROW(learner.observe(gate_without_fast), InvalidInput);
+
+  EXPECT_EQ(learner.slow_actor().parameters(), weights);
+  EXPECT_EQ(learner.fast_buffer().size(), stored);
+  learner.observe(record(5, 5));  // the stream continues
+  EXPECT_EQ(learner.fast_buffer().size(), stored + 1);
+  learner.observe(record(6, 0, 1));  // a new episode may start at step 0
+}
+
+TEST(TlaLearner, RejectsABadBatchSize) {
+  LearnerConfig c = small_config();
+  c.batch_size = -1;
+  EXPECT_THROW(TlaLearner(3, 1, 2.0f, c, 0), InvalidInput);
+}
+
+}  // namespace tla

@@ -1,0 +1,11 @@
+# An action for one env step: /tla/slow/action, /tla/fast/action and the executed /tla/action.
+uint8 SOURCE_SLOW=0
+uint8 SOURCE_FAST=1
+uint64 episode
+uint32 step
+float32[] action
+uint8 source
+uint64 policy_version  # version of the weights that produced it
+bool window_start      # /tla/action: the slow policy and the gate ran at this step
+bool decision          # /tla/action: choosing it took a new decision
+uint64 macs            # /tla/action: multiply-accumulates spent choosing it (slow, gate, fast passes)

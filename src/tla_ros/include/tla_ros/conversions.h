@@ -1,0 +1,43 @@
+// Conversions between tla_msgs messages and the core's plain structs. Incoming messages are
+// checked here: a wrong dimension or a non-finite value throws tla::InvalidInput naming the field.
+#pragma once
+
+#include <tla_msgs/Action.h>
+#include <tla_msgs/EpisodeStats.h>
+#include <tla_msgs/Observation.h>
+#include <tla_msgs/PolicyWeights.h>
+#include <tla_msgs/Transition.h>
+
+#include <string>
+#include <vector>
+
+#include "tla_core/common/observation.h"
+#include "tla_core/metrics/episode_metrics.h"
+#include "tla_core/nn/mlp.h"
+
+namespace tla_ros {
+
+tla::Vector to_vector(const std::vector<float>& values);
+std::vector<float> to_floats(const tla::Vector& v);
+// Throws InvalidInput unless values has `expected` finite entries.
+tla::Vector checked_vector(const std::vector<float>& values, int expected, const std::string& field);
+
+tla_msgs::Observation to_msg(const tla::Observation& obs);
+// Checks the state size; the mode must be one of the known values.
+tla::Observation from_msg(const tla_msgs::Observation& msg, int state_dim);
+
+tla_msgs::Action to_msg(const tla::ExecutedAction& action, std::uint64_t policy_version);
+tla::ExecutedAction from_msg(const tla_msgs::Action& msg, int action_dim);
+
+tla_msgs::Transition to_msg(const tla::StepRecord& record);
+// Shape and finiteness are checked by the learner itself.
+tla::StepRecord from_msg(const tla_msgs::Transition& msg);
+
+tla_msgs::EpisodeStats to_msg(const tla::EpisodeSummary& summary);
+tla::EpisodeSummary from_msg(const tla_msgs::EpisodeStats& msg);
+
+tla_msgs::PolicyWeights to_msg(const tla::Mlp& network, const std::string& agent, std::uint64_t version);
+// Loads the message into a network of the same shape; throws InvalidInput on a mismatch.
+void load_weights(const tla_msgs::PolicyWeights& msg, tla::Mlp& network);
+
+}  // namespace tla_ros

@@ -1,0 +1,45 @@
+// How every node of the graph resolves its configuration: the ROS parameters config_file and
+// config_overrides of the graph's namespace, resolved and validated by tla::resolve_config
+// (the same resolution as tla_train), plus the env's dimensions.
+#pragma once
+
+#include <ros/ros.h>
+
+#include <string>
+
+#include "tla_core/nn/mlp.h"
+#include "tla_core/run/train_config.h"
+
+namespace tla_ros {
+
+struct NodeConfig {
+  tla::TrainConfig train;
+  int state_dim = 0;
+  int action_dim = 0;
+  float max_action = 1.0f;
+  std::string run_dir;
+};
+
+// Throws tla::InvalidInput naming the bad parameter.
+NodeConfig load_node_config(const ros::NodeHandle& nh);
+
+// Networks with the shapes the learner publishes (for shape checks and MAC counts).
+tla::Mlp actor_shape(const NodeConfig& config);
+tla::Mlp gate_shape(const NodeConfig& config);
+
+// Runs a node's main: builds the node, reports a configuration error as FATAL and exits 1.
+template <typename Node>
+int run_node(int argc, char** argv, const char* name) {
+  ros::init(argc, argv, name);
+  ros::NodeHandle nh;
+  try {
+    Node node(nh);
+    ros::spin();
+  } catch (const std::exception& e) {
+    ROS_FATAL("%s: %s", name, e.what());
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace tla_ros

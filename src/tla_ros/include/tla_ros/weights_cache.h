@@ -1,0 +1,33 @@
+// The latest weights a policy node received for one agent, with their version; sync mode
+// lets a node act only once it holds the version an observation asks for.
+#pragma once
+
+#include <ros/ros.h>
+#include <tla_msgs/PolicyWeights.h>
+
+#include <functional>
+#include <string>
+
+#include "tla_core/nn/mlp.h"
+
+namespace tla_ros {
+
+class WeightsCache {
+ public:
+  // Subscribes to <topic>; on_update runs after each accepted message.
+  WeightsCache(ros::NodeHandle& nh, const std::string& topic, tla::Mlp shape, std::function<void()> on_update);
+  bool ready_for(std::uint64_t version) const { return received_ && version_ >= version; }
+  const tla::Mlp& network() const { return network_; }
+  std::uint64_t version() const { return version_; }
+
+ private:
+  void on_weights(const tla_msgs::PolicyWeights::ConstPtr& msg);
+
+  tla::Mlp network_;
+  bool received_ = false;
+  std::uint64_t version_ = 0;
+  std::function<void()> on_update_;
+  ros::Subscriber subscriber_;
+};
+
+}  // namespace tla_ros

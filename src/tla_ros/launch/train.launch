@@ -1,0 +1,33 @@
+<!-- Train an agent through the node graph (sync mode: bit for bit the in-process trainer).
+     roslaunch tla_ros train.launch env:=Pendulum-v1 algo:=tla seed:=0 record:=true -->
+<launch>
+  <arg name="env" default="Pendulum-v1" doc="environment name"/>
+  <arg name="algo" default="tla" doc="algorithm"/>
+  <arg name="seed" default="0" doc="run seed"/>
+  <arg name="steps" default="" doc="training steps (default: the env config's)"/>
+  <arg name="record" default="false" doc="write a rosbag of the episode topics into the run directory"/>
+  <arg name="overrides" default="" doc="config overrides: 'batch_size=128 slow_period=3'"/>
+  <arg name="config_file" default="$(find tla_ros)/config/$(arg env).yaml" doc="YAML config of the run"/>
+  <arg name="run_dir" default="$(env HOME)/.ros/tla_runs/$(arg env)-$(arg algo)-seed$(arg seed)" doc="where results go"/>
+  <arg name="ns" default="tla" doc="namespace of the actor group"/>
+  <arg name="required" default="true" doc="end the launch when a node of the graph stops"/>
+
+  <group ns="$(arg ns)">
+    <param name="config_file" value="$(arg config_file)"/>
+    <param name="env" type="str" value="$(arg env)"/>
+    <param name="algo" type="str" value="$(arg algo)"/>
+    <param name="seed" type="str" value="$(arg seed)"/>
+    <param name="steps" type="str" value="$(arg steps)"/>
+    <param name="config_overrides" type="str" value="$(arg overrides)"/>
+    <param name="run_dir" value="$(arg run_dir)"/>
+    <param name="expected_subscribers" value="4" if="$(arg record)"/>
+    <param name="expected_subscribers" value="3" unless="$(arg record)"/>
+
+    <node name="learner" pkg="tla_ros" type="learner" output="screen" required="$(arg required)"/>
+    <node name="sim" pkg="tla_ros" type="sim" output="screen" required="$(arg required)"/>
+    <node name="slow_policy" pkg="tla_ros" type="slow_policy" output="screen" required="$(arg required)"/>
+    <node name="fast_policy" pkg="tla_ros" type="fast_policy" output="screen" required="$(arg required)"/>
+    <node name="switch" pkg="tla_ros" type="switch" output="screen" required="$(arg required)"/>
+    <node if="$(arg record)" name="recorder" pkg="tla_ros" type="recorder" output="screen"/>
+  </group>
+</launch>

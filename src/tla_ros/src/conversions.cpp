@@ -1,0 +1,180 @@
+#include "tla_ros/conversions.h"
+
+#include <cmath>
+
+#include "tla_core/common/error.h"
+
+namespace tla_ros {
+
+tla::Vector to_vector(const std::vector<float>& values) {
+  return Eigen::Map<const tla::Vector>(values.data(), static_cast<Eigen::Index>(values.size()));
+}
+
+std::vector<float> to_floats(const tla::Vector& v) { return std::vector<float>(v.data(), v.data() + v.size()); }
+
+tla::Vector checked_vector(const std::vector<float>& values, int expected, const std::string& field) {
+  if (static_cast<int>(values.size()) != expected) {
+    throw tla::InvalidInput(field + ": expected " + std::to_string(expected) + " values, got " +
+                            std::to_string(values.size()));
+  }
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (!std::isfinite(values[i])) {
+      throw tla::InvalidInput(field + "[" + std::to_string(i) + "]: expected a finite number, got " +
+                              std::to_string(values[i]));
+    }
+  }
+  return to_vector(values);
+}
+
+tla_msgs::Observation to_msg(const tla::Observation& obs) {
+  tla_msgs::Observation msg;
+  msg.episode = obs.episode;
+  msg.step = static_cast<std::uint32_t>(obs.step);
+  msg.state = to_floats(obs.state);
+  msg.reward = obs.reward;
+  msg.terminal = obs.terminal;
+  msg.truncated = obs.truncated;
+  msg.decisions_left = obs.decisions_left;
+  msg.mode = static_cast<std::uint8_t>(obs.mode);
+  msg.act = obs.act;
+  msg.total_steps = obs.total_steps;
+  msg.weights_version = obs.weights_version;
+  return msg;
+}
+
+tla::Observation from_msg(const tla_msgs::Observation& msg, int state_dim) {
+  if (msg.mode > tla_msgs::Observation::MODE_EVAL) {
+    throw tla::InvalidInput("mode: expected 0 (warmup), 1 (explore) or 2 (eval), got " + std::to_string(msg.mode));
+  }
+  tla::Observation obs;
+  obs.episode = msg.episode;
+  obs.step = static_cast<int>(msg.step);
+  obs.state = checked_vector(msg.state, state_dim, "state");
+  obs.reward = msg.reward;
+  obs.terminal = msg.terminal;
+  obs.truncated = msg.truncated;
+  obs.decisions_left = msg.decisions_left;
+  obs.mode = static_cast<tla::ActMode>(msg.mode);
+  obs.act = msg.act;
+  obs.total_steps = msg.total_steps;
+  obs.weights_version = msg.weights_version;
+  return obs;
+}
+
+tla_msgs::Action to_msg(const tla::ExecutedAction& action, std::uint64_t policy_version) {
+  tla_msgs::Action msg;
+  msg.episode = action.episode;
+  msg.step = static_cast<std::uint32_t>(action.step);
+  msg.action = to_floats(action.action);
+  msg.source = action.fast ? tla_msgs::Action::SOURCE_FAST : tla_msgs::Action::SOURCE_SLOW;
+  msg.policy_version = policy_version;
+  msg.window_start = action.window_start;
+  msg.decision = action.decision;
+  msg.macs = action.macs;
+  return msg;
+}
+
+tla::ExecutedAction from_msg(const tla_msgs::Action& msg, int action_dim) {
+  tla::ExecutedAction action;
+  action.episode = msg.episode;
+  action.step = static_cast<int>(msg.step);
+  action.action = checked_vector(msg.action, action_dim, "action");
+  action.fast = msg.source == tla_msgs::Action::SOURCE_FAST;
+  action.window_start = msg.window_start;
+  action.decision = msg.decision;
+  action.macs = msg.macs;
+  return action;
+}
+
+tla_msgs::Transition to_msg(const tla::StepRecord& record) {
+  tla_msgs::Transition msg;
+  msg.episode = record.episode;
+  msg.step = static_cast<std::uint32_t>(record.step);
+  msg.total_step = record.total_step;
+  msg.state = to_floats(record.state);
+  msg.slow_action = to_floats(record.slow_action);
+  msg.fast_action = to_floats(record.fast_action);
+  msg.gate = record.gate;
+  msg.action = to_floats(record.action);
+  msg.reward = record.reward;
+  msg.next_state = to_floats(record.next_state);
+  msg.terminal = record.terminal;
+  msg.truncated = record.truncated;
+  return msg;
+}
+
+tla::StepRecord from_msg(const tla_msgs::Transition& msg) {
+  tla::StepRecord record;
+  record.episode = msg.episode;
+  record.step = static_cast<int>(msg.step);
+  record.total_step = msg.total_step;
+  record.state = to_vector(msg.state);
+  record.slow_action = to_vector(msg.slow_action);
+  record.fast_action = to_vector(msg.fast_action);
+  record.gate = msg.gate;
+  record.action = to_vector(msg.action);
+  record.reward = msg.reward;
+  record.next_state = to_vector(msg.next_state);
+  record.terminal = msg.terminal;
+  record.truncated = msg.truncated;
+  return record;
+}
+
+tla_msgs::EpisodeStats to_msg(const tla::EpisodeSummary& s) {
+  tla_msgs::EpisodeStats msg;
+  msg.episode = s.episode;
+  msg.evaluation = s.evaluation;
+  msg.total_steps = s.total_steps;
+  msg.episode_return = s.episode_return;
+  msg.length = static_cast<std::uint32_t>(s.length);
+  msg.decisions = static_cast<std::uint32_t>(s.decisions);
+  msg.slow_steps = static_cast<std::uint32_t>(s.slow_steps);
+  msg.fast_steps = static_cast<std::uint32_t>(s.fast_steps);
+  msg.action_repetition = s.action_repetition;
+  msg.jerk = s.jerk;
+  msg.macs = s.macs;
+  msg.terminal = s.terminal;
+  msg.truncated = s.truncated;
+  return msg;
+}
+
+tla::EpisodeSummary from_msg(const tla_msgs::EpisodeStats& msg) {
+  tla::EpisodeSummary s;
+  s.episode = msg.episode;
+  s.evaluation = msg.evaluation;
+  s.total_steps = msg.total_steps;
+  s.episode_return = msg.episode_return;
+  s.length = static_cast<int>(msg.length);
+  s.decisions = static_cast<int>(msg.decisions);
+  s.slow_steps = static_cast<int>(msg.slow_steps);
+  s.fast_steps = static_cast<int>(msg.fast_steps);
+  s.action_repetition = msg.action_repetition;
+  s.jerk = msg.jerk;
+  s.macs = msg.macs;
+  s.terminal = msg.terminal;
+  s.truncated = msg.truncated;
+  return s;
+}
+
+tla_msgs::PolicyWeights to_msg(const tla::Mlp& network, const std::string& agent, std::uint64_t version) {
+  tla_msgs::PolicyWeights msg;
+  msg.agent = agent;
+  msg.version = version;
+  msg.layer_sizes.assign(network.layer_sizes().begin(), network.layer_sizes().end());
+  msg.output = tla::to_string(network.output_activation());
+  msg.output_scale = network.output_scale();
+  msg.parameters = network.parameters();
+  return msg;
+}
+
+void load_weights(const tla_msgs::PolicyWeights& msg, tla::Mlp& network) {
+  const std::vector<int> sizes(msg.layer_sizes.begin(), msg.layer_sizes.end());
+  if (sizes != network.layer_sizes()) {
+    std::string expected;
+    for (const int s : network.layer_sizes()) expected += (expected.empty() ? "" : "x") + std::to_string(s);
+    throw tla::InvalidInput("layer_sizes: expected " + expected + " for agent '" + msg.agent + "'");
+  }
+  network.set_parameters(msg.parameters.data(), msg.parameters.size());
+}
+
+}  // namespace tla_ros

@@ -1,0 +1,48 @@
+#include "tla_ros/node_config.h"
+
+#include "tla_core/envs/registry.h"
+
+namespace tla_ros {
+
+NodeConfig load_node_config(const ros::NodeHandle& nh) {
+  std::string file;
+  std::string overrides;
+  nh.param<std::string>("config_file", file, "");
+  nh.param<std::string>("config_overrides", overrides, "");
+  // Launch arguments (env, algo, seed, steps) sit between the file and the free overrides.
+  std::vector<std::string> assignments;
+  for (const char* key : {"env", "algo", "seed", "steps"}) {
+    std::string value;
+    if (nh.getParam(key, value) && !value.empty()) assignments.push_back(std::string(key) + "=" + value);
+    // An unknown env is reported as such, not as a missing <env>.yaml.
+    if (std::string(key) == "env" && !value.empty()) tla::make_env(value);
+    int number = 0;
+    if (nh.getParam(key, number)) assignments.push_back(std::string(key) + "=" + std::to_string(number));
+  }
+  const std::vector<std::string> extra = tla::split_overrides(overrides);
+  assignments.insert(assignments.end(), extra.begin(), extra.end());
+  NodeConfig config;
+  config.train = tla::resolve_config(file, assignments);
+  const auto env = tla::make_env(config.train.env);
+  config.state_dim = env->observation_spec().size();
+  config.action_dim = env->action_spec().size();
+  config.max_action = env->action_spec().high[0];
+  nh.param<std::string>("run_dir", config.run_dir, "");
+  return config;
+}
+
+tla::Mlp actor_shape(const NodeConfig& config) {
+  std::vector<int> sizes{config.state_dim};
+  sizes.insert(sizes.end(), config.train.hidden.begin(), config.train.hidden.end());
+  sizes.push_back(config.action_dim);
+  return tla::Mlp(sizes, tla::OutputActivation::kTanh, config.max_action);
+}
+
+tla::Mlp gate_shape(const NodeConfig& config) {
+  std::vector<int> sizes{config.state_dim + config.action_dim};
+  sizes.insert(sizes.end(), config.train.hidden.begin(), config.train.hidden.end());
+  sizes.push_back(2);
+  return tla::Mlp(sizes, tla::OutputActivation::kLinear);
+}
+
+}  // namespace tla_ros

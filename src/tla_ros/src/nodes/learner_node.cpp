@@ -1,0 +1,163 @@
+// learner: consumes /tla/transition, trains the slow TD3, the gate and the fast TD3, and
+// publishes versioned weights on /tla/weights/{slow,fast,gate} (latched) and its progress on
+// /tla/learner/status. It collects the evaluations from /tla/episode into the run directory
+// (progress.csv, checkpoints, final weights) and ends the run after the final evaluation.
+// With evaluate_only it loads a run directory's weights instead of learning.
+#include <tla_msgs/EpisodeStats.h>
+#include <tla_msgs/LearnerStatus.h>
+#include <tla_msgs/PolicyWeights.h>
+#include <tla_msgs/Transition.h>
+
+#include <memory>
+
+#include "tla_core/run/run_directory.h"
+#include "tla_core/tla/learner.h"
+#include "tla_ros/conversions.h"
+#include "tla_core/common/error.h"
+#include "tla_ros/node_config.h"
+
+namespace tla_ros {
+
+class LearnerNode {
+ public:
+  explicit LearnerNode(ros::NodeHandle& nh)
+      : config_(load_node_config(nh)),
+        learner_(config_.state_dim, config_.action_dim, config_.max_action,
+                 config_.train.learner_config(config_.max_action), config_.train.seed),
+        evaluations_(config_.train.eval_episodes) {
+    nh.param<std::string>("weights_dir", weights_dir_, "");
+    if (config_.run_dir.empty()) throw tla::InvalidInput("run_dir: expected a directory for the run's results");
+    run_dir_ = std::make_unique<tla::RunDirectory>(config_.run_dir);
+    slow_pub_ = nh.advertise<tla_msgs::PolicyWeights>("weights/slow", 1, true);
+    fast_pub_ = nh.advertise<tla_msgs::PolicyWeights>("weights/fast", 1, true);
+    gate_pub_ = nh.advertise<tla_msgs::PolicyWeights>("weights/gate", 1, true);
+    status_pub_ = nh.advertise<tla_msgs::LearnerStatus>("learner/status", 10);
+    if (weights_dir_.empty()) {
+      run_dir_->write_config(config_.train.to_yaml());
+      publish_weights(learner_.slow_actor(), learner_.fast_actor(), learner_.gate_network(), 0);
+      // Queue without limit: in sync mode a dropped transition would stall the graph.
+      transition_sub_ = nh.subscribe("transition", 0, &LearnerNode::on_transition, this,
+                                     ros::TransportHints().tcpNoDelay());
+    } else {
+      const std::string dir = weights_dir_;
+      publish_weights(tla::load_network(dir + "/slow.bin"), tla::load_network(dir + "/fast.bin"),
+                      tla::load_network(dir + "/gate.bin"), 0);
+      ROS_INFO("learner: evaluating the weights in %s", dir.c_str());
+    }
+    episode_sub_ = nh.subscribe("episode", 1000, &LearnerNode::on_episode, this);
+    status_timer_ = nh.createWallTimer(ros::WallDuration(1.0), &LearnerNode::on_status_timer, this);
+    started_ = ros::WallTime::now();
+    ROS_INFO("learner: %s, batch %d, start learning after %lu steps, run dir %s", config_.train.env.c_str(),
+             config_.train.batch_size, static_cast<unsigned long>(config_.train.start_steps), config_.run_dir.c_str());
+  }
+
+ private:
+  void publish_weights(const tla::Mlp& slow, const tla::Mlp& fast, const tla::Mlp& gate, std::uint64_t version) {
+    slow_pub_.publish(to_msg(slow, "slow", version));
+    fast_pub_.publish(to_msg(fast, "fast", version));
+    gate_pub_.publish(to_msg(gate, "gate", version));
+  }
+
+  void on_transition(const tla_msgs::Transition::ConstPtr& msg) {
+    const std::uint64_t before = learner_.version();
+    try {
+      learner_.observe(from_msg(*msg));
+    } catch (const std::exception& e) {
+      learner_.count_rejected();
+      ROS_ERROR("learner: rejected transition (episode %lu step %u total_step %lu): %s",
+                static_cast<unsigned long>(msg->episode), msg->step, static_cast<unsigned long>(msg->total_step), e.what());
+      return;
+    }
+    last_transition_version_ = msg->gate_version;
+    if (learner_.version() != before) {
+      publish_weights(learner_.slow_actor(), learner_.fast_actor(), learner_.gate_network(), learner_.version());
+    }
+  }
+
+  void on_episode(const tla_msgs::EpisodeStats::ConstPtr& msg) {
+    const tla::EpisodeSummary episode = from_msg(*msg);
+    if (weights_dir_.empty()) run_dir_->append_episode(episode);
+    if (!evaluations_.add(episode)) return;
+    const tla::EvaluationResult& eval = evaluations_.result();
+    const double wall = (ros::WallTime::now() - started_).toSec();
+    ROS_INFO("learner: evaluation at %lu steps: return %.2f (std %.2f), decisions %.1f, fast steps %.1f",
+             static_cast<unsigned long>(eval.total_steps), eval.return_mean, eval.return_std, eval.decisions,
+             eval.fast_steps);
+    if (!weights_dir_.empty()) {
+      finish("evaluation of " + weights_dir_, eval);
+      return;
+    }
+    run_dir_->append_progress(eval, wall);
+    run_dir_->save_weights(learner_.slow_actor(), learner_.fast_actor(), learner_.gate_network(),
+                           "checkpoints/step_" + std::to_string(eval.total_steps));
+    if (eval.total_steps >= config_.train.steps) {
+      run_dir_->save_weights(learner_.slow_actor(), learner_.fast_actor(), learner_.gate_network(), "weights");
+      finish(config_.train.env + " seed " + std::to_string(config_.train.seed), eval);
+    }
+  }
+
+  void finish(const std::string& label, const tla::EvaluationResult& eval) {
+    const double wall = (ros::WallTime::now() - started_).toSec();
+    const std::string table = tla::format_table({label}, {eval});
+    ROS_INFO("learner: final evaluation (%d episodes):\n%s", eval.episodes, table.c_str());
+    if (weights_dir_.empty()) {
+      ROS_INFO("learner: %lu training steps in %.1f s (%.2f ms per step); results in %s",
+               static_cast<unsigned long>(learner_.stats().transitions), wall,
+               1000.0 * wall / static_cast<double>(std::max<std::uint64_t>(learner_.stats().transitions, 1)),
+               config_.run_dir.c_str());
+    }
+    std::ofstream(config_.run_dir + (weights_dir_.empty() ? "/final_evaluation.txt" : "/evaluation.txt")) << table;
+    ros::shutdown();
+  }
+
+  void on_status_timer(const ros::WallTimerEvent&) {
+    const tla::LearnerStats& stats = learner_.stats();
+    const double wall = (ros::WallTime::now() - started_).toSec();
+    const double rate = (static_cast<double>(stats.updates) - last_updates_) / std::max(1e-9, wall - last_wall_);
+    last_updates_ = static_cast<double>(stats.updates);
+    last_wall_ = wall;
+    tla_msgs::LearnerStatus status;
+    status.transitions = stats.transitions;
+    status.updates = stats.updates;
+    status.rejected = stats.rejected;
+    status.slow_buffer = learner_.slow_buffer().size();
+    status.fast_buffer = learner_.fast_buffer().size();
+    status.gate_buffer = learner_.gate_buffer().size();
+    status.slow_critic_loss = stats.slow.critic;
+    status.slow_actor_loss = stats.slow.actor;
+    status.fast_critic_loss = stats.fast.critic;
+    status.fast_actor_loss = stats.fast.actor;
+    status.gate_loss = stats.gate_loss;
+    status.updates_per_second = rate;
+    status.slow_version = status.fast_version = status.gate_version = learner_.version();
+    status.policy_lag = static_cast<std::int64_t>(learner_.version()) - static_cast<std::int64_t>(last_transition_version_);
+    status_pub_.publish(status);
+    if (weights_dir_.empty() && wall - last_log_ >= 10.0) {
+      last_log_ = wall;
+      const double steps_per_s = static_cast<double>(stats.transitions) / std::max(wall, 1e-9);
+      const double remaining = static_cast<double>(config_.train.steps) - static_cast<double>(stats.transitions);
+      ROS_INFO("learner: step %lu/%lu  %.1f steps/s  last eval %s  ETA %.0f s", static_cast<unsigned long>(stats.transitions),
+               static_cast<unsigned long>(config_.train.steps), steps_per_s,
+               evaluations_.history().empty() ? "-" : std::to_string(evaluations_.result().return_mean).c_str(),
+               steps_per_s > 0 ? remaining / steps_per_s : 0.0);
+    }
+  }
+
+  NodeConfig config_;
+  tla::TlaLearner learner_;
+  tla::EvaluationCollector evaluations_;
+  std::unique_ptr<tla::RunDirectory> run_dir_;
+  std::string weights_dir_;
+  std::uint64_t last_transition_version_ = 0;
+  ros::Publisher slow_pub_, fast_pub_, gate_pub_, status_pub_;
+  ros::Subscriber transition_sub_, episode_sub_;
+  ros::WallTimer status_timer_;
+  ros::WallTime started_;
+  double last_updates_ = 0.0;
+  double last_wall_ = 0.0;
+  double last_log_ = 0.0;
+};
+
+}  // namespace tla_ros
+
+int main(int argc, char** argv) { return tla_ros::run_node<tla_ros::LearnerNode>(argc, argv, "learner"); }

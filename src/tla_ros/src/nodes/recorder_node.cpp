@@ -1,0 +1,70 @@
+// recorder: writes the episode topics (observation, slow/fast/executed actions, gate, episode
+// statistics) into <run_dir>/episodes.bag. The bag is closed after the run's final evaluation,
+// or when the node stops.
+#include <rosbag/bag.h>
+#include <tla_msgs/Action.h>
+#include <tla_msgs/EpisodeStats.h>
+#include <tla_msgs/GateState.h>
+#include <tla_msgs/Observation.h>
+
+#include <filesystem>
+#include <vector>
+
+#include "tla_core/metrics/evaluation.h"
+#include "tla_ros/conversions.h"
+#include "tla_core/common/error.h"
+#include "tla_ros/node_config.h"
+
+namespace tla_ros {
+
+class RecorderNode {
+ public:
+  explicit RecorderNode(ros::NodeHandle& nh)
+      : config_(load_node_config(nh)), evaluations_(config_.train.eval_episodes) {
+    if (config_.run_dir.empty()) throw tla::InvalidInput("run_dir: expected a directory for the bag");
+    std::filesystem::create_directories(config_.run_dir);
+    path_ = config_.run_dir + "/episodes.bag";
+    bag_.open(path_, rosbag::bagmode::Write);
+    record<tla_msgs::Observation>(nh, "observation");
+    record<tla_msgs::Action>(nh, "slow/action");
+    record<tla_msgs::Action>(nh, "fast/action");
+    record<tla_msgs::Action>(nh, "action");
+    record<tla_msgs::GateState>(nh, "gate");
+    record<tla_msgs::EpisodeStats>(nh, "episode");
+    ROS_INFO("recorder: writing %s", path_.c_str());
+  }
+  ~RecorderNode() { close(); }
+
+  void close() {
+    if (!bag_.isOpen()) return;
+    bag_.close();
+    ROS_INFO("recorder: closed %s", path_.c_str());
+  }
+
+ private:
+  template <typename Msg>
+  void record(ros::NodeHandle& nh, const std::string& topic) {
+    const std::string resolved = nh.resolveName(topic);
+    subscribers_.push_back(nh.subscribe<Msg>(topic, 10000, [this, resolved](const typename Msg::ConstPtr& msg) {
+      if (!bag_.isOpen()) return;
+      bag_.write(resolved, ros::Time::now(), *msg);
+      on_message(*msg);
+    }));
+  }
+
+  template <typename Msg>
+  void on_message(const Msg&) {}
+  void on_message(const tla_msgs::EpisodeStats& msg) {
+    if (evaluations_.add(from_msg(msg)) && evaluations_.result().total_steps >= config_.train.steps) close();
+  }
+
+  NodeConfig config_;
+  tla::EvaluationCollector evaluations_;
+  std::string path_;
+  rosbag::Bag bag_;
+  std::vector<ros::Subscriber> subscribers_;
+};
+
+}  // namespace tla_ros
+
+int main(int argc, char** argv) { return tla_ros::run_node<tla_ros::RecorderNode>(argc, argv, "recorder"); }

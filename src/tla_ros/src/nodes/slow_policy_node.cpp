@@ -1,0 +1,65 @@
+// slow_policy: acts only at window starts (step % slow_period == 0) on /tla/observation and
+// publishes /tla/slow/action. In sync mode it waits for the slow weights the observation asks for.
+#include <tla_msgs/Action.h>
+#include <tla_msgs/Observation.h>
+
+#include <optional>
+
+#include "tla_core/agents/actor_policy.h"
+#include "tla_core/run/trainer.h"
+#include "tla_core/tla/switch.h"
+#include "tla_ros/conversions.h"
+#include "tla_ros/node_config.h"
+#include "tla_ros/weights_cache.h"
+
+namespace tla_ros {
+
+class SlowPolicyNode {
+ public:
+  explicit SlowPolicyNode(ros::NodeHandle& nh)
+      : config_(load_node_config(nh)),
+        policy_(config_.action_dim, config_.max_action, static_cast<float>(config_.train.exploration_noise),
+                tla::Rng(config_.train.seed, tla::streams::kSlowPolicy)),
+        weights_(nh, "weights/slow", actor_shape(config_), [this] { try_act(); }) {
+    publisher_ = nh.advertise<tla_msgs::Action>("slow/action", 100);
+    subscriber_ = nh.subscribe("observation", 1000, &SlowPolicyNode::on_observation, this,
+                               ros::TransportHints().tcpNoDelay());
+    ROS_INFO("slow_policy: %s, acts every %d steps", config_.train.env.c_str(), config_.train.slow_period);
+  }
+
+ private:
+  void on_observation(const tla_msgs::Observation::ConstPtr& msg) {
+    if (!msg->act || !tla::is_window_start(static_cast<int>(msg->step), config_.train.slow_period)) return;
+    try {
+      pending_ = from_msg(*msg, config_.state_dim);
+    } catch (const std::exception& e) {
+      ROS_ERROR("slow_policy: rejected observation (episode %lu step %u): %s", static_cast<unsigned long>(msg->episode),
+                msg->step, e.what());
+      return;
+    }
+    try_act();
+  }
+
+  void try_act() {
+    if (!pending_) return;
+    const tla::Observation& obs = *pending_;
+    if (obs.mode != tla::ActMode::kWarmup && !weights_.ready_for(obs.weights_version)) return;
+    tla::ExecutedAction out;
+    out.episode = obs.episode;
+    out.step = obs.step;
+    out.action = policy_.act(weights_.network(), obs.state, obs.mode);
+    publisher_.publish(to_msg(out, weights_.version()));
+    pending_.reset();
+  }
+
+  NodeConfig config_;
+  tla::ActorPolicy policy_;
+  WeightsCache weights_;
+  std::optional<tla::Observation> pending_;
+  ros::Publisher publisher_;
+  ros::Subscriber subscriber_;
+};
+
+}  // namespace tla_ros
+
+int main(int argc, char** argv) { return tla_ros::run_node<tla_ros::SlowPolicyNode>(argc, argv, "slow_policy"); }

@@ -1,0 +1,162 @@
+// switch: the gate between the layers. At a window start it takes the slow action, evaluates
+// the gate (epsilon-greedy DQN over state and slow action) and holds both for the window;
+// at every step it publishes /tla/gate, then the executed /tla/action (the held slow action, or
+// the fast action while the gate is open). When the post-step observation arrives it publishes
+// the step's /tla/transition for the learner.
+#include <tla_msgs/Action.h>
+#include <tla_msgs/GateState.h>
+#include <tla_msgs/Observation.h>
+#include <tla_msgs/Transition.h>
+
+#include <map>
+#include <optional>
+#include <utility>
+
+#include "tla_core/agents/actor_policy.h"
+#include "tla_core/run/trainer.h"
+#include "tla_core/tla/switch.h"
+#include "tla_ros/conversions.h"
+#include "tla_ros/node_config.h"
+#include "tla_ros/weights_cache.h"
+
+namespace tla_ros {
+
+class SwitchNode {
+ public:
+  explicit SwitchNode(ros::NodeHandle& nh)
+      : config_(load_node_config(nh)),
+        gate_policy_(static_cast<float>(config_.train.gate_epsilon), tla::Rng(config_.train.seed, tla::streams::kSwitch)),
+        switch_(config_.train.slow_period, tla::mac_costs(actor_shape(config_), gate_shape(config_), actor_shape(config_))),
+        weights_(nh, "weights/gate", gate_shape(config_), [this] { advance(); }) {
+    action_pub_ = nh.advertise<tla_msgs::Action>("action", 100);
+    gate_pub_ = nh.advertise<tla_msgs::GateState>("gate", 100);
+    transition_pub_ = nh.advertise<tla_msgs::Transition>("transition", 10000);
+    slow_sub_ = nh.subscribe("slow/action", 100, &SwitchNode::on_slow_action, this, ros::TransportHints().tcpNoDelay());
+    fast_sub_ = nh.subscribe("fast/action", 100, &SwitchNode::on_fast_action, this, ros::TransportHints().tcpNoDelay());
+    // Transitions must not be lost: wait for the learner before taking observations.
+    bool wait_for_learner = true;
+    nh.param("switch_waits_for_learner", wait_for_learner, true);
+    while (wait_for_learner && ros::ok() && transition_pub_.getNumSubscribers() == 0) {
+      ROS_INFO_THROTTLE(5.0, "switch: waiting for the learner to subscribe to %s", transition_pub_.getTopic().c_str());
+      ros::WallDuration(0.05).sleep();
+    }
+    obs_sub_ = nh.subscribe("observation", 1000, &SwitchNode::on_observation, this, ros::TransportHints().tcpNoDelay());
+    ROS_INFO("switch: slow period %d, gate epsilon %.2f", config_.train.slow_period, config_.train.gate_epsilon);
+  }
+
+ private:
+  using Key = std::pair<std::uint64_t, std::uint32_t>;
+  static constexpr std::size_t kMaxPending = 64;
+
+  void on_observation(const tla_msgs::Observation::ConstPtr& msg) {
+    tla::Observation obs;
+    try {
+      obs = from_msg(*msg, config_.state_dim);
+    } catch (const std::exception& e) {
+      ROS_ERROR("switch: rejected observation (episode %lu step %u): %s", static_cast<unsigned long>(msg->episode),
+                msg->step, e.what());
+      return;
+    }
+    if (auto record = switch_.complete(obs)) {
+      tla_msgs::Transition transition = to_msg(*record);
+      transition.gate_version = weights_.version();
+      transition_pub_.publish(transition);
+    }
+    if (!obs.act) return;
+    current_ = std::move(obs);
+    gate_published_ = false;
+    advance();
+  }
+
+  void on_slow_action(const tla_msgs::Action::ConstPtr& msg) {
+    try {
+      slow_actions_[{msg->episode, msg->step}] = checked_vector(msg->action, config_.action_dim, "slow action");
+    } catch (const std::exception& e) {
+      ROS_ERROR("switch: rejected slow action (episode %lu step %u): %s", static_cast<unsigned long>(msg->episode),
+                msg->step, e.what());
+      return;
+    }
+    while (slow_actions_.size() > kMaxPending) slow_actions_.erase(slow_actions_.begin());
+    advance();
+  }
+
+  void on_fast_action(const tla_msgs::Action::ConstPtr& msg) {
+    try {
+      fast_actions_[{msg->episode, msg->step}] = checked_vector(msg->action, config_.action_dim, "fast action");
+    } catch (const std::exception& e) {
+      ROS_ERROR("switch: rejected fast action (episode %lu step %u): %s", static_cast<unsigned long>(msg->episode),
+                msg->step, e.what());
+      return;
+    }
+    while (fast_actions_.size() > kMaxPending) fast_actions_.erase(fast_actions_.begin());
+    advance();
+  }
+
+  // Moves the current step as far as the inputs that have arrived allow.
+  void advance() {
+    if (!current_) return;
+    const tla::Observation& obs = *current_;
+    const Key key{obs.episode, static_cast<std::uint32_t>(obs.step)};
+    if (!gate_published_) {
+      tla::GateChoice choice;
+      const bool window_start = tla::is_window_start(obs.step, config_.train.slow_period);
+      if (window_start) {
+        const auto slow = slow_actions_.find(key);
+        if (slow == slow_actions_.end()) return;
+        if (obs.mode != tla::ActMode::kWarmup && !weights_.ready_for(obs.weights_version)) return;
+        choice = gate_policy_.choose(weights_.network(), obs.state, slow->second, obs.mode);
+        switch_.begin_window(obs, slow->second, choice.open);
+        slow_actions_.erase(slow);
+      } else if (!switch_.has_window(obs)) {
+        ROS_ERROR_THROTTLE(1.0, "switch: episode %lu step %u has no slow window (missed window start); skipping",
+                           static_cast<unsigned long>(obs.episode), obs.step);
+        current_.reset();
+        return;
+      }
+      publish_gate(obs, window_start, choice);
+      gate_published_ = true;
+    }
+    tla::ExecutedAction executed;
+    if (switch_.fast_active(obs)) {
+      const auto fast = fast_actions_.find(key);
+      if (fast == fast_actions_.end()) return;
+      executed = switch_.execute(obs, &fast->second);
+      fast_actions_.erase(fast);
+    } else {
+      executed = switch_.execute(obs, nullptr);
+    }
+    action_pub_.publish(to_msg(executed, weights_.version()));
+    current_.reset();
+  }
+
+  void publish_gate(const tla::Observation& obs, bool window_start, const tla::GateChoice& choice) {
+    tla_msgs::GateState gate;
+    gate.episode = obs.episode;
+    gate.step = static_cast<std::uint32_t>(obs.step);
+    gate.fast_active = switch_.fast_active(obs);
+    gate.window_start = window_start;
+    gate.q_values = to_floats(choice.q_values);
+    gate.explored = choice.explored;
+    const tla::EpisodeCounts counts = switch_.counts(obs);
+    gate.decisions = static_cast<std::uint32_t>(counts.decisions);
+    gate.slow_steps = static_cast<std::uint32_t>(counts.slow_steps);
+    gate.fast_steps = static_cast<std::uint32_t>(counts.fast_steps);
+    gate.policy_version = weights_.version();
+    gate_pub_.publish(gate);
+  }
+
+  NodeConfig config_;
+  tla::GatePolicy gate_policy_;
+  tla::TlaSwitch switch_;
+  WeightsCache weights_;
+  std::optional<tla::Observation> current_;
+  bool gate_published_ = false;
+  std::map<Key, tla::Vector> slow_actions_;
+  std::map<Key, tla::Vector> fast_actions_;
+  ros::Publisher action_pub_, gate_pub_, transition_pub_;
+  ros::Subscriber obs_sub_, slow_sub_, fast_sub_;
+};
+
+}  // namespace tla_ros
+
+int main(int argc, char** argv) { return tla_ros::run_node<tla_ros::SwitchNode>(argc, argv, "switch"); }

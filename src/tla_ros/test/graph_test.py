@@ -1,0 +1,87 @@
+#!/usr/bin/env python3
+"""The node graph runs a short TLA training: slow actions at every window start, a gate state
+and a transition for every step, increasing weight versions, and a readable bag."""
+import math
+import os
+import time
+import unittest
+from collections import defaultdict
+
+import rosbag
+import rospy
+import rostest
+from tla_msgs.msg import Action, EpisodeStats, GateState, Observation, PolicyWeights, Transition
+
+
+class GraphTest(unittest.TestCase):
+    def setUp(self):
+        self.slow = defaultdict(int)
+        self.gates = defaultdict(int)
+        self.transitions = []
+        self.versions = []
+        self.episodes = []
+        rospy.Subscriber('/tla/slow/action', Action, lambda m: self.slow.__setitem__(m.episode, self.slow[m.episode] + 1), queue_size=10000)
+        rospy.Subscriber('/tla/gate', GateState, lambda m: self.gates.__setitem__(m.episode, self.gates[m.episode] + 1), queue_size=10000)
+        rospy.Subscriber('/tla/transition', Transition, lambda m: self.transitions.append((m.total_step, m.episode, m.step)), queue_size=10000)
+        rospy.Subscriber('/tla/weights/slow', PolicyWeights, lambda m: self.versions.append(m.version), queue_size=10000)
+        rospy.Subscriber('/tla/episode', EpisodeStats, lambda m: self.episodes.append(m), queue_size=10000)
+        # Subscribed last: the sim waits for this subscriber, so nothing above is missed.
+        rospy.Subscriber('/tla/observation', Observation, lambda m: None, queue_size=10000)
+
+    def test_graph_runs_the_algorithm(self):
+        steps = rospy.get_param('~steps')
+        start = rospy.get_param('~start_steps')
+        tau = rospy.get_param('~slow_period')
+        run_dir = rospy.get_param('~run_dir')
+        deadline = time.time() + 360
+        final = os.path.join(run_dir, 'final_evaluation.txt')
+        while not os.path.exists(final) and time.time() < deadline and not rospy.is_shutdown():
+            time.sleep(0.5)
+        self.assertTrue(os.path.exists(final), 'the run did not finish: no ' + final)
+        time.sleep(1.0)
+
+        # Training episodes that ran completely while this test listened.
+        train = [e for e in self.episodes if not e.evaluation]
+        self.assertEqual(len(train), steps // 200)
+        for e in train:
+            self.assertEqual(self.slow[e.episode], math.ceil(e.length / tau), 'slow actions of episode %d' % e.episode)
+            self.assertEqual(e.slow_steps, math.ceil(e.length / tau))
+            self.assertEqual(self.gates[e.episode], e.length, 'gate states of episode %d' % e.episode)
+        evals = [e for e in self.episodes if e.evaluation]
+        for e in evals:
+            self.assertEqual(self.slow[e.episode], math.ceil(e.length / tau))
+            self.assertEqual(self.gates[e.episode], e.length)
+
+        # One transition per training step, in order, none lost.
+        totals = [t[0] for t in self.transitions]
+        self.assertEqual(totals, list(range(steps)))
+
+        # Versions increase and end at one per update.
+        self.assertEqual(self.versions, sorted(self.versions))
+        self.assertEqual(self.versions[-1], steps - start)
+
+        # progress.csv has the evaluations at 0, 1200 and 2400 steps.
+        with open(os.path.join(run_dir, 'progress.csv')) as f:
+            rows = f.read().strip().split('\n')[1:]
+        self.assertEqual([int(r.split(',')[0]) for r in rows], [0, 1200, 2400])
+
+        # The bag is closed after the final evaluation and readable.
+        bag_path = os.path.join(run_dir, 'episodes.bag')
+        while time.time() < deadline:
+            try:
+                bag = rosbag.Bag(bag_path)
+                break
+            except Exception:  # still being written
+                time.sleep(0.5)
+        info = bag.get_type_and_topic_info().topics
+        for topic in ['/tla/observation', '/tla/slow/action', '/tla/action', '/tla/gate', '/tla/episode']:
+            self.assertIn(topic, info)
+        self.assertGreaterEqual(info['/tla/action'].message_count, steps)
+        stats = [m for _, m, _ in bag.read_messages(topics=['/tla/episode'])]
+        self.assertEqual(sum(1 for m in stats if m.evaluation), 6)
+        bag.close()
+
+
+if __name__ == '__main__':
+    rospy.init_node('graph_test')
+    rostest.rosrun('tla_ros', 'graph', GraphTest)

@@ -8,7 +8,6 @@
 #include <tla_msgs/Observation.h>
 #include <tla_msgs/Transition.h>
 
-#include <map>
 #include <optional>
 #include <utility>
 
@@ -17,6 +16,7 @@
 #include "tla_core/tla/switch.h"
 #include "tla_ros/conversions.h"
 #include "tla_ros/node_config.h"
+#include "tla_ros/pending_by_step.h"
 #include "tla_ros/weights_cache.h"
 
 namespace tla_ros {
@@ -45,9 +45,6 @@ class SwitchNode {
   }
 
  private:
-  using Key = std::pair<std::uint64_t, std::uint32_t>;
-  static constexpr std::size_t kMaxPending = 64;
-
   void on_observation(const tla_msgs::Observation::ConstPtr& msg) {
     tla::Observation obs;
     try {
@@ -70,25 +67,23 @@ class SwitchNode {
 
   void on_slow_action(const tla_msgs::Action::ConstPtr& msg) {
     try {
-      slow_actions_[{msg->episode, msg->step}] = checked_vector(msg->action, config_.action_dim, "slow action");
+      slow_actions_.put({msg->episode, msg->step}, checked_vector(msg->action, config_.action_dim, "slow action"));
     } catch (const std::exception& e) {
       ROS_ERROR("switch: rejected slow action (episode %lu step %u): %s", static_cast<unsigned long>(msg->episode),
                 msg->step, e.what());
       return;
     }
-    while (slow_actions_.size() > kMaxPending) slow_actions_.erase(slow_actions_.begin());
     advance();
   }
 
   void on_fast_action(const tla_msgs::Action::ConstPtr& msg) {
     try {
-      fast_actions_[{msg->episode, msg->step}] = checked_vector(msg->action, config_.action_dim, "fast action");
+      fast_actions_.put({msg->episode, msg->step}, checked_vector(msg->action, config_.action_dim, "fast action"));
     } catch (const std::exception& e) {
       ROS_ERROR("switch: rejected fast action (episode %lu step %u): %s", static_cast<unsigned long>(msg->episode),
                 msg->step, e.what());
       return;
     }
-    while (fast_actions_.size() > kMaxPending) fast_actions_.erase(fast_actions_.begin());
     advance();
   }
 
@@ -96,17 +91,17 @@ class SwitchNode {
   void advance() {
     if (!current_) return;
     const tla::Observation& obs = *current_;
-    const Key key{obs.episode, static_cast<std::uint32_t>(obs.step)};
+    const StepKey key{obs.episode, static_cast<std::uint32_t>(obs.step)};
     if (!gate_published_) {
       tla::GateChoice choice;
       const bool window_start = tla::is_window_start(obs.step, config_.train.slow_period);
       if (window_start) {
-        const auto slow = slow_actions_.find(key);
-        if (slow == slow_actions_.end()) return;
+        const tla::Vector* slow = slow_actions_.find(key);
+        if (slow == nullptr) return;
         if (obs.mode != tla::ActMode::kWarmup && !weights_.ready_for(obs.weights_version)) return;
-        choice = gate_policy_.choose(weights_.network(), obs.state, slow->second, obs.mode);
-        switch_.begin_window(obs, slow->second, choice.open);
-        slow_actions_.erase(slow);
+        choice = gate_policy_.choose(weights_.network(), obs.state, *slow, obs.mode);
+        switch_.begin_window(obs, *slow, choice.open);
+        slow_actions_.erase(key);
       } else if (!switch_.has_window(obs)) {
         ROS_ERROR_THROTTLE(1.0, "switch: episode %lu step %u has no slow window (missed window start); skipping",
                            static_cast<unsigned long>(obs.episode), obs.step);
@@ -118,10 +113,10 @@ class SwitchNode {
     }
     tla::ExecutedAction executed;
     if (switch_.fast_active(obs)) {
-      const auto fast = fast_actions_.find(key);
-      if (fast == fast_actions_.end()) return;
-      executed = switch_.execute(obs, &fast->second);
-      fast_actions_.erase(fast);
+      const tla::Vector* fast = fast_actions_.find(key);
+      if (fast == nullptr) return;
+      executed = switch_.execute(obs, fast);
+      fast_actions_.erase(key);
     } else {
       executed = switch_.execute(obs, nullptr);
     }
@@ -151,8 +146,8 @@ class SwitchNode {
   WeightsCache weights_;
   std::optional<tla::Observation> current_;
   bool gate_published_ = false;
-  std::map<Key, tla::Vector> slow_actions_;
-  std::map<Key, tla::Vector> fast_actions_;
+  PendingByStep<tla::Vector> slow_actions_;
+  PendingByStep<tla::Vector> fast_actions_;
   ros::Publisher action_pub_, gate_pub_, transition_pub_;
   ros::Subscriber obs_sub_, slow_sub_, fast_sub_;
 };

@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Installs the Debian packages the workspace needs to build, run and test.
+# Idempotent: it installs only what is missing, so a second run does nothing.
+set -euo pipefail
+
+packages=(
+  build-essential cmake
+  ros-core-dev rosbash python3-rostest python3-rosbag librosbag-dev
+  libnodelet-dev libnodeletlib-dev libnodeletlib-tools pluginlib-dev
+  libgtest-dev libbenchmark-dev libeigen3-dev libopenblas-dev libopenblas0-pthread
+  libyaml-cpp-dev libcli11-dev
+  libmujoco-dev libqhull-dev libgl-dev libbox2d-dev
+  python3-numpy python3-matplotlib
+)
+
+missing=()
+for package in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$package")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install.sh: all ${#packages[@]} packages are installed"
+  exit 0
+fi
+
+echo "install.sh: installing ${#missing[@]} missing packages: ${missing[*]}"
+as_root=()
+if [ "$(id -u)" -ne 0 ]; then
+  as_root=(sudo)
+fi
+"${as_root[@]}" apt-get update
+DEBIAN_FRONTEND=noninteractive "${as_root[@]}" apt-get install -y --no-install-recommends "${missing[@]}"

@@ -23,9 +23,13 @@ add_library(tla_core
   src/common/rng.cpp
   src/envs/env.cpp
   src/envs/pendulum.cpp
+  src/envs/mountain_car.cpp
+  src/envs/decision_budget.cpp
+  src/envs/gridworld.cpp
   src/envs/registry.cpp
   src/nn/mlp.cpp
   src/nn/adam.cpp
+  src/nn/blas_threads.cpp
   src/replay/replay_buffer.cpp
   src/agents/td3.cpp
   src/agents/gate_q.cpp
@@ -58,7 +62,7 @@ install(TARGETS tla_core tla_train
 install(DIRECTORY include/tla_core DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  set(TLA_CORE_TESTS common/rng envs/pendulum nn/mlp nn/adam replay/replay_buffer agents/td3 agents/gate_q
+  set(TLA_CORE_TESTS common/rng envs/pendulum envs/mountain_car envs/decision_budget envs/gridworld nn/mlp nn/adam replay/replay_buffer agents/td3 agents/gate_q
       agents/actor_policy tla/switch tla/transition_builder tla/learner metrics/episode_metrics
       run/sim_driver run/train_config run/trainer)
   foreach(test_path ${TLA_CORE_TESTS})

@@ -4,6 +4,8 @@
 #include <map>
 
 #include "tla_core/common/error.h"
+#include "tla_core/envs/gridworld.h"
+#include "tla_core/envs/mountain_car.h"
 #include "tla_core/envs/pendulum.h"
 
 namespace tla {
@@ -12,6 +14,10 @@ namespace {
 const std::map<std::string, std::function<std::unique_ptr<Env>()>>& factories() {
   static const std::map<std::string, std::function<std::unique_ptr<Env>()>> table = {
       {"Pendulum-v1", [] { return std::make_unique<Pendulum>(); }},
+      {"MountainCarContinuous-v0", [] { return std::make_unique<MountainCar>(); }},
+      {"Gridworld-Straight", [] { return std::make_unique<Gridworld>(straight_layout()); }},
+      {"Gridworld-Slalom", [] { return std::make_unique<Gridworld>(slalom_layout()); }},
+      {"Gridworld-Combined", [] { return std::make_unique<Gridworld>(combined_layout()); }},
   };
   return table;
 }

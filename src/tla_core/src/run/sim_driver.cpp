@@ -8,7 +8,11 @@
 namespace tla {
 
 SimDriver::SimDriver(std::unique_ptr<Env> train_env, std::unique_ptr<Env> eval_env, const SimConfig& config)
-    : train_env_(std::move(train_env)), eval_env_(std::move(eval_env)), config_(config) {
+    : train_env_(std::move(train_env)),
+      eval_env_(std::move(eval_env)),
+      config_(config),
+      train_budget_(config.decision_budget, config.budget_penalty),
+      eval_budget_(config.decision_budget, config.budget_penalty) {
   if (config.eval_episodes < 1) {
     throw InvalidInput("eval_episodes: expected >= 1, got " + std::to_string(config.eval_episodes));
   }
@@ -43,12 +47,16 @@ void SimDriver::begin_train_episode() {
   started_ = true;
   current_ = make_observation(state, 0, train_mode(), next_episode_++);
   train_metrics_.reset();
+  train_budget_.reset();
+  current_.decisions_left = train_budget_.left();
 }
 
 void SimDriver::begin_eval_episode(std::vector<SimEvent>& out) {
   const Vector state = eval_done_ == 0 ? eval_env_->reset(config_.seed + 100) : eval_env_->reset();
   current_ = make_observation(state, 0, ActMode::kEval, next_episode_++);
   eval_metrics_.reset();
+  eval_budget_.reset();
+  current_.decisions_left = eval_budget_.left();
   publish_current(out);
 }
 
@@ -77,7 +85,9 @@ std::vector<SimEvent> SimDriver::on_action(const ExecutedAction& action) {
                        " step " + std::to_string(action.step) + " (stale or out of order)");
   }
   Env& env = evaluating_ ? *eval_env_ : *train_env_;
-  const StepResult result = env.step(action.action);
+  StepResult result = env.step(action.action);
+  DecisionBudget& budget = evaluating_ ? eval_budget_ : train_budget_;
+  budget.apply(action.decision, result);
 
   std::vector<SimEvent> out;
   EpisodeMetrics& metrics = evaluating_ ? eval_metrics_ : train_metrics_;
@@ -88,6 +98,7 @@ std::vector<SimEvent> SimDriver::on_action(const ExecutedAction& action) {
   next.reward = result.reward;
   next.terminal = result.terminal;
   next.truncated = result.truncated;
+  next.decisions_left = budget.left();
   const bool ended = next.ended();
   // The post-step observation is acted on next unless the episode ended or an evaluation starts.
   const bool eval_due = !evaluating_ && ((config_.eval_frequency > 0 && total_steps_ % config_.eval_frequency == 0) ||

@@ -107,6 +107,7 @@ const std::map<std::string, Field>& fields() {
       TLA_COUNT(replay_capacity), TLA_REAL(discount), TLA_REAL(polyak), TLA_REAL(policy_noise),
       TLA_REAL(noise_clip), TLA_INT(policy_frequency), TLA_REAL(learning_rate), TLA_TEXT(gate_target),
       TLA_BOOL(zero_slow_action_when_fast), TLA_BOOL(sync),
+      TLA_INT(decision_budget), TLA_REAL(budget_penalty),
       {"hidden", {[](TrainConfig& c, const std::string& k, const std::string& v) { c.hidden = parse_sizes(k, v); },
                   [](const TrainConfig& c) { return join_sizes(c.hidden); }}},
   };
@@ -198,6 +199,9 @@ void TrainConfig::validate() const {
     if (!ok) throw InvalidInput(message);
   };
   require(slow_period >= 1, "slow_period: expected an integer >= 1, got " + std::to_string(slow_period));
+  require(decision_budget >= -1 && decision_budget != 0,
+          "decision_budget: expected -1 (unbounded) or an integer >= 1, got " + std::to_string(decision_budget));
+  require(budget_penalty <= 0, "budget_penalty: expected <= 0, got " + real_text(budget_penalty));
   require(batch_size >= 1, "batch_size: expected an integer >= 1, got " + std::to_string(batch_size));
   require(eval_episodes >= 1, "eval_episodes: expected an integer >= 1, got " + std::to_string(eval_episodes));
   require(replay_capacity >= 1, "replay_capacity: expected >= 1, got 0");
@@ -254,6 +258,8 @@ SimConfig TrainConfig::sim_config() const {
   c.eval_frequency = eval_frequency;
   c.eval_episodes = eval_episodes;
   c.sync = sync;
+  c.decision_budget = decision_budget;
+  c.budget_penalty = budget_penalty;
   return c;
 }
 

@@ -113,3 +113,51 @@ TEST(SimDriver, SyncModeStampsTheWeightsVersionThePoliciesNeed) {
 }
 
 }  // namespace tla
+
+namespace tla {
+
+// A Decision-Bounded run: every other action is a decision; a budget of 5 ends each episode
+// (terminal, penalised once) on the step that spends the fifth, and observations report what is left.
+TEST(SimDriver, DecisionBudgetEndsEpisodesAndIsReported) {
+  SimConfig c;
+  c.seed = 3;
+  c.total_steps = 40;
+  c.eval_episodes = 1;
+  c.decision_budget = 5;
+  c.budget_penalty = -50.0;
+  SimDriver sim(std::make_unique<Pendulum>(), std::make_unique<Pendulum>(), c);
+  std::vector<SimEvent> events = sim.start();
+  std::vector<int> lengths;
+  int decision_steps = 0;
+  while (!sim.finished()) {
+    const Observation* o = last_actable(events);
+    ASSERT_NE(o, nullptr);
+    if (o->step == 0) {
+      EXPECT_EQ(o->decisions_left, 5);
+      decision_steps = 0;
+    }
+    ExecutedAction a = action_for(*o);
+    a.decision = o->step % 2 == 0;
+    decision_steps += a.decision ? 1 : 0;
+    events = sim.on_action(a);
+    for (const auto& e : events) {
+      if (const auto* obs = std::get_if<Observation>(&e); obs && obs->episode == a.episode && obs->step == a.step + 1) {
+        EXPECT_EQ(obs->decisions_left, 5 - decision_steps);
+        EXPECT_EQ(obs->terminal, decision_steps == 5);
+        if (obs->terminal) {
+          EXPECT_LT(obs->reward, -50.0);
+        }
+      }
+      if (const auto* s = std::get_if<EpisodeSummary>(&e)) {
+        lengths.push_back(s->length);
+        EXPECT_TRUE(s->terminal);
+        EXPECT_EQ(s->decisions, 5);
+      }
+    }
+  }
+  // Decisions at steps 0, 2, 4, 6, 8: the fifth is spent on step 8, so every episode is 9 steps long.
+  ASSERT_FALSE(lengths.empty());
+  for (const int length : lengths) EXPECT_EQ(length, 9);
+}
+
+}  // namespace tla

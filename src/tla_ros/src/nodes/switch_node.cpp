@@ -65,23 +65,15 @@ class SwitchNode {
     advance();
   }
 
-  void on_slow_action(const tla_msgs::Action::ConstPtr& msg) {
-    try {
-      slow_actions_.put({msg->episode, msg->step}, checked_vector(msg->action, config_.action_dim, "slow action"));
-    } catch (const std::exception& e) {
-      ROS_ERROR("switch: rejected slow action (episode %lu step %u): %s", static_cast<unsigned long>(msg->episode),
-                msg->step, e.what());
-      return;
-    }
-    advance();
-  }
+  void on_slow_action(const tla_msgs::Action::ConstPtr& msg) { store_action(*msg, "slow action", slow_actions_); }
+  void on_fast_action(const tla_msgs::Action::ConstPtr& msg) { store_action(*msg, "fast action", fast_actions_); }
 
-  void on_fast_action(const tla_msgs::Action::ConstPtr& msg) {
+  void store_action(const tla_msgs::Action& msg, const char* what, PendingByStep<tla::Vector>& store) {
     try {
-      fast_actions_.put({msg->episode, msg->step}, checked_vector(msg->action, config_.action_dim, "fast action"));
+      store.put({msg.episode, msg.step}, checked_vector(msg.action, config_.action_dim, what));
     } catch (const std::exception& e) {
-      ROS_ERROR("switch: rejected fast action (episode %lu step %u): %s", static_cast<unsigned long>(msg->episode),
-                msg->step, e.what());
+      ROS_ERROR("switch: rejected %s (episode %lu step %u): %s", what, static_cast<unsigned long>(msg.episode),
+                msg.step, e.what());
       return;
     }
     advance();

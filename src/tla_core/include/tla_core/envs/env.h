@@ -32,6 +32,9 @@ class Env {
   virtual const BoxSpec& action_spec() const = 0;
   virtual int max_episode_steps() const = 0;
   virtual double dt() const = 0;
+  // Number of discrete actions (the action is then one value, the action's index); 0 for a
+  // continuous action space.
+  virtual int discrete_actions() const { return 0; }
   // Reseeds the env's own random stream, then resets.
   virtual Vector reset(std::uint64_t seed) = 0;
   // Resets, continuing the env's random stream.

@@ -9,6 +9,7 @@
 #include <variant>
 #include <vector>
 
+#include "tla_core/envs/decision_budget.h"
 #include "tla_core/envs/env.h"
 #include "tla_core/metrics/episode_metrics.h"
 
@@ -21,6 +22,8 @@ struct SimConfig {
   std::uint64_t eval_frequency = 0;  // 0: evaluate only at the start and at the end
   int eval_episodes = 10;
   bool sync = true;  // stamp observations with the weights version the policies must use
+  int decision_budget = -1;     // Decision-Bounded MDP: decisions per episode, -1 unbounded
+  double budget_penalty = 0.0;  // added to the reward of the step that spends the budget
 };
 
 using SimEvent = std::variant<Observation, EpisodeSummary>;
@@ -62,6 +65,8 @@ class SimDriver {
   Observation train_current_;   // the training observation paused during an evaluation
   EpisodeMetrics train_metrics_;
   EpisodeMetrics eval_metrics_;
+  DecisionBudget train_budget_;
+  DecisionBudget eval_budget_;
 };
 
 }  // namespace tla

@@ -37,6 +37,8 @@ struct TrainConfig {
   std::string gate_target = "slow_critic";
   bool zero_slow_action_when_fast = false;
   bool sync = true;
+  int decision_budget = -1;  // Decision-Bounded MDP: decisions per episode (-1: unbounded)
+  double budget_penalty = 0.0;
 
   // Sets one key from its text form; throws InvalidInput naming the key.
   void set(const std::string& key, const std::string& value);

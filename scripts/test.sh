@@ -1,0 +1,10 @@
+#!/usr/bin/env bash
+# Installs what is missing, builds the workspace and its tests, and runs every gtest and rostest.
+set -euo pipefail
+here="$(dirname "${BASH_SOURCE[0]}")"
+"$here/install.sh"
+"$here/build.sh" tests
+source "$here/env.sh"
+source "$workspace_root/devel/setup.bash"
+cd "$workspace_root/build"
+ctest --output-on-failure

@@ -1,0 +1,133 @@
+#include "tla_core/envs/gridworld.h"
+
+#include <cmath>
+#include <deque>
+
+#include "tla_core/common/error.h"
+
+namespace tla {
+namespace {
+
+constexpr int kRowDelta[4] = {-1, 0, 1, 0};  // up, right, down, left
+constexpr int kColDelta[4] = {0, 1, 0, -1};
+
+}  // namespace
+
+GridLayout straight_layout() {
+  // A corridor of 30 moves: S, 29 free cells, G.
+  return {"Gridworld-Straight", {"S" + std::string(29, '.') + "G"}, 15, -50.0};
+}
+
+GridLayout slalom_layout() {
+  // Horizontal corridors of 4 moves joined by turns of 2; the only path is 4+2+4+2+3 = 15 moves.
+  return {"Gridworld-Slalom",
+          {
+              "S....",
+              "####.",
+              ".....",
+              ".####",
+              "...G#",
+          },
+          15,
+          -50.0};
+}
+
+GridLayout combined_layout() {
+  // Straight (30 moves along row 0), the slalom (15 moves, starting at column 30), then straight
+  // again (30 moves along row 4): 75 moves, more than the budget of 60 single-step decisions.
+  const int width = 64;
+  std::vector<std::string> rows(5, std::string(width, '#'));
+  for (int c = 0; c <= 34; ++c) rows[0][c] = '.';
+  rows[0][0] = 'S';
+  rows[1][34] = '.';
+  for (int c = 30; c <= 34; ++c) rows[2][c] = '.';
+  rows[3][30] = '.';
+  for (int c = 30; c < width; ++c) rows[4][c] = '.';
+  rows[4][width - 1] = 'G';
+  return {"Gridworld-Combined", rows, 60, -100.0};
+}
+
+Gridworld::Gridworld(GridLayout layout) : layout_(std::move(layout)) {
+  height_ = static_cast<int>(layout_.rows.size());
+  width_ = height_ > 0 ? static_cast<int>(layout_.rows[0].size()) : 0;
+  for (int r = 0; r < height_; ++r) {
+    for (int c = 0; c < width_; ++c) {
+      if (layout_.rows[r][c] == 'S') {
+        start_row_ = r;
+        start_col_ = c;
+      }
+    }
+  }
+  observation_spec_.low = Vector::Zero(2);
+  observation_spec_.high = Vector(2);
+  observation_spec_.high << static_cast<float>(height_ - 1), static_cast<float>(width_ - 1);
+  action_spec_.low = Vector::Zero(1);
+  action_spec_.high = Vector::Constant(1, 3.0f);
+  reset();
+}
+
+Vector Gridworld::reset(std::uint64_t) { return reset(); }  // deterministic: the seed changes nothing
+
+Vector Gridworld::reset() {
+  row_ = start_row_;
+  col_ = start_col_;
+  steps_ = 0;
+  return observe();
+}
+
+bool Gridworld::free(int row, int col) const {
+  return row >= 0 && row < height_ && col >= 0 && col < width_ && layout_.rows[row][col] != '#';
+}
+
+StepResult Gridworld::step(const Vector& action) {
+  validate_action(action, action_spec_);
+  const float index = action[0];
+  if (index != std::floor(index) || index < 0.0f || index > 3.0f) {
+    throw InvalidInput("action[0]: expected a move index 0..3 (up, right, down, left), got " + std::to_string(index));
+  }
+  const int move = static_cast<int>(index);
+  const int row = row_ + kRowDelta[move];
+  const int col = col_ + kColDelta[move];
+  if (free(row, col)) {  // into a wall: the agent stays, and the transition still costs 1
+    row_ = row;
+    col_ = col;
+  }
+  ++steps_;
+  StepResult result;
+  result.reward = -1.0;
+  result.terminal = layout_.rows[row_][col_] == 'G';
+  result.truncated = !result.terminal && steps_ >= kMaxSteps;
+  result.observation = observe();
+  return result;
+}
+
+int Gridworld::state_index(const Vector& observation) const {
+  return static_cast<int>(observation[0]) * width_ + static_cast<int>(observation[1]);
+}
+
+int Gridworld::shortest_path() const {
+  std::vector<int> distance(state_count(), -1);
+  std::deque<std::pair<int, int>> frontier{{start_row_, start_col_}};
+  distance[start_row_ * width_ + start_col_] = 0;
+  while (!frontier.empty()) {
+    const auto [r, c] = frontier.front();
+    frontier.pop_front();
+    if (layout_.rows[r][c] == 'G') return distance[r * width_ + c];
+    for (int m = 0; m < 4; ++m) {
+      const int nr = r + kRowDelta[m], nc = c + kColDelta[m];
+      if (free(nr, nc) && distance[nr * width_ + nc] < 0) {
+        distance[nr * width_ + nc] = distance[r * width_ + c] + 1;
+        frontier.emplace_back(nr, nc);
+      }
+    }
+  }
+  return -1;
+}
+
+Vector Gridworld::observe() const {
+  Vector obs(2);
+  obs << static_cast<float>(row_), static_cast<float>(col_);
+  return obs;
+}
+
+}  // namespace tla

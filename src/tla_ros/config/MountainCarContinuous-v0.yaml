@@ -1,0 +1,24 @@
+# MountainCarContinuous-v0 as the paper's Decision-Bounded task (D = 200, tau = 11), with the
+# reference implementation's TLA settings.
+env: MountainCarContinuous-v0
+slow_period: 11           # tau
+energy_penalty: 1.0       # p
+consistency_penalty: 1.0  # j
+decision_budget: 200      # D; no extra penalty when it runs out
+budget_penalty: 0.0
+steps: 100000             # the paper's (the authors' code ran 500,000)
+start_steps: 10000
+eval_frequency: 2500
+eval_episodes: 10
+exploration_noise: 0.3    # also the gate's epsilon on this task
+gate_epsilon: 0.3
+batch_size: 256
+replay_capacity: 1000000
+discount: 0.99
+polyak: 0.005
+policy_noise: 0.2
+noise_clip: 0.5
+policy_frequency: 2
+learning_rate: 0.0003
+hidden: [400, 300]
+gate_target: slow_critic

@@ -12,6 +12,7 @@ find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_library(OPENBLAS_LIBRARY NAMES openblas REQUIRED)
+find_package(mujoco REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
@@ -26,6 +27,10 @@ add_library(tla_core
   src/envs/mountain_car.cpp
   src/envs/decision_budget.cpp
   src/envs/gridworld.cpp
+  src/envs/mujoco_env.cpp
+  src/envs/inverted_pendulum.cpp
+  src/envs/inverted_double_pendulum.cpp
+  src/envs/hopper.cpp
   src/envs/registry.cpp
   src/nn/mlp.cpp
   src/nn/adam.cpp
@@ -49,7 +54,9 @@ target_include_directories(tla_core PUBLIC include)
 target_compile_definitions(tla_core PUBLIC EIGEN_USE_BLAS)
 # GCC 12 reports a false -Wmaybe-uninitialized inside its AVX-512 intrinsics when inlining Eigen.
 target_compile_options(tla_core PUBLIC -Wall -Wextra -Wno-maybe-uninitialized -O3 -march=native)
-target_link_libraries(tla_core PUBLIC Eigen3::Eigen ${OPENBLAS_LIBRARY} yaml-cpp)
+target_link_libraries(tla_core PUBLIC Eigen3::Eigen ${OPENBLAS_LIBRARY} yaml-cpp PRIVATE mujoco::mujoco)
+# The project's MJCF models; TLA_MODEL_DIR in the environment overrides the path.
+target_compile_definitions(tla_core PRIVATE TLA_MODEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")
 
 add_executable(tla_train apps/tla_train.cpp)
 target_compile_definitions(tla_train PRIVATE TLA_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../tla_ros/config")
@@ -62,14 +69,14 @@ install(TARGETS tla_core tla_train
 install(DIRECTORY include/tla_core DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  set(TLA_CORE_TESTS common/rng envs/pendulum envs/mountain_car envs/decision_budget envs/gridworld nn/mlp nn/adam replay/replay_buffer agents/td3 agents/gate_q
+  set(TLA_CORE_TESTS common/rng envs/pendulum envs/mountain_car envs/decision_budget envs/gridworld envs/inverted_pendulum envs/inverted_double_pendulum envs/hopper nn/mlp nn/adam replay/replay_buffer agents/td3 agents/gate_q
       agents/actor_policy tla/switch tla/transition_builder tla/learner metrics/episode_metrics
       run/sim_driver run/train_config run/trainer)
   foreach(test_path ${TLA_CORE_TESTS})
     string(REPLACE "/" "_" test_name ${test_path})
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test/${test_path}_test.cpp)
       catkin_add_gtest(${test_name}_test test/${test_path}_test.cpp)
-      target_link_libraries(${test_name}_test tla_core gtest_main)
+      target_link_libraries(${test_name}_test tla_core mujoco::mujoco gtest_main)
     endif()
   endforeach()
 endif()

@@ -8,5 +8,6 @@
   <buildtool_depend>catkin</buildtool_depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
+  <depend>libmujoco-dev</depend>
   <test_depend>gtest</test_depend>
 </package>

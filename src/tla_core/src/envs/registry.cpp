@@ -5,6 +5,9 @@
 
 #include "tla_core/common/error.h"
 #include "tla_core/envs/gridworld.h"
+#include "tla_core/envs/hopper.h"
+#include "tla_core/envs/inverted_double_pendulum.h"
+#include "tla_core/envs/inverted_pendulum.h"
 #include "tla_core/envs/mountain_car.h"
 #include "tla_core/envs/pendulum.h"
 
@@ -15,6 +18,9 @@ const std::map<std::string, std::function<std::unique_ptr<Env>()>>& factories() 
   static const std::map<std::string, std::function<std::unique_ptr<Env>()>> table = {
       {"Pendulum-v1", [] { return std::make_unique<Pendulum>(); }},
       {"MountainCarContinuous-v0", [] { return std::make_unique<MountainCar>(); }},
+      {"InvertedPendulum-v2", [] { return std::make_unique<InvertedPendulum>(); }},
+      {"InvertedDoublePendulum-v2", [] { return std::make_unique<InvertedDoublePendulum>(); }},
+      {"Hopper-v2", [] { return std::make_unique<Hopper>(); }},
       {"Gridworld-Straight", [] { return std::make_unique<Gridworld>(straight_layout()); }},
       {"Gridworld-Slalom", [] { return std::make_unique<Gridworld>(slalom_layout()); }},
       {"Gridworld-Combined", [] { return std::make_unique<Gridworld>(combined_layout()); }},

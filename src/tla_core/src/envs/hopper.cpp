@@ -1,0 +1,40 @@
+#include "tla_core/envs/hopper.h"
+
+#include <mujoco/mujoco.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace tla {
+
+Hopper::Hopper() : MujocoEnv("Hopper-v2", "hopper.xml", 4, 11) {}
+
+Vector Hopper::observe() const {
+  const mjData* d = data();
+  Vector obs(11);
+  for (int i = 1; i < 6; ++i) obs[i - 1] = static_cast<float>(d->qpos[i]);
+  for (int i = 0; i < 6; ++i) obs[5 + i] = static_cast<float>(std::clamp(d->qvel[i], -10.0, 10.0));
+  return obs;
+}
+
+MujocoEnv::Outcome Hopper::outcome(const Vector& action, double position_before) const {
+  const mjData* d = data();
+  Outcome o;
+  o.reward = (d->qpos[0] - position_before) / dt() + 1.0 - 1e-3 * static_cast<double>(action.squaredNorm());
+  // Healthy: every state entry finite, all but the first two below 100 in magnitude, the
+  // torso above 0.7 and tilted by less than 0.2 rad.
+  bool healthy = true;
+  const int nq = model()->nq, nv = model()->nv;
+  for (int i = 0; i < nq + nv; ++i) {
+    const double s = i < nq ? d->qpos[i] : d->qvel[i - nq];
+    healthy = healthy && std::isfinite(s) && (i < 2 || std::abs(s) < 100.0);
+  }
+  const double height = d->qpos[1], angle = d->qpos[2];
+  healthy = healthy && height > 0.7 && std::abs(angle) < 0.2;
+  o.terminal = !healthy;
+  return o;
+}
+
+void Hopper::add_reset_noise() { add_uniform_noise_to_state(0.005); }
+
+}  // namespace tla

@@ -1,0 +1,92 @@
+#include "tla_core/envs/mujoco_env.h"
+
+#include <mujoco/mujoco.h>
+
+#include <cmath>
+#include <cstdlib>
+
+#include "tla_core/common/error.h"
+
+namespace tla {
+
+std::string model_directory() {
+  if (const char* dir = std::getenv("TLA_MODEL_DIR")) return dir;
+  return TLA_MODEL_DIR;
+}
+
+void MujocoEnv::ModelDeleter::operator()(mjModel_* model) const { mj_deleteModel(model); }
+void MujocoEnv::DataDeleter::operator()(mjData_* data) const { mj_deleteData(data); }
+
+MujocoEnv::MujocoEnv(std::string name, const std::string& model_file, int frame_skip, int observation_size)
+    : name_(std::move(name)), frame_skip_(frame_skip) {
+  const std::string path = model_directory() + "/" + model_file;
+  char error[1000] = "";
+  model_.reset(mj_loadXML(path.c_str(), nullptr, error, sizeof(error)));
+  if (!model_) throw InvalidInput("model: cannot load " + path + ": " + error);
+  data_.reset(mj_makeData(model_.get()));
+  if (!data_) throw InvalidInput("model: cannot allocate data for " + path);
+
+  const int nu = model_->nu;
+  action_spec_.low = Vector(nu);
+  action_spec_.high = Vector(nu);
+  for (int i = 0; i < nu; ++i) {
+    action_spec_.low[i] = static_cast<float>(model_->actuator_ctrlrange[2 * i]);
+    action_spec_.high[i] = static_cast<float>(model_->actuator_ctrlrange[2 * i + 1]);
+  }
+  observation_spec_.low = Vector::Constant(observation_size, -INFINITY);
+  observation_spec_.high = Vector::Constant(observation_size, INFINITY);
+}
+
+MujocoEnv::~MujocoEnv() = default;
+
+double MujocoEnv::dt() const { return model_->opt.timestep * frame_skip_; }
+
+Vector MujocoEnv::reset(std::uint64_t seed) {
+  rng_ = Rng(seed);
+  return reset();
+}
+
+Vector MujocoEnv::reset() {
+  mj_resetData(model_.get(), data_.get());
+  add_reset_noise();
+  mj_forward(model_.get(), data_.get());
+  steps_ = 0;
+  return observe();
+}
+
+void MujocoEnv::add_uniform_noise_to_state(double scale) {
+  for (int i = 0; i < model_->nq; ++i) data_->qpos[i] = model_->qpos0[i] + rng_.uniform(-scale, scale);
+  for (int i = 0; i < model_->nv; ++i) data_->qvel[i] = rng_.uniform(-scale, scale);
+}
+
+void MujocoEnv::add_reset_noise() { add_uniform_noise_to_state(0.005); }
+
+double MujocoEnv::forward_position() const { return data_->qpos[0]; }
+
+void MujocoEnv::set_state(const Eigen::VectorXd& qpos, const Eigen::VectorXd& qvel) {
+  if (qpos.size() != model_->nq || qvel.size() != model_->nv) {
+    throw InvalidInput("state: expected " + std::to_string(model_->nq) + " qpos and " + std::to_string(model_->nv) +
+                       " qvel values");
+  }
+  for (int i = 0; i < model_->nq; ++i) data_->qpos[i] = qpos[i];
+  for (int i = 0; i < model_->nv; ++i) data_->qvel[i] = qvel[i];
+  mj_forward(model_.get(), data_.get());
+}
+
+StepResult MujocoEnv::step(const Vector& action) {
+  validate_action(action, action_spec_);
+  const double position_before = forward_position();
+  for (int i = 0; i < model_->nu; ++i) data_->ctrl[i] = static_cast<double>(action[i]);
+  for (int k = 0; k < frame_skip_; ++k) mj_step(model_.get(), data_.get());
+  after_physics();
+  ++steps_;
+  const Outcome o = outcome(action, position_before);
+  StepResult result;
+  result.observation = observe();
+  result.reward = o.reward;
+  result.terminal = o.terminal;
+  result.truncated = !o.terminal && steps_ >= kMaxSteps;
+  return result;
+}
+
+}  // namespace tla

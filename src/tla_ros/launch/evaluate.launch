@@ -4,7 +4,7 @@
   <arg name="run" doc="run directory written by train.launch or tla_train"/>
   <arg name="episodes" default="10" doc="deterministic episodes to run"/>
   <arg name="weights" default="$(arg run)/weights" doc="directory holding slow.bin, fast.bin, gate.bin"/>
-  <arg name="record" default="false" doc="write a rosbag of the evaluation episodes into the run directory"/>
+  <arg name="record" default="false" doc="write evaluation.bag of the evaluation episodes into the run directory"/>
   <arg name="ns" default="tla"/>
 
   <group ns="$(arg ns)">
@@ -21,8 +21,11 @@
     <node name="slow_policy" pkg="tla_ros" type="slow_policy" output="screen" required="true"/>
     <node name="fast_policy" pkg="tla_ros" type="fast_policy" output="screen" required="true"/>
     <node name="switch" pkg="tla_ros" type="switch" output="screen" required="true">
-      <param name="switch_waits_for_learner" value="false"/>
+      <param name="wait_for_learner" value="false"/>
     </node>
-    <node if="$(arg record)" name="recorder" pkg="tla_ros" type="recorder" output="screen"/>
+    <!-- a separate bag, so that the training run's episodes.bag is kept -->
+    <node if="$(arg record)" name="recorder" pkg="tla_ros" type="recorder" output="screen">
+      <param name="bag_name" value="evaluation.bag"/>
+    </node>
   </group>
 </launch>

@@ -58,6 +58,11 @@ void RunDirectory::write_config(const std::string& yaml) const {
   out << yaml;
 }
 
+void RunDirectory::write_text(const std::string& name, const std::string& text) const {
+  std::ofstream out(path_ + "/" + name);
+  out << text;
+}
+
 void RunDirectory::append_progress(const EvaluationResult& result, double wall_seconds) {
   if (!progress_.is_open()) {
     const std::string file = path_ + "/progress.csv";

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "tla_core/envs/registry.h"
+#include "tla_core/metrics/evaluation.h"
 
 namespace tla {
 
@@ -97,7 +98,13 @@ TrainResult Trainer::run(const Log& log) {
   result.evaluations = evaluations.history();
   result.learner = learner_->stats();
   result.wall_seconds = seconds_since(started);
-  if (run_dir_) run_dir_->save_weights(learner_->slow_actor(), learner_->fast_actor(), learner_->gate_network(), "weights");
+  if (run_dir_) {
+    run_dir_->save_weights(learner_->slow_actor(), learner_->fast_actor(), learner_->gate_network(), "weights");
+    if (!result.evaluations.empty()) {
+      run_dir_->write_text("final_evaluation.txt",
+                           format_table({config_.env + " seed " + std::to_string(config_.seed)}, {result.evaluations.back()}));
+    }
+  }
   return result;
 }
 

@@ -25,7 +25,7 @@ class LearnerNode {
         learner_(config_.state_dim, config_.action_dim, config_.max_action,
                  config_.train.learner_config(config_.max_action), config_.train.seed),
         evaluations_(config_.train.eval_episodes) {
-    nh.param<std::string>("weights_dir", weights_dir_, "");
+    ros::NodeHandle("~").param<std::string>("weights_dir", weights_dir_, "");  // private: evaluate.launch sets it on the node
     if (config_.run_dir.empty()) throw tla::InvalidInput("run_dir: expected a directory for the run's results");
     run_dir_ = std::make_unique<tla::RunDirectory>(config_.run_dir);
     slow_pub_ = nh.advertise<tla_msgs::PolicyWeights>("weights/slow", 1, true);
@@ -106,7 +106,7 @@ class LearnerNode {
                1000.0 * wall / static_cast<double>(std::max<std::uint64_t>(learner_.stats().transitions, 1)),
                config_.run_dir.c_str());
     }
-    std::ofstream(config_.run_dir + (weights_dir_.empty() ? "/final_evaluation.txt" : "/evaluation.txt")) << table;
+    run_dir_->write_text(weights_dir_.empty() ? "final_evaluation.txt" : "evaluation.txt", table);
     ros::shutdown();
   }
 

@@ -23,7 +23,9 @@ class RecorderNode {
       : config_(load_node_config(nh)), evaluations_(config_.train.eval_episodes) {
     if (config_.run_dir.empty()) throw tla::InvalidInput("run_dir: expected a directory for the bag");
     std::filesystem::create_directories(config_.run_dir);
-    path_ = config_.run_dir + "/episodes.bag";
+    std::string bag_name;
+    ros::NodeHandle("~").param<std::string>("bag_name", bag_name, "episodes.bag");  // evaluate.launch: evaluation.bag
+    path_ = config_.run_dir + "/" + bag_name;
     bag_.open(path_, rosbag::bagmode::Write);
     record<tla_msgs::Observation>(nh, "observation");
     record<tla_msgs::Action>(nh, "slow/action");

@@ -35,7 +35,7 @@ class SwitchNode {
     fast_sub_ = nh.subscribe("fast/action", 100, &SwitchNode::on_fast_action, this, ros::TransportHints().tcpNoDelay());
     // Transitions must not be lost: wait for the learner before taking observations.
     bool wait_for_learner = true;
-    nh.param("switch_waits_for_learner", wait_for_learner, true);
+    ros::NodeHandle("~").param("wait_for_learner", wait_for_learner, true);
     while (wait_for_learner && ros::ok() && transition_pub_.getNumSubscribers() == 0) {
       ROS_INFO_THROTTLE(5.0, "switch: waiting for the learner to subscribe to %s", transition_pub_.getTopic().c_str());
       ros::WallDuration(0.05).sleep();

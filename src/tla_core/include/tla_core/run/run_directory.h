@@ -21,6 +21,8 @@ class RunDirectory {
   explicit RunDirectory(std::string path);
   const std::string& path() const { return path_; }
   void write_config(const std::string& yaml) const;
+  // Writes (replaces) a text file of the run, e.g. final_evaluation.txt.
+  void write_text(const std::string& name, const std::string& text) const;
   // Appends a row to progress.csv (writing the header first if the file is new).
   void append_progress(const EvaluationResult& result, double wall_seconds);
   // Appends a row to episodes.csv (every training and evaluation episode).

@@ -31,6 +31,9 @@ add_library(tla_core
   src/envs/inverted_pendulum.cpp
   src/envs/inverted_double_pendulum.cpp
   src/envs/hopper.cpp
+  src/envs/walker2d.cpp
+  src/envs/half_cheetah.cpp
+  src/envs/ant.cpp
   src/envs/registry.cpp
   src/nn/mlp.cpp
   src/nn/adam.cpp
@@ -69,7 +72,7 @@ install(TARGETS tla_core tla_train
 install(DIRECTORY include/tla_core DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  set(TLA_CORE_TESTS common/rng envs/pendulum envs/mountain_car envs/decision_budget envs/gridworld envs/inverted_pendulum envs/inverted_double_pendulum envs/hopper nn/mlp nn/adam replay/replay_buffer agents/td3 agents/gate_q
+  set(TLA_CORE_TESTS common/rng envs/pendulum envs/mountain_car envs/decision_budget envs/gridworld envs/inverted_pendulum envs/inverted_double_pendulum envs/hopper envs/walker2d envs/half_cheetah envs/ant nn/mlp nn/adam replay/replay_buffer agents/td3 agents/gate_q
       agents/actor_policy tla/switch tla/transition_builder tla/learner metrics/episode_metrics
       run/sim_driver run/train_config run/trainer)
   foreach(test_path ${TLA_CORE_TESTS})

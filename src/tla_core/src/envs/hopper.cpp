@@ -2,20 +2,13 @@
 
 #include <mujoco/mujoco.h>
 
-#include <algorithm>
 #include <cmath>
 
 namespace tla {
 
 Hopper::Hopper() : MujocoEnv("Hopper-v2", "hopper.xml", 4, 11) {}
 
-Vector Hopper::observe() const {
-  const mjData* d = data();
-  Vector obs(11);
-  for (int i = 1; i < 6; ++i) obs[i - 1] = static_cast<float>(d->qpos[i]);
-  for (int i = 0; i < 6; ++i) obs[5 + i] = static_cast<float>(std::clamp(d->qvel[i], -10.0, 10.0));
-  return obs;
-}
+Vector Hopper::observe() const { return positions_and_velocities(1, 10.0); }
 
 MujocoEnv::Outcome Hopper::outcome(const Vector& action, double position_before) const {
   const mjData* d = data();

@@ -34,10 +34,6 @@ MujocoEnv::Outcome InvertedDoublePendulum::outcome(const Vector&, double) const 
   return o;
 }
 
-void InvertedDoublePendulum::add_reset_noise() {
-  mjData* d = mutable_data();
-  for (int i = 0; i < model()->nq; ++i) d->qpos[i] = model()->qpos0[i] + rng().uniform(-0.1, 0.1);
-  for (int i = 0; i < model()->nv; ++i) d->qvel[i] = rng().normal(0.0, 0.1);
-}
+void InvertedDoublePendulum::add_reset_noise() { add_uniform_normal_noise_to_state(0.1, 0.1); }
 
 }  // namespace tla

@@ -2,6 +2,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 
@@ -57,6 +58,21 @@ Vector MujocoEnv::reset() {
 void MujocoEnv::add_uniform_noise_to_state(double scale) {
   for (int i = 0; i < model_->nq; ++i) data_->qpos[i] = model_->qpos0[i] + rng_.uniform(-scale, scale);
   for (int i = 0; i < model_->nv; ++i) data_->qvel[i] = rng_.uniform(-scale, scale);
+}
+
+void MujocoEnv::add_uniform_normal_noise_to_state(double qpos_scale, double qvel_stddev) {
+  for (int i = 0; i < model_->nq; ++i) data_->qpos[i] = model_->qpos0[i] + rng_.uniform(-qpos_scale, qpos_scale);
+  for (int i = 0; i < model_->nv; ++i) data_->qvel[i] = rng_.normal(0.0, qvel_stddev);
+}
+
+Vector MujocoEnv::positions_and_velocities(int first_qpos, double velocity_clip) const {
+  const int nq = model_->nq, nv = model_->nv;
+  Vector obs(nq - first_qpos + nv);
+  for (int i = first_qpos; i < nq; ++i) obs[i - first_qpos] = static_cast<float>(data_->qpos[i]);
+  for (int i = 0; i < nv; ++i) {
+    obs[nq - first_qpos + i] = static_cast<float>(std::clamp(data_->qvel[i], -velocity_clip, velocity_clip));
+  }
+  return obs;
 }
 
 void MujocoEnv::add_reset_noise() { add_uniform_noise_to_state(0.005); }

@@ -4,12 +4,15 @@
 #include <map>
 
 #include "tla_core/common/error.h"
+#include "tla_core/envs/ant.h"
 #include "tla_core/envs/gridworld.h"
+#include "tla_core/envs/half_cheetah.h"
 #include "tla_core/envs/hopper.h"
 #include "tla_core/envs/inverted_double_pendulum.h"
 #include "tla_core/envs/inverted_pendulum.h"
 #include "tla_core/envs/mountain_car.h"
 #include "tla_core/envs/pendulum.h"
+#include "tla_core/envs/walker2d.h"
 
 namespace tla {
 namespace {
@@ -21,6 +24,9 @@ const std::map<std::string, std::function<std::unique_ptr<Env>()>>& factories() 
       {"InvertedPendulum-v2", [] { return std::make_unique<InvertedPendulum>(); }},
       {"InvertedDoublePendulum-v2", [] { return std::make_unique<InvertedDoublePendulum>(); }},
       {"Hopper-v2", [] { return std::make_unique<Hopper>(); }},
+      {"Walker2d-v2", [] { return std::make_unique<Walker2d>(); }},
+      {"HalfCheetah-v2", [] { return std::make_unique<HalfCheetah>(); }},
+      {"Ant-v2", [] { return std::make_unique<Ant>(); }},
       {"Gridworld-Straight", [] { return std::make_unique<Gridworld>(straight_layout()); }},
       {"Gridworld-Slalom", [] { return std::make_unique<Gridworld>(slalom_layout()); }},
       {"Gridworld-Combined", [] { return std::make_unique<Gridworld>(combined_layout()); }},

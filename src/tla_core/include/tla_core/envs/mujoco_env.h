@@ -60,6 +60,11 @@ class MujocoEnv : public Env {
   virtual void after_physics() {}
 
   void add_uniform_noise_to_state(double scale);
+  // qpos uniform within +-qpos_scale, qvel normal with stddev qvel_stddev.
+  void add_uniform_normal_noise_to_state(double qpos_scale, double qvel_stddev);
+  // The locomotion observation: qpos from index first_qpos on, then qvel clipped to
+  // +-velocity_clip (infinity: unclipped).
+  Vector positions_and_velocities(int first_qpos, double velocity_clip) const;
   mjModel_* mutable_model() { return model_.get(); }
   mjData_* mutable_data() { return data_.get(); }
   Rng& rng() { return rng_; }

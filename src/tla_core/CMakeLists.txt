@@ -13,6 +13,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_library(OPENBLAS_LIBRARY NAMES openblas REQUIRED)
 find_package(mujoco REQUIRED)
+find_package(box2d REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
@@ -34,6 +35,7 @@ add_library(tla_core
   src/envs/walker2d.cpp
   src/envs/half_cheetah.cpp
   src/envs/ant.cpp
+  src/envs/lunar_lander.cpp
   src/envs/registry.cpp
   src/nn/mlp.cpp
   src/nn/adam.cpp
@@ -57,7 +59,7 @@ target_include_directories(tla_core PUBLIC include)
 target_compile_definitions(tla_core PUBLIC EIGEN_USE_BLAS)
 # GCC 12 reports a false -Wmaybe-uninitialized inside its AVX-512 intrinsics when inlining Eigen.
 target_compile_options(tla_core PUBLIC -Wall -Wextra -Wno-maybe-uninitialized -O3 -march=native)
-target_link_libraries(tla_core PUBLIC Eigen3::Eigen ${OPENBLAS_LIBRARY} yaml-cpp PRIVATE mujoco::mujoco)
+target_link_libraries(tla_core PUBLIC Eigen3::Eigen ${OPENBLAS_LIBRARY} yaml-cpp PRIVATE mujoco::mujoco box2d::box2d)
 # The project's MJCF models; TLA_MODEL_DIR in the environment overrides the path.
 target_compile_definitions(tla_core PRIVATE TLA_MODEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")
 
@@ -65,21 +67,26 @@ add_executable(tla_train apps/tla_train.cpp)
 target_compile_definitions(tla_train PRIVATE TLA_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../tla_ros/config")
 target_link_libraries(tla_train tla_core CLI11::CLI11)
 
-install(TARGETS tla_core tla_train
+# Benchmarks: separate commands that print their figures (never run as tests).
+find_package(benchmark REQUIRED)
+add_executable(env_benchmark bench/env_benchmark.cpp)
+target_link_libraries(env_benchmark tla_core mujoco::mujoco benchmark::benchmark)
+
+install(TARGETS tla_core tla_train env_benchmark
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/tla_core DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  set(TLA_CORE_TESTS common/rng envs/pendulum envs/mountain_car envs/decision_budget envs/gridworld envs/inverted_pendulum envs/inverted_double_pendulum envs/hopper envs/walker2d envs/half_cheetah envs/ant nn/mlp nn/adam replay/replay_buffer agents/td3 agents/gate_q
+  set(TLA_CORE_TESTS common/rng envs/pendulum envs/mountain_car envs/decision_budget envs/gridworld envs/inverted_pendulum envs/inverted_double_pendulum envs/hopper envs/walker2d envs/half_cheetah envs/ant envs/lunar_lander nn/mlp nn/adam replay/replay_buffer agents/td3 agents/gate_q
       agents/actor_policy tla/switch tla/transition_builder tla/learner metrics/episode_metrics
       run/sim_driver run/train_config run/trainer)
   foreach(test_path ${TLA_CORE_TESTS})
     string(REPLACE "/" "_" test_name ${test_path})
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test/${test_path}_test.cpp)
       catkin_add_gtest(${test_name}_test test/${test_path}_test.cpp)
-      target_link_libraries(${test_name}_test tla_core mujoco::mujoco gtest_main)
+      target_link_libraries(${test_name}_test tla_core mujoco::mujoco box2d::box2d gtest_main)
     endif()
   endforeach()
 endif()

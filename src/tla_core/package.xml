@@ -9,5 +9,6 @@
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
   <depend>libmujoco-dev</depend>
+  <depend>libbox2d-dev</depend>
   <test_depend>gtest</test_depend>
 </package>

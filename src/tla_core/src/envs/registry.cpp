@@ -10,6 +10,7 @@
 #include "tla_core/envs/hopper.h"
 #include "tla_core/envs/inverted_double_pendulum.h"
 #include "tla_core/envs/inverted_pendulum.h"
+#include "tla_core/envs/lunar_lander.h"
 #include "tla_core/envs/mountain_car.h"
 #include "tla_core/envs/pendulum.h"
 #include "tla_core/envs/walker2d.h"
@@ -27,6 +28,7 @@ const std::map<std::string, std::function<std::unique_ptr<Env>()>>& factories() 
       {"Walker2d-v2", [] { return std::make_unique<Walker2d>(); }},
       {"HalfCheetah-v2", [] { return std::make_unique<HalfCheetah>(); }},
       {"Ant-v2", [] { return std::make_unique<Ant>(); }},
+      {"LunarLanderContinuous-v2", [] { return std::make_unique<LunarLander>(); }},
       {"Gridworld-Straight", [] { return std::make_unique<Gridworld>(straight_layout()); }},
       {"Gridworld-Slalom", [] { return std::make_unique<Gridworld>(slalom_layout()); }},
       {"Gridworld-Combined", [] { return std::make_unique<Gridworld>(combined_layout()); }},

@@ -1,0 +1,13 @@
+# InvertedPendulum-v2 with the paper's TLA settings (reference implementation); keys not listed take
+# their defaults (TD3: batch 256, gamma 0.99, Polyak 0.005, 400-300 networks); a run's
+# config.yaml lists every key.
+env: InvertedPendulum-v2
+slow_period: 10            # tau
+energy_penalty: 0.5       # p
+consistency_penalty: 0.5  # j
+steps: 100000          # the authors' code (the paper: 1,000,000)
+start_steps: 1000
+eval_frequency: 5000
+eval_episodes: 10
+exploration_noise: 0.1
+gate_epsilon: 0.1

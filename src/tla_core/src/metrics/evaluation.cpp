@@ -1,5 +1,6 @@
 #include "tla_core/metrics/evaluation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -60,14 +61,16 @@ std::string csv_row(const EvaluationResult& r, double wall_seconds) {
 
 std::string format_table(const std::vector<std::string>& labels, const std::vector<EvaluationResult>& results) {
   std::string out;
-  char line[512];
-  std::snprintf(line, sizeof(line), "%-24s %8s %10s %9s %10s %10s %10s %9s %9s %10s\n", "run", "episodes", "return",
-                "(std)", "decisions", "fast_steps", "repeat_%", "jerk", "MMACs", "length");
+  char line[1024];
+  int width = 24;  // the label column fits the longest label
+  for (const auto& label : labels) width = std::max(width, static_cast<int>(std::min<std::size_t>(label.size(), 200)));
+  std::snprintf(line, sizeof(line), "%-*s %8s %10s %9s %10s %10s %10s %9s %9s %10s\n", width, "run", "episodes",
+                "return", "(std)", "decisions", "fast_steps", "repeat_%", "jerk", "MMACs", "length");
   out += line;
   for (std::size_t i = 0; i < results.size(); ++i) {
     const auto& r = results[i];
-    std::snprintf(line, sizeof(line), "%-24s %8d %10.2f %9.2f %10.2f %10.2f %10.2f %9.4f %9.3f %10.1f\n",
-                  labels[i].c_str(), r.episodes, r.return_mean, r.return_std, r.decisions, r.fast_steps,
+    std::snprintf(line, sizeof(line), "%-*s %8d %10.2f %9.2f %10.2f %10.2f %10.2f %9.4f %9.3f %10.1f\n",
+                  width, labels[i].substr(0, 200).c_str(), r.episodes, r.return_mean, r.return_std, r.decisions, r.fast_steps,
                   r.action_repetition, r.jerk, r.macs / 1e6, r.length);
     out += line;
   }

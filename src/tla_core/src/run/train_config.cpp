@@ -193,8 +193,13 @@ void TrainConfig::load_yaml_file(const std::string& path) {
 }
 
 void TrainConfig::validate() const {
-  make_env(env);  // throws with the list of known envs
+  const auto task = make_env(env);  // throws with the list of known envs
   if (algo != "tla") throw InvalidInput("algo: expected 'tla', got '" + algo + "'");
+  if (task->discrete_actions() > 0) {
+    throw InvalidInput("env: '" + env + "' has " + std::to_string(task->discrete_actions()) +
+                       " discrete actions; algo 'tla' expects a continuous action space (the gridworlds are for the "
+                       "tabular agents)");
+  }
   const auto require = [](bool ok, const std::string& message) {
     if (!ok) throw InvalidInput(message);
   };

@@ -50,6 +50,22 @@ TEST(TrainConfig, BadValuesNameTheKeyAndTheExpectation) {
             std::string::npos);
   EXPECT_NE(error_of([] { resolve_config("/nonexistent.yaml", {}); }).find("cannot read"), std::string::npos);
   EXPECT_NE(error_of([] { resolve_config("", {"algo=ppo"}); }).find("algo: expected"), std::string::npos);
+  EXPECT_NE(error_of([] { resolve_config("", {"env=Gridworld-Slalom"}); }).find("has 4 discrete actions"),
+            std::string::npos);
+  EXPECT_NE(error_of([] { resolve_config("", {"decision_budget=0"}); }).find("decision_budget: expected -1"),
+            std::string::npos);
+}
+
+// Every env of the paper resolves with its own config file (the settings the paper used).
+TEST(TrainConfig, EveryContinuousEnvHasAConfig) {
+  for (const char* env : {"Pendulum-v1", "MountainCarContinuous-v0", "LunarLanderContinuous-v2", "InvertedPendulum-v2",
+                          "InvertedDoublePendulum-v2", "Hopper-v2", "Walker2d-v2", "HalfCheetah-v2", "Ant-v2"}) {
+    const TrainConfig c = resolve_config(std::string(TLA_CONFIG_DIR) + "/" + env + ".yaml", {});
+    EXPECT_EQ(c.env, env);
+  }
+  EXPECT_EQ(resolve_config(std::string(TLA_CONFIG_DIR) + "/LunarLanderContinuous-v2.yaml", {}).decision_budget, 70);
+  EXPECT_EQ(resolve_config(std::string(TLA_CONFIG_DIR) + "/MountainCarContinuous-v0.yaml", {}).slow_period, 11);
+  EXPECT_TRUE(resolve_config(std::string(TLA_CONFIG_DIR) + "/Ant-v2.yaml", {}).zero_slow_action_when_fast);
 }
 
 TEST(TrainConfig, SplitsOverrideText) {

@@ -35,8 +35,7 @@ MujocoEnv::Outcome Ant::outcome(const Vector& action, double position_before) co
   double contact_cost = 0.0;
   for (int i = 0; i < 6 * model()->nbody; ++i) contact_cost += clipped_force(d->cfrc_ext[i]) * clipped_force(d->cfrc_ext[i]);
   Outcome o;
-  o.reward = (forward_position() - position_before) / dt() - 0.5 * static_cast<double>(action.squaredNorm()) -
-             0.5e-3 * contact_cost + 1.0;
+  o.reward = forward_reward(action, position_before, 1.0, 0.5) - 0.5e-3 * contact_cost;
   bool finite = true;
   for (int i = 0; i < model()->nq; ++i) finite = finite && std::isfinite(d->qpos[i]);
   for (int i = 0; i < model()->nv; ++i) finite = finite && std::isfinite(d->qvel[i]);

@@ -12,7 +12,7 @@ Vector HalfCheetah::observe() const { return positions_and_velocities(1, std::nu
 
 MujocoEnv::Outcome HalfCheetah::outcome(const Vector& action, double position_before) const {
   Outcome o;
-  o.reward = (data()->qpos[0] - position_before) / dt() - 0.1 * static_cast<double>(action.squaredNorm());
+  o.reward = forward_reward(action, position_before, 0.0, 0.1);
   return o;
 }
 

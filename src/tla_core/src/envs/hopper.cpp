@@ -13,7 +13,7 @@ Vector Hopper::observe() const { return positions_and_velocities(1, 10.0); }
 MujocoEnv::Outcome Hopper::outcome(const Vector& action, double position_before) const {
   const mjData* d = data();
   Outcome o;
-  o.reward = (d->qpos[0] - position_before) / dt() + 1.0 - 1e-3 * static_cast<double>(action.squaredNorm());
+  o.reward = forward_reward(action, position_before, 1.0, 1e-3);
   // Healthy: every state entry finite, all but the first two below 100 in magnitude, the
   // torso above 0.7 and tilted by less than 0.2 rad.
   bool healthy = true;

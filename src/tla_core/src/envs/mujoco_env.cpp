@@ -75,6 +75,12 @@ Vector MujocoEnv::positions_and_velocities(int first_qpos, double velocity_clip)
   return obs;
 }
 
+double MujocoEnv::forward_reward(const Vector& action, double position_before, double alive_bonus,
+                                 double control_weight) const {
+  return (forward_position() - position_before) / dt() + alive_bonus -
+         control_weight * static_cast<double>(action.squaredNorm());
+}
+
 void MujocoEnv::add_reset_noise() { add_uniform_noise_to_state(0.005); }
 
 double MujocoEnv::forward_position() const { return data_->qpos[0]; }

@@ -11,7 +11,7 @@ Vector Walker2d::observe() const { return positions_and_velocities(1, 10.0); }
 MujocoEnv::Outcome Walker2d::outcome(const Vector& action, double position_before) const {
   const mjData* d = data();
   Outcome o;
-  o.reward = (d->qpos[0] - position_before) / dt() + 1.0 - 1e-3 * static_cast<double>(action.squaredNorm());
+  o.reward = forward_reward(action, position_before, 1.0, 1e-3);
   const double height = d->qpos[1], angle = d->qpos[2];
   o.terminal = !(height > 0.8 && height < 2.0 && angle > -1.0 && angle < 1.0);
   return o;

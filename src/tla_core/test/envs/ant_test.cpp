@@ -64,10 +64,7 @@ TEST(Ant, EndsWhenTheTorsoLeavesItsHeightRange) {
 
 TEST(Ant, ResetNoiseSeedsAndBadActions) {
   Ant a, b;
-  for (std::uint64_t seed = 0; seed < 20; ++seed) {
-    a.reset(seed);
-    for (int i = 0; i < a.model()->nq; ++i) EXPECT_LE(std::abs(a.data()->qpos[i] - a.model()->qpos0[i]), 0.1);
-  }
+  expect_uniform_normal_reset_noise(a, 0.1, 0.1);
   expect_seeded(a, b, 30);
   expect_rejects_bad_actions(a);
 }

@@ -52,10 +52,7 @@ TEST(InvertedDoublePendulum, EndsWhenTheTipFallsBelowOne) {
 
 TEST(InvertedDoublePendulum, ResetNoiseSeedsAndBadActions) {
   InvertedDoublePendulum a, b;
-  for (std::uint64_t seed = 0; seed < 20; ++seed) {
-    a.reset(seed);
-    for (int i = 0; i < 3; ++i) EXPECT_LE(std::abs(a.data()->qpos[i]), 0.1);
-  }
+  expect_uniform_normal_reset_noise(a, 0.1, 0.1);
   expect_seeded(a, b, 20);
   expect_rejects_bad_actions(a);
 }

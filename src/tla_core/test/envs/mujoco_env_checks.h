@@ -56,4 +56,30 @@ inline void expect_uniform_reset_noise(MujocoEnv& env, double bound) {
   }
 }
 
+// Whether qpos[i] is part of a free joint's orientation quaternion (MuJoCo renormalises those
+// when the state is set, so their noise is not the raw uniform draw).
+inline bool is_quaternion(const mjModel* model, int i) {
+  for (int j = 0; j < model->njnt; ++j) {
+    const int start = model->jnt_qposadr[j];
+    if (model->jnt_type[j] == mjJNT_FREE && i >= start + 3 && i < start + 7) return true;
+  }
+  return false;
+}
+
+// qpos uniform within +-qpos_bound of the model's initial qpos; qvel normal with the given
+// standard deviation (checked on the sample of 50 resets).
+inline void expect_uniform_normal_reset_noise(MujocoEnv& env, double qpos_bound, double qvel_stddev) {
+  double sum_sq = 0.0;
+  int count = 0;
+  for (std::uint64_t seed = 0; seed < 50; ++seed) {
+    env.reset(seed);
+    for (int i = 0; i < env.model()->nq; ++i) {
+      if (is_quaternion(env.model(), i)) continue;
+      EXPECT_LE(std::abs(env.data()->qpos[i] - env.model()->qpos0[i]), qpos_bound);
+    }
+    for (int i = 0; i < env.model()->nv; ++i, ++count) sum_sq += env.data()->qvel[i] * env.data()->qvel[i];
+  }
+  EXPECT_NEAR(std::sqrt(sum_sq / count), qvel_stddev, 0.25 * qvel_stddev);
+}
+
 }  // namespace tla::testing

@@ -65,6 +65,9 @@ class MujocoEnv : public Env {
   // The locomotion observation: qpos from index first_qpos on, then qvel clipped to
   // +-velocity_clip (infinity: unclipped).
   Vector positions_and_velocities(int first_qpos, double velocity_clip) const;
+  // The locomotion reward: forward speed of qpos[0] over the step, plus alive_bonus, minus
+  // control_weight * sum(a^2).
+  double forward_reward(const Vector& action, double position_before, double alive_bonus, double control_weight) const;
   mjModel_* mutable_model() { return model_.get(); }
   mjData_* mutable_data() { return data_.get(); }
   Rng& rng() { return rng_; }

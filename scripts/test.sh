@@ -5,6 +5,9 @@ here="$(dirname "${BASH_SOURCE[0]}")"
 "$here/install.sh"
 "$here/build.sh" tests
 source "$here/env.sh"
+# catkin's setup scripts read unset variables
+set +u
 source "$workspace_root/devel/setup.bash"
+set -u
 cd "$workspace_root/build"
 ctest --output-on-failure

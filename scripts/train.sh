@@ -14,7 +14,10 @@ esac
 "$here/install.sh"
 "$here/build.sh"
 source "$here/env.sh"
+# catkin's setup scripts read unset variables
+set +u
 source "$workspace_root/devel/setup.bash"
+set -u
 
 env_name=Pendulum-v1 algo=tla seed=0 run_dir=""
 for arg in "$@"; do

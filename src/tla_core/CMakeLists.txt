@@ -79,7 +79,7 @@ install(TARGETS tla_core tla_train env_benchmark
 install(DIRECTORY include/tla_core DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  set(TLA_CORE_TESTS common/rng envs/pendulum envs/mountain_car envs/decision_budget envs/gridworld envs/inverted_pendulum envs/inverted_double_pendulum envs/hopper envs/walker2d envs/half_cheetah envs/ant envs/lunar_lander nn/mlp nn/adam replay/replay_buffer agents/td3 agents/gate_q
+  set(TLA_CORE_TESTS common/rng envs/env envs/pendulum envs/mountain_car envs/decision_budget envs/gridworld envs/inverted_pendulum envs/inverted_double_pendulum envs/hopper envs/walker2d envs/half_cheetah envs/ant envs/lunar_lander nn/mlp nn/adam replay/replay_buffer agents/td3 agents/gate_q
       agents/actor_policy tla/switch tla/transition_builder tla/learner metrics/episode_metrics
       run/sim_driver run/train_config run/trainer)
   foreach(test_path ${TLA_CORE_TESTS})

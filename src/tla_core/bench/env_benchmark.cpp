@@ -33,7 +33,7 @@ void env_step(benchmark::State& state, const std::string& name) {
   const tla::Vector action = random_action(*env, rng);
   int steps = 0;
   for (auto _ : state) {
-    const tla::StepResult r = env->step(action);
+    const tla::StepResult& r = env->step(action);
     benchmark::DoNotOptimize(r.reward);
     if (++steps == tla::MujocoEnv::kMaxSteps) {
       env->reset(0);

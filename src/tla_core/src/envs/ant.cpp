@@ -19,15 +19,13 @@ void Ant::after_physics() { mj_rnePostConstraint(model(), mutable_data()); }
 
 double Ant::forward_position() const { return data()->xpos[3 * torso_]; }
 
-Vector Ant::observe() const {
+void Ant::observe(Vector& out) const {
   const mjData* d = data();
   const int nq = model()->nq, nv = model()->nv, forces = 6 * model()->nbody;
-  Vector obs(nq - 2 + nv + forces);
   int k = 0;
-  for (int i = 2; i < nq; ++i) obs[k++] = static_cast<float>(d->qpos[i]);
-  for (int i = 0; i < nv; ++i) obs[k++] = static_cast<float>(d->qvel[i]);
-  for (int i = 0; i < forces; ++i) obs[k++] = static_cast<float>(clipped_force(d->cfrc_ext[i]));
-  return obs;
+  for (int i = 2; i < nq; ++i) out[k++] = static_cast<float>(d->qpos[i]);
+  for (int i = 0; i < nv; ++i) out[k++] = static_cast<float>(d->qvel[i]);
+  for (int i = 0; i < forces; ++i) out[k++] = static_cast<float>(clipped_force(d->cfrc_ext[i]));
 }
 
 MujocoEnv::Outcome Ant::outcome(const Vector& action, double position_before) const {

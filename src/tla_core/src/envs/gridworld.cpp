@@ -72,14 +72,16 @@ Vector Gridworld::reset() {
   row_ = start_row_;
   col_ = start_col_;
   steps_ = 0;
-  return observe();
+  Vector obs;
+  observe(obs);
+  return obs;
 }
 
 bool Gridworld::free(int row, int col) const {
   return row >= 0 && row < height_ && col >= 0 && col < width_ && layout_.rows[row][col] != '#';
 }
 
-StepResult Gridworld::step(const Vector& action) {
+const StepResult& Gridworld::step(const Vector& action) {
   validate_action(action, action_spec_);
   const float index = action[0];
   if (index != std::floor(index) || index < 0.0f || index > 3.0f) {
@@ -93,11 +95,11 @@ StepResult Gridworld::step(const Vector& action) {
     col_ = col;
   }
   ++steps_;
-  StepResult result;
+  StepResult& result = result_;
   result.reward = -1.0;
   result.terminal = layout_.rows[row_][col_] == 'G';
   result.truncated = !result.terminal && steps_ >= kMaxSteps;
-  result.observation = observe();
+  observe(result.observation);
   return result;
 }
 
@@ -124,10 +126,9 @@ int Gridworld::shortest_path() const {
   return -1;
 }
 
-Vector Gridworld::observe() const {
-  Vector obs(2);
-  obs << static_cast<float>(row_), static_cast<float>(col_);
-  return obs;
+void Gridworld::observe(Vector& out) const {
+  out.resize(2);
+  out << static_cast<float>(row_), static_cast<float>(col_);
 }
 
 }  // namespace tla

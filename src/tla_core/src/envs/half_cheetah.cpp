@@ -8,7 +8,9 @@ namespace tla {
 
 HalfCheetah::HalfCheetah() : MujocoEnv("HalfCheetah-v2", "half_cheetah.xml", 5, 17) {}
 
-Vector HalfCheetah::observe() const { return positions_and_velocities(1, std::numeric_limits<double>::infinity()); }
+void HalfCheetah::observe(Vector& out) const {
+  positions_and_velocities(1, std::numeric_limits<double>::infinity(), out);
+}
 
 MujocoEnv::Outcome HalfCheetah::outcome(const Vector& action, double position_before) const {
   Outcome o;

@@ -8,7 +8,7 @@ namespace tla {
 
 Hopper::Hopper() : MujocoEnv("Hopper-v2", "hopper.xml", 4, 11) {}
 
-Vector Hopper::observe() const { return positions_and_velocities(1, 10.0); }
+void Hopper::observe(Vector& out) const { positions_and_velocities(1, 10.0, out); }
 
 MujocoEnv::Outcome Hopper::outcome(const Vector& action, double position_before) const {
   const mjData* d = data();

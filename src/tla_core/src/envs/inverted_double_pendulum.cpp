@@ -10,15 +10,13 @@ namespace tla {
 InvertedDoublePendulum::InvertedDoublePendulum()
     : MujocoEnv("InvertedDoublePendulum-v2", "inverted_double_pendulum.xml", 5, 11) {}
 
-Vector InvertedDoublePendulum::observe() const {
+void InvertedDoublePendulum::observe(Vector& out) const {
   const mjData* d = data();
   const auto clip = [](double v) { return static_cast<float>(std::clamp(v, -10.0, 10.0)); };
-  Vector obs(11);
-  obs << static_cast<float>(d->qpos[0]), static_cast<float>(std::sin(d->qpos[1])),
+  out << static_cast<float>(d->qpos[0]), static_cast<float>(std::sin(d->qpos[1])),
       static_cast<float>(std::sin(d->qpos[2])), static_cast<float>(std::cos(d->qpos[1])),
       static_cast<float>(std::cos(d->qpos[2])), clip(d->qvel[0]), clip(d->qvel[1]), clip(d->qvel[2]),
       clip(d->qfrc_constraint[0]), clip(d->qfrc_constraint[1]), clip(d->qfrc_constraint[2]);
-  return obs;
 }
 
 MujocoEnv::Outcome InvertedDoublePendulum::outcome(const Vector&, double) const {

@@ -8,11 +8,9 @@ namespace tla {
 
 InvertedPendulum::InvertedPendulum() : MujocoEnv("InvertedPendulum-v2", "inverted_pendulum.xml", 2, 4) {}
 
-Vector InvertedPendulum::observe() const {
-  Vector obs(4);
-  obs << static_cast<float>(data()->qpos[0]), static_cast<float>(data()->qpos[1]),
+void InvertedPendulum::observe(Vector& out) const {
+  out << static_cast<float>(data()->qpos[0]), static_cast<float>(data()->qpos[1]),
       static_cast<float>(data()->qvel[0]), static_cast<float>(data()->qvel[1]);
-  return obs;
 }
 
 MujocoEnv::Outcome InvertedPendulum::outcome(const Vector&, double) const {

@@ -161,9 +161,9 @@ Vector LunarLander::reset() {
   steps_ = 0;
   // As the original: the first observation is that of one step with the engines off, which
   // also sets the shaping potential the first reward is measured from.
-  const StepResult first = step(Vector::Zero(2));
+  const Vector first = step(Vector::Zero(2)).observation;
   steps_ = 0;
-  return first.observation;
+  return first;
 }
 
 double LunarLander::shaping(const Vector& s) const {
@@ -171,19 +171,18 @@ double LunarLander::shaping(const Vector& s) const {
          100.0 * std::abs(s[4]) + 10.0 * s[6] + 10.0 * s[7];
 }
 
-Vector LunarLander::observe() const {
+void LunarLander::observe(Vector& s) const {
   const b2Vec2 position = lander_->GetPosition();
   const b2Vec2 velocity = lander_->GetLinearVelocity();
-  Vector s(8);
+  s.resize(8);
   s << static_cast<float>((position.x - kWidth / 2.0) / (kWidth / 2.0)),
       static_cast<float>((position.y - (helipad_y_ + kLegDown / kScale)) / (kHeight / 2.0)),
       static_cast<float>(velocity.x * (kWidth / 2.0) / kFps), static_cast<float>(velocity.y * (kHeight / 2.0) / kFps),
       lander_->GetAngle(), static_cast<float>(20.0 * lander_->GetAngularVelocity() / kFps),
       contacts_->leg_contact[0] ? 1.0f : 0.0f, contacts_->leg_contact[1] ? 1.0f : 0.0f;
-  return s;
 }
 
-StepResult LunarLander::step(const Vector& action) {
+const StepResult& LunarLander::step(const Vector& action) {
   validate_action(action, action_spec_);
   const double main = std::clamp(static_cast<double>(action[0]), -1.0, 1.0);
   const double lateral = std::clamp(static_cast<double>(action[1]), -1.0, 1.0);
@@ -215,8 +214,9 @@ StepResult LunarLander::step(const Vector& action) {
   world_->Step(static_cast<float>(1.0 / kFps), 6 * 30, 2 * 30);
   ++steps_;
 
-  StepResult result;
-  result.observation = observe();
+  StepResult& result = result_;
+  result.terminal = false;
+  observe(result.observation);
   const double potential = shaping(result.observation);
   result.reward = potential - prev_shaping_ - 0.30 * main_power - 0.03 * side_power;
   prev_shaping_ = potential;

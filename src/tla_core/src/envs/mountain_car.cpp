@@ -23,7 +23,9 @@ Vector MountainCar::reset() {
   position_ = rng_.uniform(-0.6, -0.4);
   velocity_ = 0.0;
   steps_ = 0;
-  return observe();
+  Vector obs;
+  observe(obs);
+  return obs;
 }
 
 void MountainCar::set_state(double position, double velocity) {
@@ -31,7 +33,7 @@ void MountainCar::set_state(double position, double velocity) {
   velocity_ = velocity;
 }
 
-StepResult MountainCar::step(const Vector& action) {
+const StepResult& MountainCar::step(const Vector& action) {
   validate_action(action, action_spec_);
   const double a = static_cast<double>(action[0]);
   const double force = std::clamp(a, -1.0, 1.0);
@@ -39,19 +41,18 @@ StepResult MountainCar::step(const Vector& action) {
   position_ = std::clamp(position_ + velocity_, kMinPosition, kMaxPosition);
   if (position_ == kMinPosition && velocity_ < 0.0) velocity_ = 0.0;  // the left wall stops the car
   ++steps_;
-  StepResult result;
+  StepResult& result = result_;
   result.terminal = position_ >= kGoalPosition && velocity_ >= kGoalVelocity;
   // The control cost uses the action as given, before clipping (as Gym does).
   result.reward = (result.terminal ? 100.0 : 0.0) - 0.1 * a * a;
   result.truncated = !result.terminal && steps_ >= kMaxSteps;
-  result.observation = observe();
+  observe(result.observation);
   return result;
 }
 
-Vector MountainCar::observe() const {
-  Vector obs(2);
-  obs << static_cast<float>(position_), static_cast<float>(velocity_);
-  return obs;
+void MountainCar::observe(Vector& out) const {
+  out.resize(2);
+  out << static_cast<float>(position_), static_cast<float>(velocity_);
 }
 
 }  // namespace tla

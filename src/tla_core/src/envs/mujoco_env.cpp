@@ -36,6 +36,7 @@ MujocoEnv::MujocoEnv(std::string name, const std::string& model_file, int frame_
   }
   observation_spec_.low = Vector::Constant(observation_size, -INFINITY);
   observation_spec_.high = Vector::Constant(observation_size, INFINITY);
+  result_.observation = Vector::Zero(observation_size);
 }
 
 MujocoEnv::~MujocoEnv() = default;
@@ -52,7 +53,9 @@ Vector MujocoEnv::reset() {
   add_reset_noise();
   mj_forward(model_.get(), data_.get());
   steps_ = 0;
-  return observe();
+  Vector obs = Vector::Zero(observation_spec_.size());
+  observe(obs);
+  return obs;
 }
 
 void MujocoEnv::add_uniform_noise_to_state(double scale) {
@@ -65,14 +68,12 @@ void MujocoEnv::add_uniform_normal_noise_to_state(double qpos_scale, double qvel
   for (int i = 0; i < model_->nv; ++i) data_->qvel[i] = rng_.normal(0.0, qvel_stddev);
 }
 
-Vector MujocoEnv::positions_and_velocities(int first_qpos, double velocity_clip) const {
+void MujocoEnv::positions_and_velocities(int first_qpos, double velocity_clip, Vector& out) const {
   const int nq = model_->nq, nv = model_->nv;
-  Vector obs(nq - first_qpos + nv);
-  for (int i = first_qpos; i < nq; ++i) obs[i - first_qpos] = static_cast<float>(data_->qpos[i]);
+  for (int i = first_qpos; i < nq; ++i) out[i - first_qpos] = static_cast<float>(data_->qpos[i]);
   for (int i = 0; i < nv; ++i) {
-    obs[nq - first_qpos + i] = static_cast<float>(std::clamp(data_->qvel[i], -velocity_clip, velocity_clip));
+    out[nq - first_qpos + i] = static_cast<float>(std::clamp(data_->qvel[i], -velocity_clip, velocity_clip));
   }
-  return obs;
 }
 
 double MujocoEnv::forward_reward(const Vector& action, double position_before, double alive_bonus,
@@ -95,7 +96,7 @@ void MujocoEnv::set_state(const Eigen::VectorXd& qpos, const Eigen::VectorXd& qv
   mj_forward(model_.get(), data_.get());
 }
 
-StepResult MujocoEnv::step(const Vector& action) {
+const StepResult& MujocoEnv::step(const Vector& action) {
   validate_action(action, action_spec_);
   const double position_before = forward_position();
   for (int i = 0; i < model_->nu; ++i) data_->ctrl[i] = static_cast<double>(action[i]);
@@ -103,8 +104,8 @@ StepResult MujocoEnv::step(const Vector& action) {
   after_physics();
   ++steps_;
   const Outcome o = outcome(action, position_before);
-  StepResult result;
-  result.observation = observe();
+  StepResult& result = result_;
+  observe(result.observation);
   result.reward = o.reward;
   result.terminal = o.terminal;
   result.truncated = !o.terminal && steps_ >= kMaxSteps;

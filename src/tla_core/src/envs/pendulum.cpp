@@ -33,7 +33,9 @@ Vector Pendulum::reset() {
   theta_ = rng_.uniform(-M_PI, M_PI);
   theta_dot_ = rng_.uniform(-1.0, 1.0);
   steps_ = 0;
-  return observe();
+  Vector obs;
+  observe(obs);
+  return obs;
 }
 
 void Pendulum::set_state(double theta, double theta_dot) {
@@ -41,7 +43,7 @@ void Pendulum::set_state(double theta, double theta_dot) {
   theta_dot_ = theta_dot;
 }
 
-StepResult Pendulum::step(const Vector& action) {
+const StepResult& Pendulum::step(const Vector& action) {
   validate_action(action, action_spec_);
   const double u = std::clamp(static_cast<double>(action[0]), -kMaxTorque, kMaxTorque);
   const double cost = std::pow(angle_normalize(theta_), 2) + 0.1 * theta_dot_ * theta_dot_ + 0.001 * u * u;
@@ -49,19 +51,17 @@ StepResult Pendulum::step(const Vector& action) {
   theta_dot_ = std::clamp(theta_dot_ + accel * kDt, -kMaxSpeed, kMaxSpeed);
   theta_ = theta_ + theta_dot_ * kDt;
   ++steps_;
-  StepResult result;
-  result.observation = observe();
+  StepResult& result = result_;
+  observe(result.observation);
   result.reward = -cost;
   result.terminal = false;
   result.truncated = steps_ >= kMaxSteps;
   return result;
 }
 
-Vector Pendulum::observe() const {
-  Vector obs(3);
-  obs << static_cast<float>(std::cos(theta_)), static_cast<float>(std::sin(theta_)),
-      static_cast<float>(theta_dot_);
-  return obs;
+void Pendulum::observe(Vector& out) const {
+  out.resize(3);
+  out << static_cast<float>(std::cos(theta_)), static_cast<float>(std::sin(theta_)), static_cast<float>(theta_dot_);
 }
 
 }  // namespace tla

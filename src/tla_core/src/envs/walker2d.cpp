@@ -6,7 +6,7 @@ namespace tla {
 
 Walker2d::Walker2d() : MujocoEnv("Walker2d-v2", "walker2d.xml", 4, 17) {}
 
-Vector Walker2d::observe() const { return positions_and_velocities(1, 10.0); }
+void Walker2d::observe(Vector& out) const { positions_and_velocities(1, 10.0, out); }
 
 MujocoEnv::Outcome Walker2d::outcome(const Vector& action, double position_before) const {
   const mjData* d = data();

@@ -12,7 +12,7 @@ class Ant final : public MujocoEnv {
   Ant();
 
  protected:
-  Vector observe() const override;
+  void observe(Vector& out) const override;
   Outcome outcome(const Vector& action, double position_before) const override;
   double forward_position() const override;
   void add_reset_noise() override;

@@ -39,8 +39,9 @@ class Env {
   virtual Vector reset(std::uint64_t seed) = 0;
   // Resets, continuing the env's random stream.
   virtual Vector reset() = 0;
-  // Throws InvalidInput for an action of the wrong size or with non-finite entries.
-  virtual StepResult step(const Vector& action) = 0;
+  // Throws InvalidInput for an action of the wrong size or with non-finite entries. The result
+  // lives in the env and is overwritten by the next step: stepping allocates nothing.
+  virtual const StepResult& step(const Vector& action) = 0;
 };
 
 // Checks an action against a spec; throws InvalidInput naming what is wrong.

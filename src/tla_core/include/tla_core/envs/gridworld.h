@@ -38,7 +38,7 @@ class Gridworld final : public Env {
   int discrete_actions() const override { return 4; }
   Vector reset(std::uint64_t seed) override;
   Vector reset() override;
-  StepResult step(const Vector& action) override;
+  const StepResult& step(const Vector& action) override;
 
   const GridLayout& layout() const { return layout_; }
   int state_count() const { return width_ * height_; }
@@ -48,7 +48,7 @@ class Gridworld final : public Env {
 
  private:
   bool free(int row, int col) const;
-  Vector observe() const;
+  void observe(Vector& out) const;
 
   GridLayout layout_;
   int width_ = 0;
@@ -58,6 +58,7 @@ class Gridworld final : public Env {
   int steps_ = 0;
   BoxSpec observation_spec_;
   BoxSpec action_spec_;
+  StepResult result_;
 };
 
 }  // namespace tla

@@ -10,7 +10,7 @@ class InvertedDoublePendulum final : public MujocoEnv {
   InvertedDoublePendulum();
 
  protected:
-  Vector observe() const override;
+  void observe(Vector& out) const override;
   Outcome outcome(const Vector& action, double position_before) const override;
   void add_reset_noise() override;
 };

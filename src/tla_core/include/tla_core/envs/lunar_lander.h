@@ -37,7 +37,7 @@ class LunarLander final : public Env {
   double dt() const override { return 1.0 / kFps; }
   Vector reset(std::uint64_t seed) override;
   Vector reset() override;
-  StepResult step(const Vector& action) override;
+  const StepResult& step(const Vector& action) override;
 
   // For tests.
   double helipad_y() const { return helipad_y_; }
@@ -50,11 +50,12 @@ class LunarLander final : public Env {
 
  private:
   void build_world();
-  Vector observe() const;
+  void observe(Vector& out) const;
   double shaping(const Vector& state) const;
 
   BoxSpec observation_spec_;
   BoxSpec action_spec_;
+  StepResult result_;
   Rng rng_{0};
   std::unique_ptr<ContactListener> contacts_;
   std::unique_ptr<b2World> world_;

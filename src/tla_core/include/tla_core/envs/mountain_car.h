@@ -26,7 +26,7 @@ class MountainCar final : public Env {
   double dt() const override { return 1.0; }
   Vector reset(std::uint64_t seed) override;
   Vector reset() override;
-  StepResult step(const Vector& action) override;
+  const StepResult& step(const Vector& action) override;
 
   // For tests: place the car in a known state.
   void set_state(double position, double velocity);
@@ -34,10 +34,11 @@ class MountainCar final : public Env {
   double velocity() const { return velocity_; }
 
  private:
-  Vector observe() const;
+  void observe(Vector& out) const;
 
   BoxSpec observation_spec_;
   BoxSpec action_spec_;
+  StepResult result_;
   Rng rng_{0};
   double position_ = 0.0;
   double velocity_ = 0.0;

@@ -31,7 +31,7 @@ class MujocoEnv : public Env {
   double dt() const override;
   Vector reset(std::uint64_t seed) override;
   Vector reset() override;
-  StepResult step(const Vector& action) override;
+  const StepResult& step(const Vector& action) override;
 
   static constexpr int kMaxSteps = 1000;
   const mjModel_* model() const { return model_.get(); }
@@ -48,7 +48,8 @@ class MujocoEnv : public Env {
     double reward = 0.0;
     bool terminal = false;
   };
-  virtual Vector observe() const = 0;
+  // Writes the observation into out (already of the observation size).
+  virtual void observe(Vector& out) const = 0;
   // Called with the data after the frame_skip physics steps; `before` holds qpos[0] and the
   // subclass's own pre-step reading (see pre_step_position).
   virtual Outcome outcome(const Vector& action, double position_before) const = 0;
@@ -64,7 +65,7 @@ class MujocoEnv : public Env {
   void add_uniform_normal_noise_to_state(double qpos_scale, double qvel_stddev);
   // The locomotion observation: qpos from index first_qpos on, then qvel clipped to
   // +-velocity_clip (infinity: unclipped).
-  Vector positions_and_velocities(int first_qpos, double velocity_clip) const;
+  void positions_and_velocities(int first_qpos, double velocity_clip, Vector& out) const;
   // The locomotion reward: forward speed of qpos[0] over the step, plus alive_bonus, minus
   // control_weight * sum(a^2).
   double forward_reward(const Vector& action, double position_before, double alive_bonus, double control_weight) const;
@@ -89,6 +90,7 @@ class MujocoEnv : public Env {
   std::unique_ptr<mjData_, DataDeleter> data_;
   Rng rng_{0};
   int steps_ = 0;
+  StepResult result_;
 };
 
 }  // namespace tla

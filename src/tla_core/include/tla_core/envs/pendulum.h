@@ -24,7 +24,7 @@ class Pendulum final : public Env {
   double dt() const override { return kDt; }
   Vector reset(std::uint64_t seed) override;
   Vector reset() override;
-  StepResult step(const Vector& action) override;
+  const StepResult& step(const Vector& action) override;
 
   // For tests: place the pendulum in a known state.
   void set_state(double theta, double theta_dot);
@@ -32,10 +32,11 @@ class Pendulum final : public Env {
   double theta_dot() const { return theta_dot_; }
 
  private:
-  Vector observe() const;
+  void observe(Vector& out) const;
 
   BoxSpec observation_spec_;
   BoxSpec action_spec_;
+  StepResult result_;
   Rng rng_{0};
   double theta_ = 0.0;
   double theta_dot_ = 0.0;

@@ -11,7 +11,7 @@ class Walker2d final : public MujocoEnv {
   Walker2d();
 
  protected:
-  Vector observe() const override;
+  void observe(Vector& out) const override;
   Outcome outcome(const Vector& action, double position_before) const override;
 };
 

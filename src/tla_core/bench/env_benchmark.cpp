@@ -73,8 +73,9 @@ class RatioReporter : public benchmark::ConsoleReporter {
   void ReportRuns(const std::vector<Run>& runs) override {
     ConsoleReporter::ReportRuns(runs);
     for (const Run& run : runs) {
+      if (run.aggregate_name != "median") continue;
       const auto it = run.counters.find("items_per_second");
-      if (it != run.counters.end()) rates_[run.benchmark_name()] = it->second.value;
+      if (it != run.counters.end()) rates_[run.run_name.function_name] = it->second.value;
     }
   }
   void print_ratios() const {
@@ -95,8 +96,13 @@ class RatioReporter : public benchmark::ConsoleReporter {
 
 int main(int argc, char** argv) {
   for (const char* name : kEnvs) {
-    benchmark::RegisterBenchmark((std::string("raw_mj_step/") + name).c_str(), raw_mj_step, std::string(name));
-    benchmark::RegisterBenchmark((std::string("env_step/") + name).c_str(), env_step, std::string(name));
+    // Medians of 5 repetitions: this machine's speed varies from run to run.
+    benchmark::RegisterBenchmark((std::string("raw_mj_step/") + name).c_str(), raw_mj_step, std::string(name))
+        ->Repetitions(5)
+        ->ReportAggregatesOnly(true);
+    benchmark::RegisterBenchmark((std::string("env_step/") + name).c_str(), env_step, std::string(name))
+        ->Repetitions(5)
+        ->ReportAggregatesOnly(true);
   }
   benchmark::Initialize(&argc, argv);
   RatioReporter reporter;

@@ -194,7 +194,7 @@ void TrainConfig::load_yaml_file(const std::string& path) {
 
 void TrainConfig::validate() const {
   const auto task = make_env(env);  // throws with the list of known envs
-  if (algo != "tla") throw InvalidInput("algo: expected 'tla', got '" + algo + "'");
+  algorithm_from_string(algo);  // throws listing the known algorithms
   if (task->discrete_actions() > 0) {
     throw InvalidInput("env: '" + env + "' has " + std::to_string(task->discrete_actions()) +
                        " discrete actions; algo 'tla' expects a continuous action space (the gridworlds are for the "
@@ -232,6 +232,8 @@ std::string TrainConfig::to_yaml() const {
 
 LearnerConfig TrainConfig::learner_config(float max_action) const {
   LearnerConfig c;
+  const Algorithm algorithm = algorithm_from_string(algo);
+  c.layers = layers_of(algorithm);
   c.td3.hidden = hidden;
   c.td3.learning_rate = static_cast<float>(learning_rate);
   c.td3.discount = static_cast<float>(discount);
@@ -244,9 +246,10 @@ LearnerConfig TrainConfig::learner_config(float max_action) const {
   c.gate.discount = static_cast<float>(discount);
   c.gate.polyak = static_cast<float>(polyak);
   c.gate.target = gate_target_from_string(gate_target);
-  c.rewards.slow_period = slow_period;
-  c.rewards.energy_penalty = energy_penalty;
-  c.rewards.consistency_penalty = consistency_penalty;
+  // The decision penalties belong to the gate: TD3 and TD3-EA learn from the env reward alone.
+  c.rewards.slow_period = window_period(algorithm, slow_period);
+  c.rewards.energy_penalty = algorithm == Algorithm::kTla ? energy_penalty : 0.0;
+  c.rewards.consistency_penalty = algorithm == Algorithm::kTla ? consistency_penalty : 0.0;
   c.rewards.max_action = max_action;
   c.rewards.zero_slow_action_when_fast = zero_slow_action_when_fast;
   c.batch_size = batch_size;

@@ -8,8 +8,21 @@
 
 namespace tla {
 
-MacCosts mac_costs(const Mlp& slow_actor, const Mlp& gate, const Mlp& fast_actor) {
-  return MacCosts{slow_actor.macs_per_sample(), gate.macs_per_sample(), fast_actor.macs_per_sample()};
+MacCosts mac_costs(const Mlp& slow_actor, const Mlp& gate, const Mlp& fast_actor, const Layers& layers) {
+  return MacCosts{layers.slow ? slow_actor.macs_per_sample() : 0, layers.gate ? gate.macs_per_sample() : 0,
+                  layers.fast ? fast_actor.macs_per_sample() : 0};
+}
+
+WindowChoice choose_window(Algorithm algorithm, const Observation& obs, const Layers& layers, int action_dim,
+                           ActorPolicy& slow_policy, const Mlp& slow_actor, GatePolicy& gate_policy, const Mlp& gate) {
+  WindowChoice choice;
+  choice.slow_action = layers.slow ? slow_policy.act(slow_actor, obs.state, obs.mode) : Vector::Zero(action_dim);
+  if (layers.gate) {
+    choice.gate = gate_policy.choose(gate, obs.state, choice.slow_action, obs.mode);
+  } else {
+    choice.gate.open = fixed_gate(algorithm);
+  }
+  return choice;
 }
 
 Trainer::Trainer(const TrainConfig& config, const std::string& run_dir) : config_(config) {
@@ -21,8 +34,12 @@ Trainer::Trainer(const TrainConfig& config, const std::string& run_dir) : config
   const float max_action = train_env->action_spec().high[0];
   learner_ = std::make_unique<TlaLearner>(state_dim, action_dim, max_action, config_.learner_config(max_action),
                                           config_.seed);
+  algorithm_ = algorithm_from_string(config_.algo);
+  layers_ = layers_of(algorithm_);
+  action_dim_ = action_dim;
   switch_ = std::make_unique<TlaSwitch>(
-      config_.slow_period, mac_costs(learner_->slow_actor(), learner_->gate_network(), learner_->fast_actor()));
+      window_period(algorithm_, config_.slow_period),
+      mac_costs(learner_->slow_actor(), learner_->gate_network(), learner_->fast_actor(), layers_));
   const auto noise = static_cast<float>(config_.exploration_noise);
   slow_policy_ = std::make_unique<ActorPolicy>(action_dim, max_action, noise, Rng(config_.seed, streams::kSlowPolicy));
   fast_policy_ = std::make_unique<ActorPolicy>(action_dim, max_action, noise, Rng(config_.seed, streams::kFastPolicy));
@@ -35,10 +52,10 @@ Trainer::Trainer(const TrainConfig& config, const std::string& run_dir) : config
 }
 
 ExecutedAction Trainer::act(const Observation& obs) {
-  if (is_window_start(obs.step, config_.slow_period)) {
-    const Vector slow_action = slow_policy_->act(learner_->slow_actor(), obs.state, obs.mode);
-    const GateChoice gate = gate_policy_->choose(learner_->gate_network(), obs.state, slow_action, obs.mode);
-    switch_->begin_window(obs, slow_action, gate.open);
+  if (is_window_start(obs.step, switch_->slow_period())) {
+    const WindowChoice choice = choose_window(algorithm_, obs, layers_, action_dim_, *slow_policy_, learner_->slow_actor(),
+                                              *gate_policy_, learner_->gate_network());
+    switch_->begin_window(obs, choice.slow_action, choice.gate.open);
   }
   if (switch_->fast_active(obs)) {
     const Vector fast_action = fast_policy_->act(learner_->fast_actor(), obs.state, obs.mode);

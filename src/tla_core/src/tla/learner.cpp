@@ -32,9 +32,10 @@ TlaLearner::TlaLearner(int state_dim, int action_dim, float max_action, const Le
       fast_(state_dim, action_dim, max_action, config.td3, Rng(seed, "learner/fast/init"),
             Rng(seed, "learner/fast/target_noise")),
       gate_(state_dim, action_dim, config.gate, Rng(seed, "learner/gate/init")),
-      slow_buffer_(state_dim, action_dim, config.replay_capacity),
-      fast_buffer_(state_dim, action_dim, config.replay_capacity),
-      gate_buffer_(state_dim, action_dim, config.replay_capacity),
+      // An agent that does not learn keeps a one-slot buffer, not a million.
+      slow_buffer_(state_dim, action_dim, config.layers.slow ? config.replay_capacity : 1),
+      fast_buffer_(state_dim, action_dim, config.layers.fast ? config.replay_capacity : 1),
+      gate_buffer_(state_dim, action_dim, config.layers.gate ? config.replay_capacity : 1),
       slow_sampler_(seed, "learner/slow/replay"),
       fast_sampler_(seed, "learner/fast/replay"),
       gate_sampler_(seed, "learner/gate/replay"),
@@ -82,22 +83,29 @@ void TlaLearner::observe(const StepRecord& record) {
   const auto store = [](ReplayBuffer& buffer, const LearningTransition& t) {
     buffer.add(t.state, t.action, t.next_state, t.reward, t.done, t.choice);
   };
-  store(fast_buffer_, built.fast);
-  for (const auto& t : built.slow) store(slow_buffer_, t);
-  for (const auto& t : built.gate) store(gate_buffer_, t);
+  const Layers& layers = config_.layers;
+  if (layers.fast) store(fast_buffer_, built.fast);
+  if (layers.slow) {
+    for (const auto& t : built.slow) store(slow_buffer_, t);
+  }
+  if (layers.gate) {
+    for (const auto& t : built.gate) store(gate_buffer_, t);
+  }
   ++stats_.transitions;
 
   if (record.total_step < config_.start_steps) return;
-  if (slow_buffer_.size() > 0) {
+  if (layers.slow && slow_buffer_.size() > 0) {
     slow_buffer_.sample(config_.batch_size, slow_sampler_, batch_);
     slow_.update(batch_);
   }
-  if (gate_buffer_.size() > 0) {
+  if (layers.gate && gate_buffer_.size() > 0) {
     gate_buffer_.sample(config_.batch_size, gate_sampler_, batch_);
     gate_.update(batch_, slow_);
   }
-  fast_buffer_.sample(config_.batch_size, fast_sampler_, batch_);
-  fast_.update(batch_);
+  if (layers.fast) {
+    fast_buffer_.sample(config_.batch_size, fast_sampler_, batch_);
+    fast_.update(batch_);
+  }
   ++stats_.updates;
   stats_.slow = slow_.last_losses();
   stats_.fast = fast_.last_losses();

@@ -29,6 +29,8 @@ class SlowPolicyNode {
 
  private:
   void on_observation(const tla_msgs::Observation::ConstPtr& msg) {
+    // Without a slow layer (TD3) the node stays in the graph but never acts.
+    if (!layers_.slow) return;
     if (!msg->act || !tla::is_window_start(static_cast<int>(msg->step), config_.train.slow_period)) return;
     try {
       pending_ = from_msg(*msg, config_.state_dim);
@@ -53,6 +55,7 @@ class SlowPolicyNode {
   }
 
   NodeConfig config_;
+  tla::Layers layers_ = tla::layers_of(tla::algorithm_from_string(config_.train.algo));
   tla::ActorPolicy policy_;
   WeightsCache weights_;
   std::optional<tla::Observation> pending_;

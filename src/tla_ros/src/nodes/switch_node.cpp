@@ -26,7 +26,10 @@ class SwitchNode {
   explicit SwitchNode(ros::NodeHandle& nh)
       : config_(load_node_config(nh)),
         gate_policy_(static_cast<float>(config_.train.gate_epsilon), tla::Rng(config_.train.seed, tla::streams::kSwitch)),
-        switch_(config_.train.slow_period, tla::mac_costs(actor_shape(config_), gate_shape(config_), actor_shape(config_))),
+        algorithm_(tla::algorithm_from_string(config_.train.algo)),
+        layers_(tla::layers_of(algorithm_)),
+        switch_(tla::window_period(algorithm_, config_.train.slow_period),
+                tla::mac_costs(actor_shape(config_), gate_shape(config_), actor_shape(config_), layers_)),
         weights_(nh, "weights/gate", gate_shape(config_), [this] { advance(); }) {
     action_pub_ = nh.advertise<tla_msgs::Action>("action", 100);
     gate_pub_ = nh.advertise<tla_msgs::GateState>("gate", 100);
@@ -86,12 +89,18 @@ class SwitchNode {
     const StepKey key{obs.episode, static_cast<std::uint32_t>(obs.step)};
     if (!gate_published_) {
       tla::GateChoice choice;
-      const bool window_start = tla::is_window_start(obs.step, config_.train.slow_period);
+      const bool window_start = tla::is_window_start(obs.step, switch_.slow_period());
       if (window_start) {
-        const tla::Vector* slow = slow_actions_.find(key);
+        // Without a slow layer the window holds zeros; without a gate its choice is fixed.
+        const tla::Vector no_slow_action = tla::Vector::Zero(config_.action_dim);
+        const tla::Vector* slow = layers_.slow ? slow_actions_.find(key) : &no_slow_action;
         if (slow == nullptr) return;
-        if (obs.mode != tla::ActMode::kWarmup && !weights_.ready_for(obs.weights_version)) return;
-        choice = gate_policy_.choose(weights_.network(), obs.state, *slow, obs.mode);
+        if (layers_.gate) {
+          if (obs.mode != tla::ActMode::kWarmup && !weights_.ready_for(obs.weights_version)) return;
+          choice = gate_policy_.choose(weights_.network(), obs.state, *slow, obs.mode);
+        } else {
+          choice.open = tla::fixed_gate(algorithm_);
+        }
         switch_.begin_window(obs, *slow, choice.open);
         slow_actions_.erase(key);
       } else if (!switch_.has_window(obs)) {
@@ -134,6 +143,8 @@ class SwitchNode {
 
   NodeConfig config_;
   tla::GatePolicy gate_policy_;
+  tla::Algorithm algorithm_;
+  tla::Layers layers_;
   tla::TlaSwitch switch_;
   WeightsCache weights_;
   std::optional<tla::Observation> current_;

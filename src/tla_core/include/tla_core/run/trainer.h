@@ -31,7 +31,17 @@ inline constexpr const char* kFastPolicy = "fast_policy";
 inline constexpr const char* kSwitch = "switch";
 }  // namespace streams
 
-MacCosts mac_costs(const Mlp& slow_actor, const Mlp& gate, const Mlp& fast_actor);
+// MACs of one forward pass of each network the algorithm runs (0 for absent layers).
+MacCosts mac_costs(const Mlp& slow_actor, const Mlp& gate, const Mlp& fast_actor, const Layers& layers);
+
+// What is decided at a window start: the slow action (zeros without a slow layer) and the gate
+// (fixed without a gate). Shared by the trainer and the switch node, so both draw the same numbers.
+struct WindowChoice {
+  Vector slow_action;
+  GateChoice gate;
+};
+WindowChoice choose_window(Algorithm algorithm, const Observation& obs, const Layers& layers, int action_dim,
+                           ActorPolicy& slow_policy, const Mlp& slow_actor, GatePolicy& gate_policy, const Mlp& gate);
 
 class Trainer {
  public:
@@ -45,6 +55,9 @@ class Trainer {
   ExecutedAction act(const Observation& obs);
 
   TrainConfig config_;
+  Algorithm algorithm_ = Algorithm::kTla;
+  Layers layers_;
+  int action_dim_ = 0;
   std::unique_ptr<RunDirectory> run_dir_;
   std::unique_ptr<SimDriver> sim_;
   std::unique_ptr<TlaLearner> learner_;

@@ -8,11 +8,13 @@
 #include "tla_core/agents/gate_q.h"
 #include "tla_core/agents/td3.h"
 #include "tla_core/replay/replay_buffer.h"
+#include "tla_core/tla/algorithm.h"
 #include "tla_core/tla/transition_builder.h"
 
 namespace tla {
 
 struct LearnerConfig {
+  Layers layers;  // which agents learn (and keep a replay buffer)
   Td3Config td3;
   GateConfig gate;
   RewardConfig rewards;

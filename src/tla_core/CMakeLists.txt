@@ -72,8 +72,10 @@ target_link_libraries(tla_train tla_core CLI11::CLI11)
 find_package(benchmark REQUIRED)
 add_executable(env_benchmark bench/env_benchmark.cpp)
 target_link_libraries(env_benchmark tla_core mujoco::mujoco benchmark::benchmark)
+add_executable(learner_benchmark bench/learner_benchmark.cpp)
+target_link_libraries(learner_benchmark tla_core benchmark::benchmark)
 
-install(TARGETS tla_core tla_train env_benchmark
+install(TARGETS tla_core tla_train env_benchmark learner_benchmark
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

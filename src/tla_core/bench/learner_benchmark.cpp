@@ -1,0 +1,214 @@
+// How fast the learner computes, against this machine's own GEMM throughput, for the Pendulum
+// (3 -> 1), Hopper (11 -> 3) and Ant (111 -> 8) shapes with the paper's 400-300 networks:
+//   actor inference for one state, one TD3 update, one gate update, one full TLA step (slow TD3
+//   + gate + fast TD3 on batches of 256), and sgemm on the same matrix shapes.
+// Prints, per shape, the MACs of a TLA step, the MAC/s it achieves and that as a fraction of the
+// GEMM throughput.   rosrun tla_core learner_benchmark
+#include <benchmark/benchmark.h>
+#include <cblas.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "tla_core/agents/gate_q.h"
+#include "tla_core/agents/td3.h"
+#include "tla_core/common/rng.h"
+#include "tla_core/nn/blas_threads.h"
+#include "tla_core/nn/mlp.h"
+
+namespace {
+
+struct Shape {
+  const char* name;
+  int state_dim;
+  int action_dim;
+};
+const Shape kShapes[] = {{"Pendulum", 3, 1}, {"Hopper", 11, 3}, {"Ant", 111, 8}};
+constexpr int kBatch = 256;
+const std::vector<int> kHidden = {400, 300};
+
+tla::Matrix random_matrix(int rows, int cols, tla::Rng& rng) {
+  tla::Matrix m(rows, cols);
+  for (Eigen::Index i = 0; i < m.size(); ++i) m.data()[i] = static_cast<float>(rng.uniform(-1.0, 1.0));
+  return m;
+}
+
+tla::TransitionBatch random_batch(const Shape& shape, tla::Rng& rng) {
+  tla::TransitionBatch b;
+  b.state = random_matrix(shape.state_dim, kBatch, rng);
+  b.action = random_matrix(shape.action_dim, kBatch, rng);
+  b.next_state = random_matrix(shape.state_dim, kBatch, rng);
+  b.reward = random_matrix(1, kBatch, rng);
+  b.not_done = tla::Matrix::Ones(1, kBatch);
+  for (int i = 0; i < kBatch; ++i) b.choice.push_back(static_cast<int>(rng.uniform_int(2)));
+  return b;
+}
+
+// Updates cycle through several batches: one batch repeated would be fitted ever more closely
+// and drive gradients into denormal floats, which time the CPU's slow path instead of the learner.
+std::vector<tla::TransitionBatch> random_batches(const Shape& shape, tla::Rng& rng) {
+  std::vector<tla::TransitionBatch> batches;
+  for (int i = 0; i < 16; ++i) batches.push_back(random_batch(shape, rng));
+  return batches;
+}
+
+std::vector<int> sizes(int in, int out) { return {in, kHidden[0], kHidden[1], out}; }
+
+// Forward MACs of one pass over a batch (biases ignored).
+double forward_macs(const std::vector<int>& layer_sizes) {
+  double macs = 0.0;
+  for (std::size_t l = 0; l + 1 < layer_sizes.size(); ++l) macs += static_cast<double>(layer_sizes[l]) * layer_sizes[l + 1];
+  return macs * kBatch;
+}
+
+// The GEMM work of one TLA step, counted from the passes the updates run (a backward pass is
+// two GEMMs of the forward's size: weight gradient and input gradient).
+//   TD3 update: target actor + 2 target critics forward, 2 critics forward and backward, and
+//   every 2nd update the actor forward, critic forward and backward, actor backward.
+//   Gate update: slow target actor + target critic forward, gate forward and backward.
+double tla_step_macs(const Shape& s) {
+  const double actor = forward_macs(sizes(s.state_dim, s.action_dim));
+  const double critic = forward_macs(sizes(s.state_dim + s.action_dim, 1));
+  const double gate = forward_macs(sizes(s.state_dim + s.action_dim, 2));
+  const double td3 = actor + 2 * critic + 2 * 3 * critic + 0.5 * (3 * actor + 3 * critic);
+  const double gate_update = actor + critic + 3 * gate;
+  return 2 * td3 + gate_update;
+}
+
+void actor_inference(benchmark::State& state, Shape shape) {
+  tla::Rng rng(1);
+  tla::Mlp actor(sizes(shape.state_dim, shape.action_dim), tla::OutputActivation::kTanh, 1.0f);
+  actor.init_uniform(rng);
+  const tla::Vector input = random_matrix(shape.state_dim, 1, rng).col(0);
+  for (auto _ : state) {
+    tla::Vector action = actor.forward(input);
+    benchmark::DoNotOptimize(action.data());
+  }
+}
+
+tla::Td3 make_td3(const Shape& shape, std::uint64_t seed) {
+  tla::Td3Config config;
+  config.hidden = kHidden;
+  return tla::Td3(shape.state_dim, shape.action_dim, 1.0f, config, tla::Rng(seed, "init"), tla::Rng(seed, "noise"));
+}
+
+void td3_update(benchmark::State& state, Shape shape) {
+  tla::Rng rng(2);
+  tla::Td3 td3 = make_td3(shape, 1);
+  const auto batches = random_batches(shape, rng);
+  std::size_t i = 0;
+  for (auto _ : state) td3.update(batches[i++ % batches.size()]);
+}
+
+void gate_update(benchmark::State& state, Shape shape) {
+  tla::Rng rng(3);
+  const tla::Td3 slow = make_td3(shape, 1);
+  tla::GateConfig config;
+  config.hidden = kHidden;
+  tla::GateQ gate(shape.state_dim, shape.action_dim, config, tla::Rng(4));
+  const auto batches = random_batches(shape, rng);
+  std::size_t i = 0;
+  for (auto _ : state) gate.update(batches[i++ % batches.size()], slow);
+}
+
+void tla_step(benchmark::State& state, Shape shape) {
+  tla::Rng rng(5);
+  tla::Td3 slow = make_td3(shape, 1);
+  tla::Td3 fast = make_td3(shape, 2);
+  tla::GateConfig config;
+  config.hidden = kHidden;
+  tla::GateQ gate(shape.state_dim, shape.action_dim, config, tla::Rng(6));
+  const auto batches = random_batches(shape, rng);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const tla::TransitionBatch& batch = batches[i++ % batches.size()];
+    slow.update(batch);
+    gate.update(batch, slow);
+    fast.update(batch);
+  }
+  state.counters["GMAC/s"] = benchmark::Counter(tla_step_macs(shape) * 1e-9, benchmark::Counter::kIsIterationInvariantRate);
+}
+
+// The physical limit: sgemm on the layer shapes of the 400-300 networks at batch 256 (forward
+// products out x B = (out x in)(in x B)), weighted by how often a TLA step uses each.
+void gemm(benchmark::State& state, Shape shape) {
+  tla::Rng rng(7);
+  const std::vector<std::vector<int>> networks = {sizes(shape.state_dim, shape.action_dim),
+                                                  sizes(shape.state_dim + shape.action_dim, 1),
+                                                  sizes(shape.state_dim + shape.action_dim, 2)};
+  struct Product {
+    tla::Matrix w, x, y;
+  };
+  std::vector<Product> products;
+  double macs = 0.0;
+  for (const auto& layer_sizes : networks) {
+    for (std::size_t l = 0; l + 1 < layer_sizes.size(); ++l) {
+      const int in = layer_sizes[l], out = layer_sizes[l + 1];
+      products.push_back({random_matrix(out, in, rng), random_matrix(in, kBatch, rng), tla::Matrix(out, kBatch)});
+      macs += static_cast<double>(in) * out * kBatch;
+    }
+  }
+  for (auto _ : state) {
+    for (Product& p : products) {
+      cblas_sgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, static_cast<int>(p.w.rows()), kBatch,
+                  static_cast<int>(p.w.cols()), 1.0f, p.w.data(), static_cast<int>(p.w.rows()), p.x.data(),
+                  static_cast<int>(p.x.rows()), 0.0f, p.y.data(), static_cast<int>(p.y.rows()));
+    }
+    benchmark::ClobberMemory();
+  }
+  state.counters["GMAC/s"] = benchmark::Counter(macs * 1e-9, benchmark::Counter::kIsIterationInvariantRate);
+}
+
+class SummaryReporter : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    ConsoleReporter::ReportRuns(runs);
+    for (const Run& run : runs) {
+      if (run.aggregate_name != "median") continue;
+      const auto it = run.counters.find("GMAC/s");
+      if (it != run.counters.end()) gmacs_[run.run_name.function_name] = it->second.value;
+    }
+  }
+  void print() const {
+    std::printf("\n%-10s %12s %14s %14s %10s\n", "shape", "TLA GMAC", "TLA GMAC/s", "sgemm GMAC/s", "fraction");
+    for (const Shape& s : kShapes) {
+      const auto step = gmacs_.find(std::string("tla_step/") + s.name);
+      const auto peak = gmacs_.find(std::string("sgemm/") + s.name);
+      if (step == gmacs_.end() || peak == gmacs_.end()) continue;
+      std::printf("%-10s %12.3f %14.1f %14.1f %9.1f%%\n", s.name, tla_step_macs(s) * 1e-9, step->second, peak->second,
+                  100.0 * step->second / peak->second);
+    }
+    const char* core = std::getenv("OPENBLAS_CORETYPE");
+    std::printf("OPENBLAS_CORETYPE=%s, one BLAS thread\n", core ? core : "(unset)");
+  }
+
+ private:
+  std::map<std::string, double> gmacs_;
+};
+
+template <typename Fn>
+void add(const std::string& name, Fn fn, const Shape& shape) {
+  benchmark::RegisterBenchmark(name.c_str(), fn, shape)->Repetitions(3)->ReportAggregatesOnly(true)->Unit(benchmark::kMicrosecond);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  tla::use_default_blas_threads();
+  for (const Shape& shape : kShapes) {
+    const std::string suffix = std::string("/") + shape.name;
+    add("actor_inference" + suffix, actor_inference, shape);
+    add("td3_update" + suffix, td3_update, shape);
+    add("gate_update" + suffix, gate_update, shape);
+    add("tla_step" + suffix, tla_step, shape);
+    add("sgemm" + suffix, gemm, shape);
+  }
+  benchmark::Initialize(&argc, argv);
+  SummaryReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  reporter.print();
+  return 0;
+}

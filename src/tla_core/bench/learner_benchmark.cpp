@@ -132,34 +132,54 @@ void tla_step(benchmark::State& state, Shape shape) {
   state.counters["GMAC/s"] = benchmark::Counter(tla_step_macs(shape) * 1e-9, benchmark::Counter::kIsIterationInvariantRate);
 }
 
-// The physical limit: sgemm on the layer shapes of the 400-300 networks at batch 256 (forward
-// products out x B = (out x in)(in x B)), weighted by how often a TLA step uses each.
+// The physical limit: sgemm on exactly the products of a TLA step. For each layer of each
+// network: the forward product Y = W X, and for a backward pass the weight gradient dW = dY Xᵀ
+// and the input gradient dX = Wᵀ dY, each as often as one TLA step runs them:
+//   actor  4 forward, 1 backward;  critic 10 forward, 5 backward;  gate 1 forward, 1 backward
+// (the same passes tla_step_macs counts).
 void gemm(benchmark::State& state, Shape shape) {
   tla::Rng rng(7);
-  const std::vector<std::vector<int>> networks = {sizes(shape.state_dim, shape.action_dim),
-                                                  sizes(shape.state_dim + shape.action_dim, 1),
-                                                  sizes(shape.state_dim + shape.action_dim, 2)};
-  struct Product {
-    tla::Matrix w, x, y;
+  struct Network {
+    std::vector<int> sizes;
+    int forward;
+    int backward;
   };
-  std::vector<Product> products;
+  const std::vector<Network> networks = {{sizes(shape.state_dim, shape.action_dim), 4, 1},
+                                         {sizes(shape.state_dim + shape.action_dim, 1), 10, 5},
+                                         {sizes(shape.state_dim + shape.action_dim, 2), 1, 1}};
+  struct Layer {
+    tla::Matrix w, x, y, dy, dw, dx;
+    int forward, backward;
+  };
+  std::vector<Layer> layers;
   double macs = 0.0;
-  for (const auto& layer_sizes : networks) {
-    for (std::size_t l = 0; l + 1 < layer_sizes.size(); ++l) {
-      const int in = layer_sizes[l], out = layer_sizes[l + 1];
-      products.push_back({random_matrix(out, in, rng), random_matrix(in, kBatch, rng), tla::Matrix(out, kBatch)});
-      macs += static_cast<double>(in) * out * kBatch;
+  for (const Network& n : networks) {
+    for (std::size_t l = 0; l + 1 < n.sizes.size(); ++l) {
+      const int in = n.sizes[l], out = n.sizes[l + 1];
+      layers.push_back({random_matrix(out, in, rng), random_matrix(in, kBatch, rng), tla::Matrix(out, kBatch),
+                        random_matrix(out, kBatch, rng), tla::Matrix(out, in), tla::Matrix(in, kBatch), n.forward,
+                        n.backward});
+      macs += static_cast<double>(in) * out * kBatch * (n.forward + 2 * n.backward);
     }
   }
   for (auto _ : state) {
-    for (Product& p : products) {
-      cblas_sgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, static_cast<int>(p.w.rows()), kBatch,
-                  static_cast<int>(p.w.cols()), 1.0f, p.w.data(), static_cast<int>(p.w.rows()), p.x.data(),
-                  static_cast<int>(p.x.rows()), 0.0f, p.y.data(), static_cast<int>(p.y.rows()));
+    for (Layer& p : layers) {
+      const int out = static_cast<int>(p.w.rows()), in = static_cast<int>(p.w.cols());
+      for (int k = 0; k < p.forward; ++k) {
+        cblas_sgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, out, kBatch, in, 1.0f, p.w.data(), out, p.x.data(), in,
+                    0.0f, p.y.data(), out);
+      }
+      for (int k = 0; k < p.backward; ++k) {
+        cblas_sgemm(CblasColMajor, CblasNoTrans, CblasTrans, out, in, kBatch, 1.0f, p.dy.data(), out, p.x.data(), in,
+                    0.0f, p.dw.data(), out);
+        cblas_sgemm(CblasColMajor, CblasTrans, CblasNoTrans, in, kBatch, out, 1.0f, p.w.data(), out, p.dy.data(), out,
+                    0.0f, p.dx.data(), in);
+      }
     }
     benchmark::ClobberMemory();
   }
   state.counters["GMAC/s"] = benchmark::Counter(macs * 1e-9, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["GMAC"] = macs * 1e-9;
 }
 
 class SummaryReporter : public benchmark::ConsoleReporter {

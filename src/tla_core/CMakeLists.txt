@@ -39,7 +39,7 @@ add_library(tla_core
   src/envs/registry.cpp
   src/nn/mlp.cpp
   src/nn/adam.cpp
-  src/nn/blas_threads.cpp
+  src/common/process.cpp
   src/replay/replay_buffer.cpp
   src/agents/td3.cpp
   src/agents/gate_q.cpp

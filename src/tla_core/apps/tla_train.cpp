@@ -5,12 +5,12 @@
 #include <filesystem>
 #include <iostream>
 
-#include "tla_core/nn/blas_threads.h"
 #include "tla_core/common/error.h"
+#include "tla_core/common/process.h"
 #include "tla_core/run/trainer.h"
 
 int main(int argc, char** argv) {
-  tla::use_default_blas_threads();
+  tla::configure_process();
   CLI::App app{"Train a temporally layered (TLA) agent in one process."};
   std::string env = "Pendulum-v1";
   std::string algo = "tla";

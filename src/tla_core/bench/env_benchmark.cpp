@@ -10,6 +10,7 @@
 #include <map>
 #include <string>
 
+#include "tla_core/common/process.h"
 #include "tla_core/common/rng.h"
 #include "tla_core/envs/mujoco_env.h"
 #include "tla_core/envs/registry.h"
@@ -95,6 +96,7 @@ class RatioReporter : public benchmark::ConsoleReporter {
 }  // namespace
 
 int main(int argc, char** argv) {
+  tla::configure_process();
   for (const char* name : kEnvs) {
     // Medians of 5 repetitions: this machine's speed varies from run to run.
     benchmark::RegisterBenchmark((std::string("raw_mj_step/") + name).c_str(), raw_mj_step, std::string(name))

@@ -16,7 +16,7 @@
 #include "tla_core/agents/gate_q.h"
 #include "tla_core/agents/td3.h"
 #include "tla_core/common/rng.h"
-#include "tla_core/nn/blas_threads.h"
+#include "tla_core/common/process.h"
 #include "tla_core/nn/mlp.h"
 
 namespace {
@@ -217,7 +217,7 @@ void add(const std::string& name, Fn fn, const Shape& shape) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  tla::use_default_blas_threads();
+  tla::configure_process();
   for (const Shape& shape : kShapes) {
     const std::string suffix = std::string("/") + shape.name;
     add("actor_inference" + suffix, actor_inference, shape);

@@ -8,7 +8,7 @@
 #include <cstdio>
 #include <string>
 
-#include "tla_core/nn/blas_threads.h"
+#include "tla_core/common/process.h"
 #include "tla_core/nn/mlp.h"
 #include "tla_core/run/train_config.h"
 
@@ -32,7 +32,7 @@ tla::Mlp gate_shape(const NodeConfig& config);
 // Runs a node's main: builds the node, reports a configuration error as FATAL and exits 1.
 template <typename Node>
 int run_node(int argc, char** argv, const char* name) {
-  tla::use_default_blas_threads();
+  tla::configure_process();
   // Line-buffered, so progress reaches a log file as it happens when roslaunch output goes to one.
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
   ros::init(argc, argv, name);

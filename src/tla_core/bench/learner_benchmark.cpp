@@ -6,6 +6,7 @@
 // GEMM throughput.   rosrun tla_core learner_benchmark
 #include <benchmark/benchmark.h>
 #include <cblas.h>
+#include <sys/resource.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -18,6 +19,8 @@
 #include "tla_core/common/rng.h"
 #include "tla_core/common/process.h"
 #include "tla_core/nn/mlp.h"
+#include "tla_core/run/train_config.h"
+#include "tla_core/tla/learner.h"
 
 namespace {
 
@@ -209,6 +212,41 @@ class SummaryReporter : public benchmark::ConsoleReporter {
   std::map<std::string, double> gmacs_;
 };
 
+double peak_resident_mib() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
+}
+
+// Peak resident memory of a TLA learner with the Ant shapes and the paper's replay capacity of
+// 1e6, once its replay buffers are full (no updates: start_steps is beyond the fill).
+void report_replay_memory() {
+  const Shape ant = kShapes[2];
+  const double before = peak_resident_mib();
+  // slow_period 1: a window closes every step, so the slow and gate buffers fill as fast as the fast one.
+  tla::TrainConfig config =
+      tla::resolve_config("", {"replay_capacity=1000000", "start_steps=100000000", "slow_period=1"});
+  tla::TlaLearner learner(ant.state_dim, ant.action_dim, 1.0f, config.learner_config(1.0f), 0);
+  tla::Rng rng(8);
+  tla::StepRecord record;
+  record.state = random_matrix(ant.state_dim, 1, rng).col(0);
+  record.next_state = record.state;
+  record.slow_action = random_matrix(ant.action_dim, 1, rng).col(0);
+  record.action = record.slow_action;
+  const std::uint64_t steps = 1000000;
+  for (std::uint64_t t = 0; t < steps; ++t) {
+    record.total_step = t;
+    record.episode = t / 1000;
+    record.step = static_cast<int>(t % 1000);
+    record.truncated = record.step == 999;
+    learner.observe(record);
+  }
+  std::printf("\nreplay memory, Ant shapes (111 -> 8), capacity 1e6, buffers holding %zu / %zu / %zu transitions:\n"
+              "  peak resident %.0f MiB (%.0f MiB before the learner)\n",
+              learner.slow_buffer().size(), learner.fast_buffer().size(), learner.gate_buffer().size(),
+              peak_resident_mib(), before);
+}
+
 template <typename Fn>
 void add(const std::string& name, Fn fn, const Shape& shape) {
   benchmark::RegisterBenchmark(name.c_str(), fn, shape)->Repetitions(3)->ReportAggregatesOnly(true)->Unit(benchmark::kMicrosecond);
@@ -230,5 +268,6 @@ int main(int argc, char** argv) {
   SummaryReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
   reporter.print();
+  if (std::getenv("TLA_SKIP_MEMORY") == nullptr) report_replay_memory();
   return 0;
 }

@@ -14,6 +14,7 @@ find_package(CLI11 REQUIRED)
 find_library(OPENBLAS_LIBRARY NAMES openblas REQUIRED)
 find_package(mujoco REQUIRED)
 find_package(box2d REQUIRED)
+find_package(Threads REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
@@ -60,7 +61,7 @@ target_include_directories(tla_core PUBLIC include)
 target_compile_definitions(tla_core PUBLIC EIGEN_USE_BLAS)
 # GCC 12 reports a false -Wmaybe-uninitialized inside its AVX-512 intrinsics when inlining Eigen.
 target_compile_options(tla_core PUBLIC -Wall -Wextra -Wno-maybe-uninitialized -O3 -march=native)
-target_link_libraries(tla_core PUBLIC Eigen3::Eigen ${OPENBLAS_LIBRARY} yaml-cpp PRIVATE mujoco::mujoco box2d::box2d)
+target_link_libraries(tla_core PUBLIC Eigen3::Eigen ${OPENBLAS_LIBRARY} yaml-cpp Threads::Threads PRIVATE mujoco::mujoco box2d::box2d)
 # The project's MJCF models; TLA_MODEL_DIR in the environment overrides the path.
 target_compile_definitions(tla_core PRIVATE TLA_MODEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")
 

@@ -107,7 +107,7 @@ const std::map<std::string, Field>& fields() {
       TLA_COUNT(replay_capacity), TLA_REAL(discount), TLA_REAL(polyak), TLA_REAL(policy_noise),
       TLA_REAL(noise_clip), TLA_INT(policy_frequency), TLA_REAL(learning_rate), TLA_TEXT(gate_target),
       TLA_BOOL(zero_slow_action_when_fast), TLA_BOOL(sync),
-      TLA_INT(decision_budget), TLA_REAL(budget_penalty),
+      TLA_INT(decision_budget), TLA_REAL(budget_penalty), TLA_BOOL(parallel_updates),
       {"hidden", {[](TrainConfig& c, const std::string& k, const std::string& v) { c.hidden = parse_sizes(k, v); },
                   [](const TrainConfig& c) { return join_sizes(c.hidden); }}},
   };
@@ -253,6 +253,7 @@ LearnerConfig TrainConfig::learner_config(float max_action) const {
   c.rewards.max_action = max_action;
   c.rewards.zero_slow_action_when_fast = zero_slow_action_when_fast;
   c.batch_size = batch_size;
+  c.parallel_updates = parallel_updates;
   c.replay_capacity = replay_capacity;
   c.start_steps = start_steps;
   return c;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <string>
+#include <thread>
 
 #include "tla_core/common/error.h"
 
@@ -94,6 +95,19 @@ void TlaLearner::observe(const StepRecord& record) {
   ++stats_.transitions;
 
   if (record.total_step < config_.start_steps) return;
+  const auto update_fast = [this] {
+    fast_buffer_.sample(config_.batch_size, fast_sampler_, fast_batch_);
+    fast_.update(fast_batch_);
+  };
+  const bool beside = config_.parallel_updates && layers.fast && layers.slow;
+  std::thread fast_thread;
+  struct JoinOnExit {  // never leave the fast update running if the slow one throws
+    std::thread& thread;
+    ~JoinOnExit() {
+      if (thread.joinable()) thread.join();
+    }
+  } join_on_exit{fast_thread};
+  if (beside) fast_thread = std::thread(update_fast);
   if (layers.slow && slow_buffer_.size() > 0) {
     slow_buffer_.sample(config_.batch_size, slow_sampler_, batch_);
     slow_.update(batch_);
@@ -102,9 +116,10 @@ void TlaLearner::observe(const StepRecord& record) {
     gate_buffer_.sample(config_.batch_size, gate_sampler_, batch_);
     gate_.update(batch_, slow_);
   }
-  if (layers.fast) {
-    fast_buffer_.sample(config_.batch_size, fast_sampler_, batch_);
-    fast_.update(batch_);
+  if (beside) {
+    fast_thread.join();
+  } else if (layers.fast) {
+    update_fast();
   }
   ++stats_.updates;
   stats_.slow = slow_.last_losses();

@@ -55,3 +55,26 @@ TEST(Trainer, EpisodesCountDecisionsOfTheTlaSchedule) {
 }
 
 }  // namespace tla
+
+namespace tla {
+
+// The fast update on its own thread changes nothing: same episodes, same weights.
+TEST(Trainer, ParallelUpdatesGiveTheSameRunBitForBit) {
+  const auto quiet = [](const std::string&) {};
+  TrainConfig parallel = resolve_config("", {"steps=700", "start_steps=300", "eval_frequency=350", "eval_episodes=2",
+                                             "hidden=[16,16]", "batch_size=16", "parallel_updates=true"});
+  TrainConfig sequential = parallel;
+  sequential.parallel_updates = false;
+  Trainer a(parallel, "");
+  Trainer b(sequential, "");
+  const TrainResult ra = a.run(quiet);
+  const TrainResult rb = b.run(quiet);
+  ASSERT_EQ(ra.episodes.size(), rb.episodes.size());
+  for (std::size_t i = 0; i < ra.episodes.size(); ++i) EXPECT_EQ(ra.episodes[i].episode_return, rb.episodes[i].episode_return);
+  EXPECT_EQ(a.learner().fast_actor().parameters(), b.learner().fast_actor().parameters());
+  EXPECT_EQ(a.learner().slow_actor().parameters(), b.learner().slow_actor().parameters());
+  EXPECT_EQ(a.learner().gate_network().parameters(), b.learner().gate_network().parameters());
+  EXPECT_EQ(ra.learner.updates, 400u);
+}
+
+}  // namespace tla

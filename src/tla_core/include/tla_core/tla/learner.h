@@ -19,6 +19,10 @@ struct LearnerConfig {
   GateConfig gate;
   RewardConfig rewards;
   int batch_size = 256;
+  // Run the fast TD3 update on a second thread beside the slow one (the gate follows the slow
+  // update, whose target networks it reads). Each update owns its data and random streams, so
+  // the results are the same bit for bit as one after the other.
+  bool parallel_updates = true;
   std::size_t replay_capacity = 1000000;
   std::uint64_t start_steps = 1000;
 };
@@ -77,6 +81,7 @@ class TlaLearner {
   bool last_ended_ = true;
   std::uint64_t last_total_step_ = 0;
   TransitionBatch batch_;
+  TransitionBatch fast_batch_;
 };
 
 }  // namespace tla

@@ -9,7 +9,7 @@
 
   <group ns="$(arg ns)">
     <param name="config_file" value="$(arg run)/config.yaml"/>
-    <param name="config_overrides" type="str" value="steps=0 eval_episodes=$(arg episodes)"/>
+    <param name="config_overrides" type="str" value="steps=0 eval_episodes=$(arg episodes) replay_capacity=1"/>
     <param name="run_dir" value="$(arg run)"/>
     <param name="expected_subscribers" value="4" if="$(arg record)"/>
     <param name="expected_subscribers" value="3" unless="$(arg record)"/>

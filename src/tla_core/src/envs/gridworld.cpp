@@ -107,23 +107,40 @@ int Gridworld::state_index(const Vector& observation) const {
   return static_cast<int>(observation[0]) * width_ + static_cast<int>(observation[1]);
 }
 
-int Gridworld::shortest_path() const {
+int Gridworld::shortest_path(int repeat) const {
+  // Label-correcting search over cells: a macro-move costs up to `repeat` steps, so a cell is
+  // expanded again whenever a cheaper way to it turns up.
   std::vector<int> distance(state_count(), -1);
   std::deque<std::pair<int, int>> frontier{{start_row_, start_col_}};
   distance[start_row_ * width_ + start_col_] = 0;
+  int best = -1;
   while (!frontier.empty()) {
-    const auto [r, c] = frontier.front();
+    const auto [r0, c0] = frontier.front();
     frontier.pop_front();
-    if (layout_.rows[r][c] == 'G') return distance[r * width_ + c];
+    const int cost = distance[r0 * width_ + c0];
     for (int m = 0; m < 4; ++m) {
-      const int nr = r + kRowDelta[m], nc = c + kColDelta[m];
-      if (free(nr, nc) && distance[nr * width_ + nc] < 0) {
-        distance[nr * width_ + nc] = distance[r * width_ + c] + 1;
-        frontier.emplace_back(nr, nc);
+      int r = r0, c = c0, taken = 0;
+      bool goal = false;
+      while (taken < repeat && !goal) {
+        if (free(r + kRowDelta[m], c + kColDelta[m])) {
+          r += kRowDelta[m];
+          c += kColDelta[m];
+        }
+        ++taken;
+        goal = layout_.rows[r][c] == 'G';
+      }
+      if (goal) {
+        if (best < 0 || cost + taken < best) best = cost + taken;
+        continue;
+      }
+      int& known = distance[r * width_ + c];
+      if (known < 0 || cost + taken < known) {
+        known = cost + taken;
+        frontier.emplace_back(r, c);
       }
     }
   }
-  return -1;
+  return best;
 }
 
 void Gridworld::observe(Vector& out) const {

@@ -28,6 +28,4 @@ MujocoEnv::Outcome Hopper::outcome(const Vector& action, double position_before)
   return o;
 }
 
-void Hopper::add_reset_noise() { add_uniform_noise_to_state(0.005); }
-
 }  // namespace tla

@@ -197,8 +197,8 @@ void TrainConfig::validate() const {
   algorithm_from_string(algo);  // throws listing the known algorithms
   if (task->discrete_actions() > 0) {
     throw InvalidInput("env: '" + env + "' has " + std::to_string(task->discrete_actions()) +
-                       " discrete actions; algo 'tla' expects a continuous action space (the gridworlds are for the "
-                       "tabular agents)");
+                       " discrete actions; algo '" + algo +
+                       "' expects a continuous action space (the gridworlds are for the tabular agents)");
   }
   const auto require = [](bool ok, const std::string& message) {
     if (!ok) throw InvalidInput(message);

@@ -13,16 +13,12 @@ MacCosts mac_costs(const Mlp& slow_actor, const Mlp& gate, const Mlp& fast_actor
                   layers.fast ? fast_actor.macs_per_sample() : 0};
 }
 
-WindowChoice choose_window(Algorithm algorithm, const Observation& obs, const Layers& layers, int action_dim,
-                           ActorPolicy& slow_policy, const Mlp& slow_actor, GatePolicy& gate_policy, const Mlp& gate) {
-  WindowChoice choice;
-  choice.slow_action = layers.slow ? slow_policy.act(slow_actor, obs.state, obs.mode) : Vector::Zero(action_dim);
-  if (layers.gate) {
-    choice.gate = gate_policy.choose(gate, obs.state, choice.slow_action, obs.mode);
-  } else {
-    choice.gate.open = fixed_gate(algorithm);
-  }
-  return choice;
+GateChoice choose_gate(Algorithm algorithm, GatePolicy& gate_policy, const Mlp& gate, const Observation& obs,
+                       const Vector& slow_action) {
+  if (layers_of(algorithm).gate) return gate_policy.choose(gate, obs.state, slow_action, obs.mode);
+  GateChoice fixed;
+  fixed.open = fixed_gate(algorithm);
+  return fixed;
 }
 
 Trainer::Trainer(const TrainConfig& config, const std::string& run_dir) : config_(config) {
@@ -53,9 +49,11 @@ Trainer::Trainer(const TrainConfig& config, const std::string& run_dir) : config
 
 ExecutedAction Trainer::act(const Observation& obs) {
   if (is_window_start(obs.step, switch_->slow_period())) {
-    const WindowChoice choice = choose_window(algorithm_, obs, layers_, action_dim_, *slow_policy_, learner_->slow_actor(),
-                                              *gate_policy_, learner_->gate_network());
-    switch_->begin_window(obs, choice.slow_action, choice.gate.open);
+    // Without a slow layer (TD3) the window holds zeros: they anchor nothing, no penalty applies.
+    const Vector slow_action =
+        layers_.slow ? slow_policy_->act(learner_->slow_actor(), obs.state, obs.mode) : Vector::Zero(action_dim_);
+    const GateChoice gate = choose_gate(algorithm_, *gate_policy_, learner_->gate_network(), obs, slow_action);
+    switch_->begin_window(obs, slow_action, gate.open);
   }
   if (switch_->fast_active(obs)) {
     const Vector fast_action = fast_policy_->act(learner_->fast_actor(), obs.state, obs.mode);

@@ -2,9 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include <deque>
 #include <limits>
-#include <map>
 
 #include "tla_core/common/error.h"
 #include "tla_core/envs/registry.h"
@@ -13,52 +11,6 @@ namespace tla {
 namespace {
 
 Vector move(int m) { return Vector::Constant(1, static_cast<float>(m)); }
-
-// Fewest env steps to the goal when every move is repeated `repeat` times (the repetition stops
-// at the goal), by breadth-first search over the agent's cells.
-int shortest_path_with_repeat(const GridLayout& layout, int repeat) {
-  std::map<std::pair<int, int>, int> steps_to;
-  Gridworld env(layout);
-  const Vector start = env.reset();
-  std::deque<Vector> frontier{start};
-  steps_to[{static_cast<int>(start[0]), static_cast<int>(start[1])}] = 0;
-  int best = std::numeric_limits<int>::max();
-  // Costs differ per macro-move (a repetition stops at the goal), so a cell is re-expanded
-  // whenever a cheaper way to it is found.
-  while (!frontier.empty()) {
-    const Vector cell = frontier.front();
-    frontier.pop_front();
-    const int cost = steps_to[{static_cast<int>(cell[0]), static_cast<int>(cell[1])}];
-    for (int m = 0; m < 4; ++m) {
-      int r = static_cast<int>(cell[0]), c = static_cast<int>(cell[1]);
-      int taken = 0;
-      bool goal = false;
-      for (int k = 0; k < repeat && !goal; ++k) {
-        const int dr[4] = {-1, 0, 1, 0}, dc[4] = {0, 1, 0, -1};
-        const int nr = r + dr[m], nc = c + dc[m];
-        if (nr >= 0 && nr < static_cast<int>(layout.rows.size()) && nc >= 0 &&
-            nc < static_cast<int>(layout.rows[0].size()) && layout.rows[nr][nc] != '#') {
-          r = nr;
-          c = nc;
-        }
-        ++taken;
-        goal = layout.rows[r][c] == 'G';
-      }
-      if (goal) {
-        best = std::min(best, cost + taken);
-        continue;
-      }
-      const auto key = std::make_pair(r, c);
-      if (!steps_to.count(key) || steps_to[key] > cost + taken) {
-        steps_to[key] = cost + taken;
-        Vector next(2);
-        next << static_cast<float>(r), static_cast<float>(c);
-        frontier.push_back(next);
-      }
-    }
-  }
-  return best;
-}
 
 TEST(Gridworld, OptimalPathLengthsMatchThePaper) {
   EXPECT_EQ(Gridworld(straight_layout()).shortest_path(), 30);
@@ -75,9 +27,9 @@ TEST(Gridworld, OptimalPathLengthsMatchThePaper) {
 // decisions; repeating every action 4 times finishes Straight optimally but not Slalom.
 TEST(Gridworld, LayoutsSeparateTheAgentsAsThePaperDescribes) {
   EXPECT_GT(Gridworld(straight_layout()).shortest_path(), straight_layout().decision_budget);
-  EXPECT_EQ(shortest_path_with_repeat(straight_layout(), 4), 30);
-  EXPECT_GT(shortest_path_with_repeat(slalom_layout(), 4), 15);
-  EXPECT_GT(shortest_path_with_repeat(combined_layout(), 4), 75);
+  EXPECT_EQ(Gridworld(straight_layout()).shortest_path(4), 30);
+  EXPECT_GT(Gridworld(slalom_layout()).shortest_path(4), 15);
+  EXPECT_GT(Gridworld(combined_layout()).shortest_path(4), 75);
   EXPECT_GT(Gridworld(combined_layout()).shortest_path(), combined_layout().decision_budget);
 }
 

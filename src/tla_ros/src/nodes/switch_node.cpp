@@ -95,12 +95,8 @@ class SwitchNode {
         const tla::Vector no_slow_action = tla::Vector::Zero(config_.action_dim);
         const tla::Vector* slow = layers_.slow ? slow_actions_.find(key) : &no_slow_action;
         if (slow == nullptr) return;
-        if (layers_.gate) {
-          if (obs.mode != tla::ActMode::kWarmup && !weights_.ready_for(obs.weights_version)) return;
-          choice = gate_policy_.choose(weights_.network(), obs.state, *slow, obs.mode);
-        } else {
-          choice.open = tla::fixed_gate(algorithm_);
-        }
+        if (layers_.gate && obs.mode != tla::ActMode::kWarmup && !weights_.ready_for(obs.weights_version)) return;
+        choice = tla::choose_gate(algorithm_, gate_policy_, weights_.network(), obs, *slow);
         switch_.begin_window(obs, *slow, choice.open);
         slow_actions_.erase(key);
       } else if (!switch_.has_window(obs)) {

@@ -43,8 +43,9 @@ class Gridworld final : public Env {
   const GridLayout& layout() const { return layout_; }
   int state_count() const { return width_ * height_; }
   int state_index(const Vector& observation) const;
-  // Length of the shortest path from start to goal (breadth-first search).
-  int shortest_path() const;
+  // Fewest env steps from start to goal when every move is repeated `repeat` times (a
+  // repetition stops at the goal; bumps into walls still cost a step).
+  int shortest_path(int repeat = 1) const;
 
  private:
   bool free(int row, int col) const;

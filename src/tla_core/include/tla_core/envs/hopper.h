@@ -12,7 +12,6 @@ class Hopper final : public MujocoEnv {
  protected:
   void observe(Vector& out) const override;
   Outcome outcome(const Vector& action, double position_before) const override;
-  void add_reset_noise() override;
 };
 
 }  // namespace tla

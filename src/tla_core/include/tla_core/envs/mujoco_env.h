@@ -55,7 +55,8 @@ class MujocoEnv : public Env {
   virtual Outcome outcome(const Vector& action, double position_before) const = 0;
   // The x position the forward reward is measured from (default: qpos[0]).
   virtual double forward_position() const;
-  // Adds the task's reset noise to the initial state (default: qpos, qvel + U(±scale)).
+  // Adds the task's reset noise to the initial state (default: qpos, qvel + U(±0.005), the
+  // Hopper and Walker2d rule).
   virtual void add_reset_noise();
   // Run after the physics steps, before observe(): e.g. contact forces for Ant.
   virtual void after_physics() {}

@@ -34,14 +34,10 @@ inline constexpr const char* kSwitch = "switch";
 // MACs of one forward pass of each network the algorithm runs (0 for absent layers).
 MacCosts mac_costs(const Mlp& slow_actor, const Mlp& gate, const Mlp& fast_actor, const Layers& layers);
 
-// What is decided at a window start: the slow action (zeros without a slow layer) and the gate
-// (fixed without a gate). Shared by the trainer and the switch node, so both draw the same numbers.
-struct WindowChoice {
-  Vector slow_action;
-  GateChoice gate;
-};
-WindowChoice choose_window(Algorithm algorithm, const Observation& obs, const Layers& layers, int action_dim,
-                           ActorPolicy& slow_policy, const Mlp& slow_actor, GatePolicy& gate_policy, const Mlp& gate);
+// The gate of a window: the gate policy's choice, or the algorithm's fixed one when it has no gate
+// (which draws no random number). Shared by the trainer and the switch node.
+GateChoice choose_gate(Algorithm algorithm, GatePolicy& gate_policy, const Mlp& gate, const Observation& obs,
+                       const Vector& slow_action);
 
 class Trainer {
  public:

@@ -70,6 +70,7 @@ tla_msgs::Action to_msg(const tla::ExecutedAction& action, std::uint64_t policy_
   msg.policy_version = policy_version;
   msg.window_start = action.window_start;
   msg.decision = action.decision;
+  msg.repeat = static_cast<std::uint32_t>(action.repeat);
   msg.macs = action.macs;
   return msg;
 }
@@ -82,6 +83,7 @@ tla::ExecutedAction from_msg(const tla_msgs::Action& msg, int action_dim) {
   action.fast = msg.source == tla_msgs::Action::SOURCE_FAST;
   action.window_start = msg.window_start;
   action.decision = msg.decision;
+  action.repeat = static_cast<int>(msg.repeat);
   action.macs = msg.macs;
   return action;
 }
@@ -91,6 +93,7 @@ tla_msgs::Transition to_msg(const tla::StepRecord& record) {
   msg.episode = record.episode;
   msg.step = static_cast<std::uint32_t>(record.step);
   msg.total_step = record.total_step;
+  msg.window_start = record.window_start;
   msg.state = to_floats(record.state);
   msg.slow_action = to_floats(record.slow_action);
   msg.fast_action = to_floats(record.fast_action);
@@ -108,6 +111,7 @@ tla::StepRecord from_msg(const tla_msgs::Transition& msg) {
   record.episode = msg.episode;
   record.step = static_cast<int>(msg.step);
   record.total_step = msg.total_step;
+  record.window_start = msg.window_start;
   record.state = to_vector(msg.state);
   record.slow_action = to_vector(msg.slow_action);
   record.fast_action = to_vector(msg.fast_action);

@@ -41,7 +41,7 @@ tla::Mlp actor_shape(const NodeConfig& config) {
 tla::Mlp gate_shape(const NodeConfig& config) {
   std::vector<int> sizes{config.state_dim + config.action_dim};
   sizes.insert(sizes.end(), config.train.hidden.begin(), config.train.hidden.end());
-  sizes.push_back(2);
+  sizes.push_back(config.train.gate_choices());
   return tla::Mlp(sizes, tla::OutputActivation::kLinear);
 }
 

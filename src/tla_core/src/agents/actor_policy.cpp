@@ -24,25 +24,30 @@ Vector ActorPolicy::act(const Mlp& actor, const Vector& state, ActMode mode) {
   return action;
 }
 
-GatePolicy::GatePolicy(float epsilon, Rng rng) : epsilon_(epsilon), rng_(rng) {}
+GatePolicy::GatePolicy(float epsilon, Rng rng, int choices) : epsilon_(epsilon), rng_(rng), choices_(choices) {}
 
-GateChoice GatePolicy::choose(const Mlp& gate_q, const Vector& state, const Vector& slow_action,
-                              ActMode mode) {
+GateChoice GatePolicy::choose(const Mlp& gate_q, const Vector& state, const Vector& held_action, ActMode mode) {
   GateChoice choice;
   if (mode == ActMode::kWarmup) {
-    choice.open = rng_.uniform_int(2) == 1;
+    choice.choice = static_cast<int>(rng_.uniform_int(static_cast<std::uint64_t>(choices_)));
+    choice.open = choice.choice == 1;
     choice.explored = true;
     return choice;
   }
-  Vector input(state.size() + slow_action.size());
-  input << state, slow_action;
+  Vector input(state.size() + held_action.size());
+  input << state, held_action;
   choice.q_values = gate_q.forward(input);
   if (mode == ActMode::kExplore && rng_.uniform() < epsilon_) {
-    choice.open = rng_.uniform_int(2) == 1;
+    choice.choice = static_cast<int>(rng_.uniform_int(static_cast<std::uint64_t>(choices_)));
     choice.explored = true;
   } else {
-    choice.open = choice.q_values[1] > choice.q_values[0];
+    int best = 0;
+    for (int i = 1; i < choice.q_values.size(); ++i) {
+      if (choice.q_values[i] > choice.q_values[best]) best = i;
+    }
+    choice.choice = best;
   }
+  choice.open = choice.choice == 1;
   return choice;
 }
 

@@ -1,5 +1,8 @@
 #include "tla_core/agents/gate_q.h"
 
+#include <cmath>
+#include <string>
+
 #include "tla_core/common/error.h"
 
 namespace tla {
@@ -16,9 +19,10 @@ std::string to_string(GateTarget target) {
 
 GateQ::GateQ(int state_dim, int action_dim, const GateConfig& config, Rng init_rng)
     : config_(config) {
+  if (config.choices < 2) throw InvalidInput("gate choices: expected >= 2, got " + std::to_string(config.choices));
   std::vector<int> sizes{state_dim + action_dim};
   sizes.insert(sizes.end(), config.hidden.begin(), config.hidden.end());
-  sizes.push_back(kChoices);
+  sizes.push_back(config.choices);
   network_ = Mlp(sizes, OutputActivation::kLinear);
   network_.init_uniform(init_rng);
   target_network_ = network_;
@@ -26,26 +30,34 @@ GateQ::GateQ(int state_dim, int action_dim, const GateConfig& config, Rng init_r
   grads_ = network_.zero_gradients();
 }
 
-Matrix GateQ::target(const TransitionBatch& batch, const Td3& slow) {
-  const Matrix next_action = slow.actor_target().forward(batch.next_state, target_trace_);
+Matrix GateQ::target(const TransitionBatch& batch, const Td3& bootstrap) {
+  const Matrix next_action = bootstrap.actor_target().forward(batch.next_state, target_trace_);
   concat_rows(batch.next_state, next_action, joint_);
   Matrix next_value;
   if (config_.target == GateTarget::kSlowCritic) {
-    next_value = slow.critic1_target().forward(joint_, target_trace_);
+    next_value = bootstrap.critic1_target().forward(joint_, target_trace_);
   } else {
     next_value = target_network_.forward(joint_, target_trace_).colwise().maxCoeff();
   }
-  Matrix result = batch.reward.array() + batch.not_done.array() * config_.discount * next_value.array();
+  if (!config_.discount_by_length) {
+    Matrix result = batch.reward.array() + batch.not_done.array() * config_.discount * next_value.array();
+    return result;
+  }
+  Matrix result(1, batch.reward.cols());
+  for (Eigen::Index b = 0; b < result.cols(); ++b) {
+    const float discount = std::pow(config_.discount, static_cast<float>(batch.choice[b] + 1));
+    result(0, b) = batch.reward(0, b) + batch.not_done(0, b) * discount * next_value(0, b);
+  }
   return result;
 }
 
-void GateQ::update(const TransitionBatch& batch, const Td3& slow) {
+void GateQ::update(const TransitionBatch& batch, const Td3& bootstrap) {
   const int n = static_cast<int>(batch.state.cols());
-  const Matrix y = target(batch, slow);
+  const Matrix y = target(batch, bootstrap);
   concat_rows(batch.state, batch.action, joint_);
   const Matrix& q = network_.forward(joint_, trace_);
   // MSE on the chosen output only; the other output gets no gradient.
-  Matrix output_grad = Matrix::Zero(kChoices, n);
+  Matrix output_grad = Matrix::Zero(config_.choices, n);
   float loss = 0.0f;
   for (int b = 0; b < n; ++b) {
     const float diff = q(batch.choice[b], b) - y(0, b);

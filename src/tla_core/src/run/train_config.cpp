@@ -107,7 +107,7 @@ const std::map<std::string, Field>& fields() {
       TLA_COUNT(replay_capacity), TLA_REAL(discount), TLA_REAL(polyak), TLA_REAL(policy_noise),
       TLA_REAL(noise_clip), TLA_INT(policy_frequency), TLA_REAL(learning_rate), TLA_TEXT(gate_target),
       TLA_BOOL(zero_slow_action_when_fast), TLA_BOOL(sync),
-      TLA_INT(decision_budget), TLA_REAL(budget_penalty), TLA_BOOL(parallel_updates),
+      TLA_INT(decision_budget), TLA_REAL(budget_penalty), TLA_BOOL(parallel_updates), TLA_INT(max_repeat),
       {"hidden", {[](TrainConfig& c, const std::string& k, const std::string& v) { c.hidden = parse_sizes(k, v); },
                   [](const TrainConfig& c) { return join_sizes(c.hidden); }}},
   };
@@ -204,6 +204,11 @@ void TrainConfig::validate() const {
     if (!ok) throw InvalidInput(message);
   };
   require(slow_period >= 1, "slow_period: expected an integer >= 1, got " + std::to_string(slow_period));
+  require(max_repeat >= 0 && max_repeat != 1,
+          "max_repeat: expected 0 (slow_period) or an integer >= 2, got " + std::to_string(max_repeat));
+  require(algo != "temporl" || repeat_limit() >= 2,
+          "slow_period: expected >= 2 for temporl (its longest repetition, unless max_repeat is set), got " +
+              std::to_string(slow_period));
   require(decision_budget >= -1 && decision_budget != 0,
           "decision_budget: expected -1 (unbounded) or an integer >= 1, got " + std::to_string(decision_budget));
   require(budget_penalty <= 0, "budget_penalty: expected <= 0, got " + real_text(budget_penalty));
@@ -230,6 +235,12 @@ std::string TrainConfig::to_yaml() const {
   return out;
 }
 
+int TrainConfig::repeat_limit() const { return max_repeat > 0 ? max_repeat : slow_period; }
+
+int TrainConfig::gate_choices() const {
+  return gate_chooses_repeat(algorithm_from_string(algo)) ? repeat_limit() : 2;
+}
+
 LearnerConfig TrainConfig::learner_config(float max_action) const {
   LearnerConfig c;
   const Algorithm algorithm = algorithm_from_string(algo);
@@ -246,6 +257,9 @@ LearnerConfig TrainConfig::learner_config(float max_action) const {
   c.gate.discount = static_cast<float>(discount);
   c.gate.polyak = static_cast<float>(polyak);
   c.gate.target = gate_target_from_string(gate_target);
+  c.gate.choices = gate_choices();
+  c.gate.discount_by_length = gate_chooses_repeat(algorithm);
+  c.gate_chooses_repeat = gate_chooses_repeat(algorithm);
   // The decision penalties belong to the gate: TD3 and TD3-EA learn from the env reward alone.
   c.rewards.slow_period = window_period(algorithm, slow_period);
   c.rewards.energy_penalty = algorithm == Algorithm::kTla ? energy_penalty : 0.0;

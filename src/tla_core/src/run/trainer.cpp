@@ -8,17 +8,29 @@
 
 namespace tla {
 
-MacCosts mac_costs(const Mlp& slow_actor, const Mlp& gate, const Mlp& fast_actor, const Layers& layers) {
-  return MacCosts{layers.slow ? slow_actor.macs_per_sample() : 0, layers.gate ? gate.macs_per_sample() : 0,
+MacCosts mac_costs(Algorithm algorithm, const Mlp& slow_actor, const Mlp& gate, const Mlp& fast_actor) {
+  const Layers layers = layers_of(algorithm);
+  if (gate_chooses_repeat(algorithm)) return MacCosts{fast_actor.macs_per_sample() + gate.macs_per_sample(), 0};
+  return MacCosts{(layers.slow ? slow_actor.macs_per_sample() : 0) + (layers.gate ? gate.macs_per_sample() : 0),
                   layers.fast ? fast_actor.macs_per_sample() : 0};
 }
 
 GateChoice choose_gate(Algorithm algorithm, GatePolicy& gate_policy, const Mlp& gate, const Observation& obs,
-                       const Vector& slow_action) {
-  if (layers_of(algorithm).gate) return gate_policy.choose(gate, obs.state, slow_action, obs.mode);
+                       const Vector& held_action) {
+  if (layers_of(algorithm).gate) return gate_policy.choose(gate, obs.state, held_action, obs.mode);
   GateChoice fixed;
   fixed.open = fixed_gate(algorithm);
+  fixed.choice = fixed.open ? 1 : 0;
   return fixed;
+}
+
+void begin_window(Algorithm algorithm, TlaSwitch& tla_switch, const Observation& obs, const Vector& held_action,
+                  const GateChoice& gate) {
+  if (gate_chooses_repeat(algorithm)) {
+    tla_switch.begin_window(obs, held_action, false, gate.choice + 1);
+  } else {
+    tla_switch.begin_window(obs, held_action, gate.open);
+  }
 }
 
 Trainer::Trainer(const TrainConfig& config, const std::string& run_dir) : config_(config) {
@@ -35,11 +47,13 @@ Trainer::Trainer(const TrainConfig& config, const std::string& run_dir) : config
   action_dim_ = action_dim;
   switch_ = std::make_unique<TlaSwitch>(
       window_period(algorithm_, config_.slow_period),
-      mac_costs(learner_->slow_actor(), learner_->gate_network(), learner_->fast_actor(), layers_));
+      mac_costs(algorithm_, learner_->slow_actor(), learner_->gate_network(), learner_->fast_actor()),
+      gate_chooses_repeat(algorithm_));
   const auto noise = static_cast<float>(config_.exploration_noise);
   slow_policy_ = std::make_unique<ActorPolicy>(action_dim, max_action, noise, Rng(config_.seed, streams::kSlowPolicy));
   fast_policy_ = std::make_unique<ActorPolicy>(action_dim, max_action, noise, Rng(config_.seed, streams::kFastPolicy));
-  gate_policy_ = std::make_unique<GatePolicy>(static_cast<float>(config_.gate_epsilon), Rng(config_.seed, streams::kSwitch));
+  gate_policy_ = std::make_unique<GatePolicy>(static_cast<float>(config_.gate_epsilon), Rng(config_.seed, streams::kSwitch),
+                                              config_.gate_choices());
   sim_ = std::make_unique<SimDriver>(std::move(train_env), std::move(eval_env), config_.sim_config());
   if (!run_dir.empty()) {
     run_dir_ = std::make_unique<RunDirectory>(run_dir);
@@ -48,12 +62,19 @@ Trainer::Trainer(const TrainConfig& config, const std::string& run_dir) : config
 }
 
 ExecutedAction Trainer::act(const Observation& obs) {
-  if (is_window_start(obs.step, switch_->slow_period())) {
-    // Without a slow layer (TD3) the window holds zeros: they anchor nothing, no penalty applies.
-    const Vector slow_action =
-        layers_.slow ? slow_policy_->act(learner_->slow_actor(), obs.state, obs.mode) : Vector::Zero(action_dim_);
-    const GateChoice gate = choose_gate(algorithm_, *gate_policy_, learner_->gate_network(), obs, slow_action);
-    switch_->begin_window(obs, slow_action, gate.open);
+  if (switch_->window_due(obs)) {
+    // TempoRL holds the fast policy's action. Without a slow layer (TD3) the window holds zeros:
+    // they anchor nothing, no penalty applies.
+    Vector held_action;
+    if (gate_chooses_repeat(algorithm_)) {
+      held_action = fast_policy_->act(learner_->fast_actor(), obs.state, obs.mode);
+    } else if (layers_.slow) {
+      held_action = slow_policy_->act(learner_->slow_actor(), obs.state, obs.mode);
+    } else {
+      held_action = Vector::Zero(action_dim_);
+    }
+    const GateChoice gate = choose_gate(algorithm_, *gate_policy_, learner_->gate_network(), obs, held_action);
+    begin_window(algorithm_, *switch_, obs, held_action, gate);
   }
   if (switch_->fast_active(obs)) {
     const Vector fast_action = fast_policy_->act(learner_->fast_actor(), obs.state, obs.mode);

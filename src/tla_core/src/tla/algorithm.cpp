@@ -8,7 +8,8 @@ Algorithm algorithm_from_string(const std::string& name) {
   if (name == "tla") return Algorithm::kTla;
   if (name == "td3") return Algorithm::kTd3;
   if (name == "td3_ea") return Algorithm::kTd3Ea;
-  throw InvalidInput("algo: expected one of tla, td3, td3_ea, got '" + name + "'");
+  if (name == "temporl") return Algorithm::kTempoRl;
+  throw InvalidInput("algo: expected one of tla, td3, td3_ea, temporl, got '" + name + "'");
 }
 
 std::string to_string(Algorithm algorithm) {
@@ -17,6 +18,8 @@ std::string to_string(Algorithm algorithm) {
       return "td3";
     case Algorithm::kTd3Ea:
       return "td3_ea";
+    case Algorithm::kTempoRl:
+      return "temporl";
     case Algorithm::kTla:
       break;
   }
@@ -29,6 +32,8 @@ Layers layers_of(Algorithm algorithm) {
       return Layers{false, false, true};
     case Algorithm::kTd3Ea:
       return Layers{true, false, false};
+    case Algorithm::kTempoRl:
+      return Layers{false, true, true};
     case Algorithm::kTla:
       break;
   }
@@ -38,5 +43,7 @@ Layers layers_of(Algorithm algorithm) {
 int window_period(Algorithm algorithm, int slow_period) { return algorithm == Algorithm::kTd3 ? 1 : slow_period; }
 
 bool fixed_gate(Algorithm algorithm) { return algorithm == Algorithm::kTd3; }
+
+bool gate_chooses_repeat(Algorithm algorithm) { return algorithm == Algorithm::kTempoRl; }
 
 }  // namespace tla

@@ -40,7 +40,8 @@ TlaLearner::TlaLearner(int state_dim, int action_dim, float max_action, const Le
       slow_sampler_(seed, "learner/slow/replay"),
       fast_sampler_(seed, "learner/fast/replay"),
       gate_sampler_(seed, "learner/gate/replay"),
-      builder_(config.rewards) {
+      builder_(config.rewards),
+      repetitions_(config.gate.discount, config.gate.choices) {
   if (config.batch_size < 1) {
     throw InvalidInput("batch_size: expected >= 1, got " + std::to_string(config.batch_size));
   }
@@ -57,6 +58,7 @@ void TlaLearner::validate(const StepRecord& r) const {
   check_vector(r.action, action_dim_, "action");
   if (r.gate) check_vector(r.fast_action, action_dim_, "fast_action");
   if (!std::isfinite(r.reward)) throw InvalidInput("reward: expected a finite number");
+  if (config_.gate_chooses_repeat) repetitions_.check(r);
   if (r.step < 0) throw InvalidInput("step: expected >= 0, got " + std::to_string(r.step));
   if (has_last_ && r.total_step <= last_total_step_) {
     throw InvalidInput("total_step: expected > " + std::to_string(last_total_step_) + " (stale or duplicate), got " +
@@ -89,7 +91,9 @@ void TlaLearner::observe(const StepRecord& record) {
   if (layers.slow) {
     for (const auto& t : built.slow) store(slow_buffer_, t);
   }
-  if (layers.gate) {
+  if (layers.gate && config_.gate_chooses_repeat) {
+    for (const auto& t : repetitions_.add(record)) store(gate_buffer_, t);
+  } else if (layers.gate) {
     for (const auto& t : built.gate) store(gate_buffer_, t);
   }
   ++stats_.transitions;
@@ -114,7 +118,7 @@ void TlaLearner::observe(const StepRecord& record) {
   }
   if (layers.gate && gate_buffer_.size() > 0) {
     gate_buffer_.sample(config_.batch_size, gate_sampler_, batch_);
-    gate_.update(batch_, slow_);
+    gate_.update(batch_, config_.gate_chooses_repeat ? fast_ : slow_);
   }
   if (beside) {
     fast_thread.join();

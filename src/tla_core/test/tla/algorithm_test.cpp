@@ -26,12 +26,15 @@ TEST(Algorithm, NamesAndLayers) {
     algorithm_from_string("ppo");
     FAIL();
   } catch (const InvalidInput& e) {
-    EXPECT_NE(std::string(e.what()).find("expected one of tla, td3, td3_ea"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("expected one of tla, td3, td3_ea, temporl"), std::string::npos);
   }
   EXPECT_FALSE(layers_of(Algorithm::kTd3).slow);
   EXPECT_FALSE(layers_of(Algorithm::kTd3Ea).fast);
   EXPECT_EQ(window_period(Algorithm::kTd3, 6), 1);
   EXPECT_EQ(window_period(Algorithm::kTd3Ea, 6), 6);
+  EXPECT_FALSE(layers_of(Algorithm::kTempoRl).slow);
+  EXPECT_TRUE(gate_chooses_repeat(Algorithm::kTempoRl));
+  EXPECT_FALSE(gate_chooses_repeat(Algorithm::kTla));
 }
 
 TEST(Algorithm, Td3DecidesEveryStepWithTheActorAlone) {
@@ -50,6 +53,35 @@ TEST(Algorithm, Td3EaDecidesOncePerWindowWithTheActorAlone) {
     EXPECT_EQ(e.fast_steps, 0);
     EXPECT_EQ(e.macs, 34 * kActorMacs);
   }
+}
+
+TEST(Algorithm, TempoRlPaysTheActorAndTheRepeatNetworkOncePerDecision) {
+  // Repeat network (3 + 1) -> 16 -> 16 -> 6 (J = slow_period = 6): 4·16 + 16·16 + 16·6 = 416 MACs.
+  const TrainResult result = run("temporl");
+  ASSERT_EQ(result.episodes.size(), 3u);  // evaluation, training, evaluation
+  for (const EpisodeSummary& e : result.episodes) {
+    EXPECT_EQ(e.length, 200);
+    EXPECT_GE(e.decisions, 34);  // repetitions of at most 6 steps
+    EXPECT_LE(e.decisions, 200);
+    EXPECT_EQ(e.macs, static_cast<std::uint64_t>(e.decisions) * (kActorMacs + 416));
+  }
+  // The warm-up episode draws repeat lengths uniformly from 1..6: neither extreme.
+  EXPECT_GT(result.episodes[1].decisions, 34);
+  EXPECT_LT(result.episodes[1].decisions, 200);
+}
+
+TEST(Algorithm, TempoRlLearnsTheActionPolicyFromEveryStepAndTheRepeatsFromSubSegments) {
+  const TrainConfig config = resolve_config("", {"algo=temporl", "steps=300", "start_steps=100", "eval_frequency=0",
+                                                 "eval_episodes=1", "hidden=[16,16]", "batch_size=16"});
+  Trainer trainer(config, "");
+  const std::vector<float> gate_before = trainer.learner().gate_network().parameters();
+  trainer.run([](const std::string&) {});
+  EXPECT_EQ(trainer.learner().fast_buffer().size(), 300u);
+  EXPECT_EQ(trainer.learner().slow_buffer().size(), 0u);
+  // n (n + 1) / 2 >= n sub-segments per repetition, more as soon as one repeats.
+  EXPECT_GT(trainer.learner().gate_buffer().size(), 300u);
+  EXPECT_NE(trainer.learner().gate_network().parameters(), gate_before);
+  EXPECT_EQ(trainer.learner().gate_network().layer_sizes().back(), 6);
 }
 
 TEST(Algorithm, OnlyTheAlgorithmsAgentsLearn) {

@@ -16,7 +16,7 @@ Observation obs(int step, std::uint64_t episode = 0, ActMode mode = ActMode::kEx
   return o;
 }
 
-const MacCosts kCosts{100, 10, 1};
+const MacCosts kCosts{110, 1};  // window start: slow actor 100 + gate 10; fast step: 1
 
 // Runs an episode of `length` steps where the gate opens in the windows listed.
 ExecutedAction run_step(TlaSwitch& sw, const Observation& o, bool open_window) {
@@ -95,6 +95,37 @@ TEST(TlaSwitch, EvaluationLaneDoesNotDisturbAPausedTrainingWindow) {
   // The training window resumes with its gate open and its counts.
   EXPECT_TRUE(sw.fast_active(obs(2, 0)));
   EXPECT_EQ(sw.counts(obs(2, 0)).fast_steps, 2);
+}
+
+TEST(TlaSwitch, ChosenLengthWindowsLastAsLongAsTheGateSaid) {
+  // TempoRL: repetitions of 3, 1 and 2 steps over a 6-step episode.
+  TlaSwitch sw(4, MacCosts{7, 0}, true);
+  const int lengths[] = {3, 1, 2};
+  int next = 0;
+  int decisions = 0;
+  std::uint64_t macs = 0;
+  for (int t = 0; t < 6; ++t) {
+    const Observation o = obs(t);
+    if (sw.window_due(o)) {
+      sw.begin_window(o, Vector::Constant(1, static_cast<float>(next)), false, lengths[next]);
+      ++next;
+    }
+    const ExecutedAction a = sw.execute(o, nullptr);
+    decisions += a.decision;
+    macs += a.macs;
+    EXPECT_EQ(a.repeat, a.window_start ? lengths[next - 1] : 0);
+  }
+  EXPECT_EQ(next, 3);
+  EXPECT_EQ(decisions, 3);  // one per (action, repeat length) choice
+  EXPECT_EQ(macs, 3u * 7);
+  EXPECT_THROW(sw.begin_window(obs(6), Vector::Constant(1, 0.0f), false, 0), InvalidInput);
+}
+
+TEST(TlaSwitch, FixedWindowsRejectAnotherLength) {
+  TlaSwitch sw(3, kCosts);
+  EXPECT_THROW(sw.begin_window(obs(0), Vector::Constant(1, 0.0f), false, 2), InvalidInput);
+  EXPECT_TRUE(sw.window_due(obs(3)));
+  EXPECT_FALSE(sw.window_due(obs(4)));
 }
 
 TEST(TlaSwitch, RejectsAStepWithoutWindowAndAMissingFastAction) {

@@ -1,7 +1,9 @@
 // switch: the gate between the layers. At a window start it takes the slow action, evaluates
 // the gate (epsilon-greedy DQN over state and slow action) and holds both for the window;
 // at every step it publishes /tla/gate, then the executed /tla/action (the held slow action, or
-// the fast action while the gate is open). When the post-step observation arrives it publishes
+// the fast action while the gate is open). For TempoRL it is the repetition controller: when a
+// repetition has run out, its /tla/gate asks the fast policy for an action, and its gate network
+// then chooses how many steps to hold it. When the post-step observation arrives it publishes
 // the step's /tla/transition for the learner.
 #include <tla_msgs/Action.h>
 #include <tla_msgs/GateState.h>
@@ -25,11 +27,13 @@ class SwitchNode {
  public:
   explicit SwitchNode(ros::NodeHandle& nh)
       : config_(load_node_config(nh)),
-        gate_policy_(static_cast<float>(config_.train.gate_epsilon), tla::Rng(config_.train.seed, tla::streams::kSwitch)),
+        gate_policy_(static_cast<float>(config_.train.gate_epsilon), tla::Rng(config_.train.seed, tla::streams::kSwitch),
+                     config_.train.gate_choices()),
         algorithm_(tla::algorithm_from_string(config_.train.algo)),
         layers_(tla::layers_of(algorithm_)),
+        repeats_(tla::gate_chooses_repeat(algorithm_)),
         switch_(tla::window_period(algorithm_, config_.train.slow_period),
-                tla::mac_costs(actor_shape(config_), gate_shape(config_), actor_shape(config_), layers_)),
+                tla::mac_costs(algorithm_, actor_shape(config_), gate_shape(config_), actor_shape(config_)), repeats_),
         weights_(nh, "weights/gate", gate_shape(config_), [this] { advance(); }) {
     action_pub_ = nh.advertise<tla_msgs::Action>("action", 100);
     gate_pub_ = nh.advertise<tla_msgs::GateState>("gate", 100);
@@ -44,7 +48,13 @@ class SwitchNode {
       ros::WallDuration(0.05).sleep();
     }
     obs_sub_ = nh.subscribe("observation", 1000, &SwitchNode::on_observation, this, ros::TransportHints().tcpNoDelay());
-    ROS_INFO("switch: slow period %d, gate epsilon %.2f", config_.train.slow_period, config_.train.gate_epsilon);
+    if (repeats_) {
+      ROS_INFO("switch: %s repetition controller, repeats 1..%d, epsilon %.2f", config_.train.algo.c_str(),
+               config_.train.repeat_limit(), config_.train.gate_epsilon);
+    } else {
+      ROS_INFO("switch: %s, slow period %d, gate epsilon %.2f", config_.train.algo.c_str(), config_.train.slow_period,
+               config_.train.gate_epsilon);
+    }
   }
 
  private:
@@ -87,9 +97,13 @@ class SwitchNode {
     if (!current_) return;
     const tla::Observation& obs = *current_;
     const StepKey key{obs.episode, static_cast<std::uint32_t>(obs.step)};
+    if (repeats_) {
+      advance_repetition(obs, key);
+      return;
+    }
     if (!gate_published_) {
       tla::GateChoice choice;
-      const bool window_start = tla::is_window_start(obs.step, switch_.slow_period());
+      const bool window_start = switch_.window_due(obs);
       if (window_start) {
         // Without a slow layer the window holds zeros; without a gate its choice is fixed.
         const tla::Vector no_slow_action = tla::Vector::Zero(config_.action_dim);
@@ -97,7 +111,7 @@ class SwitchNode {
         if (slow == nullptr) return;
         if (layers_.gate && obs.mode != tla::ActMode::kWarmup && !weights_.ready_for(obs.weights_version)) return;
         choice = tla::choose_gate(algorithm_, gate_policy_, weights_.network(), obs, *slow);
-        switch_.begin_window(obs, *slow, choice.open);
+        tla::begin_window(algorithm_, switch_, obs, *slow, choice);
         slow_actions_.erase(key);
       } else if (!switch_.has_window(obs)) {
         ROS_ERROR_THROTTLE(1.0, "switch: episode %lu step %u has no slow window (missed window start); skipping",
@@ -105,7 +119,7 @@ class SwitchNode {
         current_.reset();
         return;
       }
-      publish_gate(obs, window_start, choice);
+      publish_gate(obs, window_start, switch_.fast_active(obs), choice);
       gate_published_ = true;
     }
     tla::ExecutedAction executed;
@@ -121,11 +135,31 @@ class SwitchNode {
     current_.reset();
   }
 
-  void publish_gate(const tla::Observation& obs, bool window_start, const tla::GateChoice& choice) {
+  // TempoRL: at a repetition's start the gate asks the fast policy for the action, then chooses
+  // how long to hold it; inside a repetition the held action is executed.
+  void advance_repetition(const tla::Observation& obs, const StepKey& key) {
+    const bool window_start = switch_.window_due(obs);
+    if (!gate_published_) {
+      publish_gate(obs, window_start, window_start, tla::GateChoice());
+      gate_published_ = true;
+    }
+    if (window_start) {
+      const tla::Vector* action = fast_actions_.find(key);
+      if (action == nullptr) return;
+      if (obs.mode != tla::ActMode::kWarmup && !weights_.ready_for(obs.weights_version)) return;
+      const tla::GateChoice choice = tla::choose_gate(algorithm_, gate_policy_, weights_.network(), obs, *action);
+      tla::begin_window(algorithm_, switch_, obs, *action, choice);
+      fast_actions_.erase(key);
+    }
+    action_pub_.publish(to_msg(switch_.execute(obs, nullptr), weights_.version()));
+    current_.reset();
+  }
+
+  void publish_gate(const tla::Observation& obs, bool window_start, bool fast_active, const tla::GateChoice& choice) {
     tla_msgs::GateState gate;
     gate.episode = obs.episode;
     gate.step = static_cast<std::uint32_t>(obs.step);
-    gate.fast_active = switch_.fast_active(obs);
+    gate.fast_active = fast_active;
     gate.window_start = window_start;
     gate.q_values = to_floats(choice.q_values);
     gate.explored = choice.explored;
@@ -141,6 +175,7 @@ class SwitchNode {
   tla::GatePolicy gate_policy_;
   tla::Algorithm algorithm_;
   tla::Layers layers_;
+  bool repeats_;
   tla::TlaSwitch switch_;
   WeightsCache weights_;
   std::optional<tla::Observation> current_;

@@ -25,20 +25,23 @@ class ActorPolicy {
 };
 
 struct GateChoice {
-  bool open = false;     // the fast policy acts for the window
+  int choice = 0;        // the output chosen: TLA 1 = open the fast layer; TempoRL: repeat - 1
+  bool open = false;     // TLA: the fast policy acts for the window (choice == 1)
   bool explored = false;
   Vector q_values;       // empty during warm-up
 };
 
-// Epsilon-greedy over the gate Q-network's two outputs (ties keep the slow action).
+// Epsilon-greedy over the gate Q-network's outputs (ties go to the lowest output: TLA keeps the
+// slow action, TempoRL repeats the least). Uniformly random during warm-up.
 class GatePolicy {
  public:
-  GatePolicy(float epsilon, Rng rng);
-  GateChoice choose(const Mlp& gate_q, const Vector& state, const Vector& slow_action, ActMode mode);
+  GatePolicy(float epsilon, Rng rng, int choices = 2);
+  GateChoice choose(const Mlp& gate_q, const Vector& state, const Vector& held_action, ActMode mode);
 
  private:
   float epsilon_;
   Rng rng_;
+  int choices_;
 };
 
 }  // namespace tla

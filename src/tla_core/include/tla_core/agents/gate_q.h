@@ -1,8 +1,10 @@
-// The switch's Q-network over (state, slow action) -> [keep slow, open fast].
-// Its default target is the reference implementation's: bootstrap from the slow TD3's target
-// critic, r + not_done * discount * Q1_slow'(s', pi_slow'(s')). The paper's variant (a DQN with
-// its own Polyak-averaged target network, r + not_done * discount * max_g Q'(s', pi_slow'(s'), g))
-// is an option.
+// The switch's Q-network over (state, held action) -> one value per choice: TLA's gate
+// [keep slow, open fast], or TempoRL's repeat lengths [1 step, 2 steps, ... J steps].
+// Its default target is the reference implementation's: bootstrap from a TD3's target critic
+// (TLA: the slow TD3; TempoRL: the action policy's), r + not_done * discount * Q1'(s', pi'(s')).
+// For repeat lengths the reward is the discounted sum over the n steps and the discount is
+// discount^n. The paper's variant for TLA (a DQN with its own Polyak-averaged target network,
+// r + not_done * discount * max_g Q'(s', pi_slow'(s'), g)) is an option.
 #pragma once
 
 #include <string>
@@ -21,17 +23,20 @@ struct GateConfig {
   float discount = 0.99f;
   float polyak = 0.005f;  // only for the DQN target network
   GateTarget target = GateTarget::kSlowCritic;
+  int choices = 2;
+  // TempoRL: choice c covers c + 1 steps, so its bootstrap is discounted by discount^(c + 1).
+  bool discount_by_length = false;
 };
 
 class GateQ {
  public:
-  static constexpr int kChoices = 2;
-
   GateQ(int state_dim, int action_dim, const GateConfig& config, Rng init_rng);
 
-  // batch.action holds the slow action, batch.choice the gate choice.
-  void update(const TransitionBatch& batch, const Td3& slow);
-  Matrix target(const TransitionBatch& batch, const Td3& slow);
+  // batch.action holds the held action, batch.choice the gate choice; `bootstrap` is the TD3
+  // whose target networks value the next state.
+  void update(const TransitionBatch& batch, const Td3& bootstrap);
+  Matrix target(const TransitionBatch& batch, const Td3& bootstrap);
+  int choices() const { return config_.choices; }
 
   const Mlp& network() const { return network_; }
   Mlp& mutable_network() { return network_; }

@@ -34,6 +34,7 @@ struct ExecutedAction {
   bool window_start = false;  // the slow policy (and the gate) ran at this step
   bool fast = false;          // the fast policy chose it
   bool decision = false;      // choosing it took a new decision
+  int repeat = 0;             // steps this decision holds the action for (0: no decision here)
   std::uint64_t macs = 0;
 };
 
@@ -42,8 +43,9 @@ struct StepRecord {
   std::uint64_t episode = 0;
   int step = 0;
   std::uint64_t total_step = 0;
+  bool window_start = false;  // a window (and, for TempoRL, a repetition) starts at this step
   Vector state;
-  Vector slow_action;
+  Vector slow_action;  // the action the window holds
   Vector fast_action;  // empty when the gate is closed
   bool gate = false;
   Vector action;

@@ -40,6 +40,7 @@ struct TrainConfig {
   bool parallel_updates = true;  // the fast update on a second core (same results)
   int decision_budget = -1;  // Decision-Bounded MDP: decisions per episode (-1: unbounded)
   double budget_penalty = 0.0;
+  int max_repeat = 0;  // TempoRL's longest repetition J (0: slow_period)
 
   // Sets one key from its text form; throws InvalidInput naming the key.
   void set(const std::string& key, const std::string& value);
@@ -54,6 +55,9 @@ struct TrainConfig {
   static std::vector<std::string> keys();
 
   LearnerConfig learner_config(float max_action) const;
+  // TempoRL's longest repetition; the gate network's outputs (2 for TLA's gate, J for TempoRL).
+  int repeat_limit() const;
+  int gate_choices() const;
   SimConfig sim_config() const;
 };
 

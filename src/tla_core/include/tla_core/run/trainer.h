@@ -31,13 +31,17 @@ inline constexpr const char* kFastPolicy = "fast_policy";
 inline constexpr const char* kSwitch = "switch";
 }  // namespace streams
 
-// MACs of one forward pass of each network the algorithm runs (0 for absent layers).
-MacCosts mac_costs(const Mlp& slow_actor, const Mlp& gate, const Mlp& fast_actor, const Layers& layers);
+// MACs of the forward passes the algorithm runs at a window start and at a fast step.
+MacCosts mac_costs(Algorithm algorithm, const Mlp& slow_actor, const Mlp& gate, const Mlp& fast_actor);
 
 // The gate of a window: the gate policy's choice, or the algorithm's fixed one when it has no gate
 // (which draws no random number). Shared by the trainer and the switch node.
 GateChoice choose_gate(Algorithm algorithm, GatePolicy& gate_policy, const Mlp& gate, const Observation& obs,
-                       const Vector& slow_action);
+                       const Vector& held_action);
+// The window a gate choice starts: TempoRL holds the action for choice + 1 steps, the others
+// for slow_period steps with the fast layer open or closed.
+void begin_window(Algorithm algorithm, TlaSwitch& tla_switch, const Observation& obs, const Vector& held_action,
+                  const GateChoice& gate);
 
 class Trainer {
  public:

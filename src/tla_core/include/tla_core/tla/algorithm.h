@@ -1,14 +1,15 @@
 // The algorithms that run through the TLA components, by the layers they use: TLA (slow policy,
-// gate and fast policy), TD3 (the fast policy alone, a decision every step) and TD3-EA (the slow
-// policy alone, repeating each action for slow_period steps). Absent layers draw no random
-// numbers, run no forward passes and learn nothing.
+// gate and fast policy), TD3 (the fast policy alone, a decision every step), TD3-EA (the slow
+// policy alone, repeating each action for slow_period steps) and TempoRL (the fast policy
+// decides an action, and the gate network, over (state, action), chooses how many steps to
+// repeat it). Absent layers draw no random numbers, run no forward passes and learn nothing.
 #pragma once
 
 #include <string>
 
 namespace tla {
 
-enum class Algorithm { kTla, kTd3, kTd3Ea };
+enum class Algorithm { kTla, kTd3, kTd3Ea, kTempoRl };
 
 struct Layers {
   bool slow = true;
@@ -20,9 +21,13 @@ struct Layers {
 Algorithm algorithm_from_string(const std::string& name);
 std::string to_string(Algorithm algorithm);
 Layers layers_of(Algorithm algorithm);
-// Steps per window: 1 for TD3 (it decides every step), slow_period otherwise.
+// Steps per fixed window: 1 for TD3 (it decides every step), slow_period for TLA and TD3-EA;
+// TempoRL's windows are as long as its gate chooses, at most slow_period by default.
 int window_period(Algorithm algorithm, int slow_period);
 // The gate's choice where there is no gate: TD3 always acts fast, TD3-EA never.
 bool fixed_gate(Algorithm algorithm);
+// TempoRL: the gate chooses the window's length (its output i means i + 1 steps) for an action
+// the fast policy chose at the window start, instead of opening the fast layer.
+bool gate_chooses_repeat(Algorithm algorithm);
 
 }  // namespace tla

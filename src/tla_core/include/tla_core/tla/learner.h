@@ -1,5 +1,6 @@
-// The TLA learner: three replay buffers fed by the TransitionBuilder, and from start_steps on
-// one update of each of slow TD3, gate and fast TD3 (in that order) per training step.
+// The learner of every algorithm: three replay buffers fed by the TransitionBuilder (and, for
+// TempoRL's repeat network, the RepetitionBuilder), and from start_steps on one update of each
+// agent the algorithm has (slow TD3, gate, fast TD3, in that order) per training step.
 #pragma once
 
 #include <cstdint>
@@ -9,12 +10,16 @@
 #include "tla_core/agents/td3.h"
 #include "tla_core/replay/replay_buffer.h"
 #include "tla_core/tla/algorithm.h"
+#include "tla_core/tla/repetition_builder.h"
 #include "tla_core/tla/transition_builder.h"
 
 namespace tla {
 
 struct LearnerConfig {
   Layers layers;  // which agents learn (and keep a replay buffer)
+  // TempoRL: the gate learns repeat lengths 1..gate.choices from the RepetitionBuilder's
+  // sub-segments and bootstraps from the fast TD3.
+  bool gate_chooses_repeat = false;
   Td3Config td3;
   GateConfig gate;
   RewardConfig rewards;
@@ -74,6 +79,7 @@ class TlaLearner {
   Rng fast_sampler_;
   Rng gate_sampler_;
   TransitionBuilder builder_;
+  RepetitionBuilder repetitions_;
   LearnerStats stats_;
   bool has_last_ = false;
   std::uint64_t last_episode_ = 0;

@@ -1,6 +1,7 @@
-// The TLA step logic shared by the in-process trainer and the switch node: slow windows of
-// slow_period steps, the gate held for a window, which action is executed, the decision and
-// MAC accounting of every step, and the per-step record handed to the learner.
+// The TLA step logic shared by the in-process trainer and the switch node: windows of
+// slow_period steps (or, for TempoRL, of the length the gate chose), the gate held for a window,
+// which action is executed, the decision and MAC accounting of every step, and the per-step
+// record handed to the learner.
 //
 // Training and evaluation episodes are kept in separate lanes, because the sim pauses a
 // training episode (possibly mid-window) to run an evaluation and then resumes it.
@@ -15,11 +16,11 @@ namespace tla {
 
 inline bool is_window_start(int episode_step, int slow_period) { return episode_step % slow_period == 0; }
 
-// Multiply-accumulates of one forward pass of each network (one sample).
+// Multiply-accumulates of the forward passes (one sample each) run at a window start (TLA: slow
+// actor and gate; TempoRL: actor and repeat network) and at every step the fast layer acts.
 struct MacCosts {
-  std::uint64_t slow_actor = 0;
-  std::uint64_t gate = 0;
-  std::uint64_t fast_actor = 0;
+  std::uint64_t window_start = 0;
+  std::uint64_t fast_step = 0;
 };
 
 struct EpisodeCounts {
@@ -30,11 +31,17 @@ struct EpisodeCounts {
 
 class TlaSwitch {
  public:
-  TlaSwitch(int slow_period, MacCosts costs);
+  // chosen_lengths: windows last as long as begin_window says (TempoRL), not slow_period.
+  TlaSwitch(int slow_period, MacCosts costs, bool chosen_lengths = false);
 
   int slow_period() const { return slow_period_; }
-  // At a window start: the slow action and the gate choice held for the window.
+  // Whether a new window starts at this observation: every slow_period steps, or (chosen
+  // lengths) when the last window has run out.
+  bool window_due(const Observation& obs) const;
+  // At a window start: the action held for the window (TLA's slow action) and the gate choice.
   void begin_window(const Observation& obs, const Vector& slow_action, bool open);
+  // A window of `length` steps (chosen lengths only; 1 <= length). Throws InvalidInput otherwise.
+  void begin_window(const Observation& obs, const Vector& held_action, bool open, int length);
   // Whether the fast policy must act on this observation (the window's gate).
   bool fast_active(const Observation& obs) const;
   bool has_window(const Observation& obs) const;
@@ -50,6 +57,7 @@ class TlaSwitch {
     std::uint64_t episode = 0;
     bool has_window = false;
     int window_step = -1;
+    int window_length = 0;
     Vector slow_action;
     bool open = false;
     EpisodeCounts counts;
@@ -60,6 +68,7 @@ class TlaSwitch {
 
   int slow_period_;
   MacCosts costs_;
+  bool chosen_lengths_;
   Lane train_;
   Lane eval_;
 };

@@ -10,7 +10,7 @@ packages=(
   libgtest-dev libbenchmark-dev libeigen3-dev libopenblas-dev libopenblas0-pthread
   libyaml-cpp-dev libcli11-dev
   libmujoco-dev libqhull-dev libgl-dev libbox2d-dev
-  python3-numpy python3-matplotlib
+  python3-numpy python3-matplotlib python3-torch
 )
 
 missing=()

@@ -45,16 +45,20 @@ add_library(tla_core
   src/agents/td3.cpp
   src/agents/gate_q.cpp
   src/agents/actor_policy.cpp
+  src/agents/q_table.cpp
+  src/agents/tabular_policy.cpp
   src/tla/algorithm.cpp
   src/tla/switch.cpp
   src/tla/transition_builder.cpp
   src/tla/repetition_builder.cpp
   src/tla/learner.cpp
+  src/tla/tabular_learner.cpp
   src/metrics/episode_metrics.cpp
   src/metrics/evaluation.cpp
   src/run/sim_driver.cpp
   src/run/train_config.cpp
   src/run/run_directory.cpp
+  src/run/components.cpp
   src/run/trainer.cpp)
 target_include_directories(tla_core PUBLIC include)
 # Every product of the networks goes to OpenBLAS (4x plain Eigen on this machine); every
@@ -76,6 +80,10 @@ add_executable(env_benchmark bench/env_benchmark.cpp)
 target_link_libraries(env_benchmark tla_core mujoco::mujoco benchmark::benchmark)
 add_executable(learner_benchmark bench/learner_benchmark.cpp)
 target_link_libraries(learner_benchmark tla_core benchmark::benchmark)
+# learner_benchmark runs the PyTorch reference of its TD3 update from the source tree, beside its
+# own figures; installed too, for rosrun tla_core torch_td3_reference.py.
+target_compile_definitions(learner_benchmark PRIVATE TLA_TORCH_REFERENCE="${CMAKE_CURRENT_SOURCE_DIR}/bench/torch_td3_reference.py")
+catkin_install_python(PROGRAMS bench/torch_td3_reference.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 install(TARGETS tla_core tla_train env_benchmark learner_benchmark
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -85,7 +93,7 @@ install(DIRECTORY include/tla_core DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINAT
 
 if(CATKIN_ENABLE_TESTING)
   set(TLA_CORE_TESTS common/rng envs/env envs/pendulum envs/mountain_car envs/decision_budget envs/gridworld envs/inverted_pendulum envs/inverted_double_pendulum envs/hopper envs/walker2d envs/half_cheetah envs/ant envs/lunar_lander nn/mlp nn/adam replay/replay_buffer agents/td3 agents/gate_q
-      agents/actor_policy tla/algorithm tla/switch tla/transition_builder tla/repetition_builder tla/learner metrics/episode_metrics
+      agents/actor_policy agents/q_table agents/tabular_policy tla/algorithm tla/switch tla/transition_builder tla/repetition_builder tla/learner tla/tabular_learner metrics/episode_metrics
       run/sim_driver run/train_config run/trainer)
   foreach(test_path ${TLA_CORE_TESTS})
     string(REPLACE "/" "_" test_name ${test_path})

@@ -21,7 +21,7 @@ int main(int argc, char** argv) {
   std::uint64_t steps = 0;
   std::vector<std::string> overrides;
   app.add_option("--env", env, "environment name")->capture_default_str();
-  app.add_option("--algo", algo, "algorithm: tla, td3 or td3_ea")->capture_default_str();
+  app.add_option("--algo", algo, "algorithm: tla, td3, td3_ea, temporl; gridworlds: q, q_ea, tla_tabular")->capture_default_str();
   app.add_option("--seed", seed, "run seed")->capture_default_str();
   app.add_option("--steps", steps, "training steps (default: the env config's)");
   app.add_option("--config", config_file, "YAML config (default: <config-dir>/<env>.yaml)");

@@ -3,13 +3,18 @@
 //   actor inference for one state, one TD3 update, one gate update, one full TLA step (slow TD3
 //   + gate + fast TD3 on batches of 256), and sgemm on the same matrix shapes.
 // Prints, per shape, the MACs of a TLA step, the MAC/s it achieves and that as a fraction of the
-// GEMM throughput.   rosrun tla_core learner_benchmark
+// GEMM throughput. Then, beside our TD3 update, PyTorch's time for the same update on the same
+// shapes (bench/torch_td3_reference.py, needs python3-torch), and the replay memory of a full
+// learner.   rosrun tla_core learner_benchmark
+// TLA_SKIP_TORCH=1 skips the PyTorch reference, TLA_SKIP_MEMORY=1 the replay memory.
 #include <benchmark/benchmark.h>
 #include <cblas.h>
 #include <sys/resource.h>
+#include <sys/wait.h>
 
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <map>
 #include <string>
 #include <vector>
@@ -193,8 +198,12 @@ class SummaryReporter : public benchmark::ConsoleReporter {
       if (run.aggregate_name != "median") continue;
       const auto it = run.counters.find("GMAC/s");
       if (it != run.counters.end()) gmacs_[run.run_name.function_name] = it->second.value;
+      milliseconds_[run.run_name.function_name] =
+          run.GetAdjustedRealTime() * 1e3 / benchmark::GetTimeUnitMultiplier(run.time_unit);
     }
   }
+  // Median wall time per iteration of each benchmark that ran, e.g. "td3_update/Hopper".
+  const std::map<std::string, double>& milliseconds() const { return milliseconds_; }
   void print() const {
     std::printf("\n%-10s %12s %14s %14s %10s\n", "shape", "TLA GMAC", "TLA GMAC/s", "sgemm GMAC/s", "fraction");
     for (const Shape& s : kShapes) {
@@ -210,7 +219,71 @@ class SummaryReporter : public benchmark::ConsoleReporter {
 
  private:
   std::map<std::string, double> gmacs_;
+  std::map<std::string, double> milliseconds_;
 };
+
+// PyTorch's time for the TD3 update our td3_update benchmark times (same shapes, batches of 256,
+// float32, one BLAS thread: the script inherits this environment), so the learner's speed is
+// read against a common implementation rather than only against sgemm. The script times the
+// mean over an even run of updates, half with the actor step, as td3_update does.
+void compare_with_torch(const std::map<std::string, double>& ours_ms) {
+  // Only the shapes whose update ran here (--benchmark_filter may have left some out).
+  std::string shapes;
+  for (const Shape& s : kShapes) {
+    if (ours_ms.count(std::string("td3_update/") + s.name) == 0) continue;
+    shapes += (shapes.empty() ? "" : ",") + std::string(s.name);
+  }
+  if (shapes.empty()) return;
+  const std::string script = TLA_TORCH_REFERENCE;
+  if (!std::filesystem::exists(script)) {
+    std::printf("\nPyTorch reference skipped: %s not found\n", script.c_str());
+    return;
+  }
+  // Looked up without importing it (an import takes seconds), so a missing torch gives one line
+  // here instead of the script's failure.
+  const int found = std::system(
+      "python3 -c 'import importlib.util, sys; sys.exit(importlib.util.find_spec(\"torch\") is None)' "
+      ">/dev/null 2>&1");
+  if (found != 0) {
+    std::printf("\nPyTorch reference skipped: the python3 on PATH cannot import torch; install python3-torch "
+                "(scripts/install.sh) and put /usr/bin first on PATH\n");
+    return;
+  }
+  std::printf("\nPyTorch reference (%s), about a minute:\n", script.c_str());
+  std::fflush(stdout);  // the script's errors reach stderr while this output is still buffered
+  FILE* pipe = popen(("python3 '" + script + "' --shapes " + shapes).c_str(), "r");
+  if (pipe == nullptr) {
+    std::printf("PyTorch reference skipped: could not start python3\n");
+    return;
+  }
+  std::map<std::string, double> torch_ms;
+  std::string header;
+  char line[512];
+  while (std::fgets(line, sizeof line, pipe) != nullptr) {
+    char name[32];
+    double ms = 0.0;
+    if (std::sscanf(line, "torch_td3_update shape=%31s ms=%lf", name, &ms) == 2) {
+      torch_ms[name] = ms;
+    } else if (std::string(line).rfind("torch_td3_reference ", 0) == 0) {
+      header = std::string(line).substr(std::string("torch_td3_reference ").size());
+      if (!header.empty() && header.back() == '\n') header.pop_back();
+    }
+  }
+  const int status = pclose(pipe);
+  if (status == -1 || !WIFEXITED(status) || WEXITSTATUS(status) != 0 || torch_ms.empty()) {
+    std::printf("PyTorch reference failed (exit status %d); no comparison\n",
+                status != -1 && WIFEXITED(status) ? WEXITSTATUS(status) : -1);
+    return;
+  }
+  std::printf("%s\n%-10s %16s %16s %14s\n", header.c_str(), "shape", "TD3 update ms", "PyTorch ms",
+              "pytorch/ours");
+  for (const Shape& s : kShapes) {
+    const auto ours = ours_ms.find(std::string("td3_update/") + s.name);
+    const auto theirs = torch_ms.find(s.name);
+    if (ours == ours_ms.end() || theirs == torch_ms.end()) continue;
+    std::printf("%-10s %16.3f %16.3f %14.2f\n", s.name, ours->second, theirs->second, theirs->second / ours->second);
+  }
+}
 
 double peak_resident_mib() {
   rusage usage{};
@@ -268,6 +341,7 @@ int main(int argc, char** argv) {
   SummaryReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
   reporter.print();
+  if (std::getenv("TLA_SKIP_TORCH") == nullptr) compare_with_torch(reporter.milliseconds());
   if (std::getenv("TLA_SKIP_MEMORY") == nullptr) report_replay_memory();
   return 0;
 }

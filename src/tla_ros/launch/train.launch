@@ -2,7 +2,7 @@
      roslaunch tla_ros train.launch env:=Pendulum-v1 algo:=tla seed:=0 record:=true -->
 <launch>
   <arg name="env" default="Pendulum-v1" doc="environment name"/>
-  <arg name="algo" default="tla" doc="algorithm: tla, td3 (fast policy alone), td3_ea (slow policy alone, repeating tau steps) or temporl (fast policy + learned repetition)"/>
+  <arg name="algo" default="tla" doc="algorithm: tla, td3 (fast policy alone), td3_ea (slow policy alone, repeating tau steps), temporl (fast policy + learned repetition); gridworlds: q, q_ea or tla_tabular"/>
   <arg name="seed" default="0" doc="run seed"/>
   <arg name="steps" default="" doc="training steps (default: the env config's)"/>
   <arg name="record" default="false" doc="write a rosbag of the episode topics into the run directory"/>

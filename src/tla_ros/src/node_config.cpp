@@ -1,6 +1,7 @@
 #include "tla_ros/node_config.h"
 
 #include "tla_core/envs/registry.h"
+#include "tla_core/run/components.h"
 
 namespace tla_ros {
 
@@ -31,18 +32,8 @@ NodeConfig load_node_config(const ros::NodeHandle& nh) {
   return config;
 }
 
-tla::Mlp actor_shape(const NodeConfig& config) {
-  std::vector<int> sizes{config.state_dim};
-  sizes.insert(sizes.end(), config.train.hidden.begin(), config.train.hidden.end());
-  sizes.push_back(config.action_dim);
-  return tla::Mlp(sizes, tla::OutputActivation::kTanh, config.max_action);
-}
+tla::Mlp actor_shape(const NodeConfig& config) { return tla::actor_shape(config.train); }
 
-tla::Mlp gate_shape(const NodeConfig& config) {
-  std::vector<int> sizes{config.state_dim + config.action_dim};
-  sizes.insert(sizes.end(), config.train.hidden.begin(), config.train.hidden.end());
-  sizes.push_back(config.train.gate_choices());
-  return tla::Mlp(sizes, tla::OutputActivation::kLinear);
-}
+tla::Mlp gate_shape(const NodeConfig& config) { return tla::gate_shape(config.train); }
 
 }  // namespace tla_ros

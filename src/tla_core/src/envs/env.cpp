@@ -20,4 +20,8 @@ void validate_action(const Vector& action, const BoxSpec& spec) {
   }
 }
 
+int Env::state_index(const Vector&) const {
+  throw InvalidInput("env: '" + name() + "' has no discrete states (a tabular agent needs a gridworld)");
+}
+
 }  // namespace tla

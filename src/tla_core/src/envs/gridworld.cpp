@@ -19,28 +19,32 @@ GridLayout straight_layout() {
 }
 
 GridLayout slalom_layout() {
-  // Horizontal corridors of 4 moves joined by turns of 2; the only path is 4+2+4+2+3 = 15 moves.
+  // Horizontal corridors (5, 3 and 3 moves) joined by turns of 2 moves; the only path is
+  // 5 + 2 + 3 + 2 + 3 = 15 moves. The middle corridor runs one cell past its turn (column 1), so
+  // repeating "left" 4 times from its right end overshoots the turn at column 2, and no sequence
+  // of 4-fold repetitions ever reaches the goal.
   return {"Gridworld-Slalom",
           {
-              "S....",
-              "####.",
-              ".....",
-              ".####",
-              "...G#",
+              "S.....",
+              "#####.",
+              "#.....",
+              "##.###",
+              "##...G",
           },
           15,
           -50.0};
 }
 
 GridLayout combined_layout() {
-  // Straight (30 moves along row 0), the slalom (15 moves, starting at column 30), then straight
-  // again (30 moves along row 4): 75 moves, more than the budget of 60 single-step decisions.
-  const int width = 64;
+  // Straight (33 moves along row 0), the slalom's two turns (2 down, 3 left past a one-cell
+  // overshoot, 2 down), then straight again (35 moves along row 4): 75 moves, more than the
+  // budget of 60 single-step decisions, and unreachable with 4-fold repetitions only.
+  const int width = 66;
   std::vector<std::string> rows(5, std::string(width, '#'));
-  for (int c = 0; c <= 34; ++c) rows[0][c] = '.';
+  for (int c = 0; c <= 33; ++c) rows[0][c] = '.';
   rows[0][0] = 'S';
-  rows[1][34] = '.';
-  for (int c = 30; c <= 34; ++c) rows[2][c] = '.';
+  rows[1][33] = '.';
+  for (int c = 29; c <= 33; ++c) rows[2][c] = '.';
   rows[3][30] = '.';
   for (int c = 30; c < width; ++c) rows[4][c] = '.';
   rows[4][width - 1] = 'G';
@@ -104,13 +108,20 @@ const StepResult& Gridworld::step(const Vector& action) {
 }
 
 int Gridworld::state_index(const Vector& observation) const {
+  const bool cell = observation.size() == 2 && observation[0] >= 0 && observation[0] < height_ &&
+                    observation[1] >= 0 && observation[1] < width_ &&
+                    observation[0] == std::floor(observation[0]) && observation[1] == std::floor(observation[1]);
+  if (!cell) {
+    throw InvalidInput("state: expected (row, column) of a cell of the " + std::to_string(height_) + "x" +
+                       std::to_string(width_) + " grid " + layout_.name);
+  }
   return static_cast<int>(observation[0]) * width_ + static_cast<int>(observation[1]);
 }
 
 int Gridworld::shortest_path(int repeat) const {
   // Label-correcting search over cells: a macro-move costs up to `repeat` steps, so a cell is
   // expanded again whenever a cheaper way to it turns up.
-  std::vector<int> distance(state_count(), -1);
+  std::vector<int> distance(discrete_states(), -1);
   std::deque<std::pair<int, int>> frontier{{start_row_, start_col_}};
   distance[start_row_ * width_ + start_col_] = 0;
   int best = -1;

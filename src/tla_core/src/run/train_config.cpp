@@ -108,6 +108,7 @@ const std::map<std::string, Field>& fields() {
       TLA_REAL(noise_clip), TLA_INT(policy_frequency), TLA_REAL(learning_rate), TLA_TEXT(gate_target),
       TLA_BOOL(zero_slow_action_when_fast), TLA_BOOL(sync),
       TLA_INT(decision_budget), TLA_REAL(budget_penalty), TLA_BOOL(parallel_updates), TLA_INT(max_repeat),
+      TLA_REAL(tabular_learning_rate), TLA_REAL(tabular_epsilon),
       {"hidden", {[](TrainConfig& c, const std::string& k, const std::string& v) { c.hidden = parse_sizes(k, v); },
                   [](const TrainConfig& c) { return join_sizes(c.hidden); }}},
   };
@@ -194,11 +195,14 @@ void TrainConfig::load_yaml_file(const std::string& path) {
 
 void TrainConfig::validate() const {
   const auto task = make_env(env);  // throws with the list of known envs
-  algorithm_from_string(algo);  // throws listing the known algorithms
-  if (task->discrete_actions() > 0) {
-    throw InvalidInput("env: '" + env + "' has " + std::to_string(task->discrete_actions()) +
-                       " discrete actions; algo '" + algo +
-                       "' expects a continuous action space (the gridworlds are for the tabular agents)");
+  const bool tabular = is_tabular(algorithm_from_string(algo));  // throws listing the known algorithms
+  if (task->discrete_actions() > 0 && !tabular) {
+    throw InvalidInput("algo: '" + algo + "' expects a continuous action space, but env '" + env + "' has " +
+                       std::to_string(task->discrete_actions()) + " discrete actions; expected q, q_ea or tla_tabular");
+  }
+  if (tabular && task->discrete_states() == 0) {
+    throw InvalidInput("algo: '" + algo + "' is tabular and needs a gridworld, but env '" + env +
+                       "' has continuous states; expected tla, td3, td3_ea or temporl");
   }
   const auto require = [](bool ok, const std::string& message) {
     if (!ok) throw InvalidInput(message);
@@ -225,6 +229,10 @@ void TrainConfig::validate() const {
   require(learning_rate > 0, "learning_rate: expected > 0, got " + real_text(learning_rate));
   require(policy_noise >= 0, "policy_noise: expected >= 0, got " + real_text(policy_noise));
   require(noise_clip >= 0, "noise_clip: expected >= 0, got " + real_text(noise_clip));
+  require(tabular_learning_rate > 0 && tabular_learning_rate <= 1,
+          "tabular_learning_rate: expected a number in (0, 1], got " + real_text(tabular_learning_rate));
+  require(tabular_epsilon >= 0 && tabular_epsilon <= 1,
+          "tabular_epsilon: expected a probability in [0, 1], got " + real_text(tabular_epsilon));
   for (const int size : hidden) require(size >= 1, "hidden: expected layer sizes >= 1, got " + std::to_string(size));
   gate_target_from_string(gate_target);
 }
@@ -233,6 +241,29 @@ std::string TrainConfig::to_yaml() const {
   std::string out;
   for (const auto& entry : fields()) out += entry.first + ": " + entry.second.get(*this) + "\n";
   return out;
+}
+
+RewardConfig TrainConfig::reward_config(float max_action) const {
+  const Algorithm algorithm = algorithm_from_string(algo);
+  RewardConfig c;
+  // The decision penalties belong to TLA's gate: the other algorithms learn from the env reward alone.
+  const bool penalised = layers_of(algorithm).gate && !gate_chooses_repeat(algorithm);
+  c.slow_period = window_period(algorithm, slow_period);
+  c.energy_penalty = penalised ? energy_penalty : 0.0;
+  c.consistency_penalty = penalised ? consistency_penalty : 0.0;
+  c.max_action = max_action;
+  c.zero_slow_action_when_fast = zero_slow_action_when_fast;
+  return c;
+}
+
+TabularConfig TrainConfig::tabular_config() const {
+  TabularConfig c;
+  c.layers = layers_of(algorithm_from_string(algo));
+  c.rewards = reward_config(1.0f);
+  c.learning_rate = static_cast<float>(tabular_learning_rate);
+  c.discount = static_cast<float>(discount);
+  c.start_steps = start_steps;
+  return c;
 }
 
 int TrainConfig::repeat_limit() const { return max_repeat > 0 ? max_repeat : slow_period; }
@@ -260,12 +291,7 @@ LearnerConfig TrainConfig::learner_config(float max_action) const {
   c.gate.choices = gate_choices();
   c.gate.discount_by_length = gate_chooses_repeat(algorithm);
   c.gate_chooses_repeat = gate_chooses_repeat(algorithm);
-  // The decision penalties belong to the gate: TD3 and TD3-EA learn from the env reward alone.
-  c.rewards.slow_period = window_period(algorithm, slow_period);
-  c.rewards.energy_penalty = algorithm == Algorithm::kTla ? energy_penalty : 0.0;
-  c.rewards.consistency_penalty = algorithm == Algorithm::kTla ? consistency_penalty : 0.0;
-  c.rewards.max_action = max_action;
-  c.rewards.zero_slow_action_when_fast = zero_slow_action_when_fast;
+  c.rewards = reward_config(max_action);
   c.batch_size = batch_size;
   c.parallel_updates = parallel_updates;
   c.replay_capacity = replay_capacity;

@@ -8,14 +8,7 @@
 
 namespace tla {
 
-MacCosts mac_costs(Algorithm algorithm, const Mlp& slow_actor, const Mlp& gate, const Mlp& fast_actor) {
-  const Layers layers = layers_of(algorithm);
-  if (gate_chooses_repeat(algorithm)) return MacCosts{fast_actor.macs_per_sample() + gate.macs_per_sample(), 0};
-  return MacCosts{(layers.slow ? slow_actor.macs_per_sample() : 0) + (layers.gate ? gate.macs_per_sample() : 0),
-                  layers.fast ? fast_actor.macs_per_sample() : 0};
-}
-
-GateChoice choose_gate(Algorithm algorithm, GatePolicy& gate_policy, const Mlp& gate, const Observation& obs,
+GateChoice choose_gate(Algorithm algorithm, GateChooser& gate_policy, const Mlp& gate, const Observation& obs,
                        const Vector& held_action) {
   if (layers_of(algorithm).gate) return gate_policy.choose(gate, obs.state, held_action, obs.mode);
   GateChoice fixed;
@@ -37,23 +30,14 @@ Trainer::Trainer(const TrainConfig& config, const std::string& run_dir) : config
   config_.validate();
   auto train_env = make_env(config_.env);
   auto eval_env = make_env(config_.env);
-  const int state_dim = train_env->observation_spec().size();
-  const int action_dim = train_env->action_spec().size();
-  const float max_action = train_env->action_spec().high[0];
-  learner_ = std::make_unique<TlaLearner>(state_dim, action_dim, max_action, config_.learner_config(max_action),
-                                          config_.seed);
   algorithm_ = algorithm_from_string(config_.algo);
   layers_ = layers_of(algorithm_);
-  action_dim_ = action_dim;
-  switch_ = std::make_unique<TlaSwitch>(
-      window_period(algorithm_, config_.slow_period),
-      mac_costs(algorithm_, learner_->slow_actor(), learner_->gate_network(), learner_->fast_actor()),
-      gate_chooses_repeat(algorithm_));
-  const auto noise = static_cast<float>(config_.exploration_noise);
-  slow_policy_ = std::make_unique<ActorPolicy>(action_dim, max_action, noise, Rng(config_.seed, streams::kSlowPolicy));
-  fast_policy_ = std::make_unique<ActorPolicy>(action_dim, max_action, noise, Rng(config_.seed, streams::kFastPolicy));
-  gate_policy_ = std::make_unique<GatePolicy>(static_cast<float>(config_.gate_epsilon), Rng(config_.seed, streams::kSwitch),
-                                              config_.gate_choices());
+  action_dim_ = train_env->action_spec().size();
+  learner_ = make_learner(config_);
+  switch_ = std::make_unique<TlaSwitch>(make_switch(config_));
+  slow_policy_ = make_policy(config_, streams::kSlowPolicy);
+  fast_policy_ = make_policy(config_, streams::kFastPolicy);
+  gate_policy_ = make_gate(config_);
   sim_ = std::make_unique<SimDriver>(std::move(train_env), std::move(eval_env), config_.sim_config());
   if (!run_dir.empty()) {
     run_dir_ = std::make_unique<RunDirectory>(run_dir);

@@ -7,7 +7,6 @@
 #include "tla_core/common/error.h"
 
 namespace tla {
-namespace {
 
 void check_vector(const Vector& v, int expected, const char* field) {
   if (v.size() != expected) {
@@ -20,8 +19,6 @@ void check_vector(const Vector& v, int expected, const char* field) {
     }
   }
 }
-
-}  // namespace
 
 TlaLearner::TlaLearner(int state_dim, int action_dim, float max_action, const LearnerConfig& config,
                        std::uint64_t seed)
@@ -47,7 +44,7 @@ TlaLearner::TlaLearner(int state_dim, int action_dim, float max_action, const Le
   }
 }
 
-std::uint64_t TlaLearner::expected_version(std::uint64_t total_steps, std::uint64_t start_steps) {
+std::uint64_t Learner::expected_version(std::uint64_t total_steps, std::uint64_t start_steps) {
   return total_steps > start_steps ? total_steps - start_steps : 0;
 }
 
@@ -58,7 +55,11 @@ void TlaLearner::validate(const StepRecord& r) const {
   check_vector(r.action, action_dim_, "action");
   if (r.gate) check_vector(r.fast_action, action_dim_, "fast_action");
   if (!std::isfinite(r.reward)) throw InvalidInput("reward: expected a finite number");
+  sequence_.check(r);
   if (config_.gate_chooses_repeat) repetitions_.check(r);
+}
+
+void RecordSequence::check(const StepRecord& r) const {
   if (r.step < 0) throw InvalidInput("step: expected >= 0, got " + std::to_string(r.step));
   if (has_last_ && r.total_step <= last_total_step_) {
     throw InvalidInput("total_step: expected > " + std::to_string(last_total_step_) + " (stale or duplicate), got " +
@@ -74,13 +75,17 @@ void TlaLearner::validate(const StepRecord& r) const {
   }
 }
 
-void TlaLearner::observe(const StepRecord& record) {
-  validate(record);
+void RecordSequence::accept(const StepRecord& record) {
   has_last_ = true;
   last_episode_ = record.episode;
   last_step_ = record.step;
   last_ended_ = record.terminal || record.truncated;
   last_total_step_ = record.total_step;
+}
+
+void TlaLearner::observe(const StepRecord& record) {
+  validate(record);
+  sequence_.accept(record);
 
   const BuiltTransitions built = builder_.add(record);
   const auto store = [](ReplayBuffer& buffer, const LearningTransition& t) {

@@ -16,7 +16,7 @@ TEST(Gridworld, OptimalPathLengthsMatchThePaper) {
   EXPECT_EQ(Gridworld(straight_layout()).shortest_path(), 30);
   EXPECT_EQ(Gridworld(slalom_layout()).shortest_path(), 15);
   EXPECT_EQ(slalom_layout().decision_budget, 15);
-  EXPECT_EQ(Gridworld(combined_layout()).shortest_path(), 30 + 15 + 30);
+  EXPECT_EQ(Gridworld(combined_layout()).shortest_path(), 33 + 2 + 3 + 2 + 35);
   EXPECT_EQ(combined_layout().decision_budget, 60);
   EXPECT_EQ(straight_layout().budget_penalty, -50.0);
   EXPECT_EQ(slalom_layout().budget_penalty, -50.0);
@@ -24,12 +24,13 @@ TEST(Gridworld, OptimalPathLengthsMatchThePaper) {
 }
 
 // The facts the paper's results rest on: one step per decision cannot finish Straight within 15
-// decisions; repeating every action 4 times finishes Straight optimally but not Slalom.
+// decisions; repeating every action 4 times finishes Straight optimally, but never reaches the
+// goal of Slalom or Combined (their overshooting turn).
 TEST(Gridworld, LayoutsSeparateTheAgentsAsThePaperDescribes) {
   EXPECT_GT(Gridworld(straight_layout()).shortest_path(), straight_layout().decision_budget);
   EXPECT_EQ(Gridworld(straight_layout()).shortest_path(4), 30);
-  EXPECT_GT(Gridworld(slalom_layout()).shortest_path(4), 15);
-  EXPECT_GT(Gridworld(combined_layout()).shortest_path(4), 75);
+  EXPECT_EQ(Gridworld(slalom_layout()).shortest_path(4), -1);
+  EXPECT_EQ(Gridworld(combined_layout()).shortest_path(4), -1);
   EXPECT_GT(Gridworld(combined_layout()).shortest_path(), combined_layout().decision_budget);
 }
 
@@ -47,7 +48,9 @@ TEST(Gridworld, SpecsAndDeterministicMoves) {
   r = env.step(move(Gridworld::kRight));
   EXPECT_EQ(r.observation[1], 1.0f);
   EXPECT_EQ(env.state_index(r.observation), 1);
-  EXPECT_EQ(env.state_count(), 25);
+  EXPECT_EQ(env.discrete_states(), 30);
+  EXPECT_THROW(env.state_index(Vector::Constant(2, 7.0f)), InvalidInput);  // off the grid
+  EXPECT_THROW(env.state_index(Vector::Constant(2, 0.5f)), InvalidInput);  // not a cell
 }
 
 TEST(Gridworld, ReachingTheGoalIsTerminal) {

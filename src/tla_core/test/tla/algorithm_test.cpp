@@ -76,10 +76,10 @@ TEST(Algorithm, TempoRlLearnsTheActionPolicyFromEveryStepAndTheRepeatsFromSubSeg
   Trainer trainer(config, "");
   const std::vector<float> gate_before = trainer.learner().gate_network().parameters();
   trainer.run([](const std::string&) {});
-  EXPECT_EQ(trainer.learner().fast_buffer().size(), 300u);
-  EXPECT_EQ(trainer.learner().slow_buffer().size(), 0u);
+  EXPECT_EQ(trainer.learner().stored().fast, 300u);
+  EXPECT_EQ(trainer.learner().stored().slow, 0u);
   // n (n + 1) / 2 >= n sub-segments per repetition, more as soon as one repeats.
-  EXPECT_GT(trainer.learner().gate_buffer().size(), 300u);
+  EXPECT_GT(trainer.learner().stored().gate, 300u);
   EXPECT_NE(trainer.learner().gate_network().parameters(), gate_before);
   EXPECT_EQ(trainer.learner().gate_network().layer_sizes().back(), 6);
 }
@@ -93,7 +93,7 @@ TEST(Algorithm, OnlyTheAlgorithmsAgentsLearn) {
   trainer.run([](const std::string&) {});
   EXPECT_EQ(trainer.learner().slow_actor().parameters(), slow_before);
   EXPECT_NE(trainer.learner().fast_actor().parameters(), fast_before);
-  EXPECT_EQ(trainer.learner().slow_buffer().size(), 0u);
+  EXPECT_EQ(trainer.learner().stored().slow, 0u);
 }
 
 }  // namespace

@@ -8,7 +8,7 @@
 #include <utility>
 
 #include "tla_core/agents/actor_policy.h"
-#include "tla_core/run/trainer.h"
+#include "tla_core/run/components.h"
 #include "tla_ros/conversions.h"
 #include "tla_ros/node_config.h"
 #include "tla_ros/pending_by_step.h"
@@ -20,8 +20,7 @@ class FastPolicyNode {
  public:
   explicit FastPolicyNode(ros::NodeHandle& nh)
       : config_(load_node_config(nh)),
-        policy_(config_.action_dim, config_.max_action, static_cast<float>(config_.train.exploration_noise),
-                tla::Rng(config_.train.seed, tla::streams::kFastPolicy)),
+        policy_(tla::make_policy(config_.train, tla::streams::kFastPolicy)),
         weights_(nh, "weights/fast", actor_shape(config_), [this] { try_act(); }) {
     publisher_ = nh.advertise<tla_msgs::Action>("fast/action", 100);
     observation_sub_ = nh.subscribe("observation", 1000, &FastPolicyNode::on_observation, this,
@@ -60,14 +59,14 @@ class FastPolicyNode {
     out.episode = obs->episode;
     out.step = obs->step;
     out.fast = true;
-    out.action = policy_.act(weights_.network(), obs->state, obs->mode);
+    out.action = policy_->act(weights_.network(), obs->state, obs->mode);
     publisher_.publish(to_msg(out, weights_.version()));
     observations_.erase(*last_gate_);
     last_gate_.reset();
   }
 
   NodeConfig config_;
-  tla::ActorPolicy policy_;
+  std::unique_ptr<tla::Policy> policy_;
   WeightsCache weights_;
   PendingByStep<tla::Observation> observations_;
   std::optional<StepKey> last_gate_;

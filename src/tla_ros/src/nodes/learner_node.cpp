@@ -11,6 +11,7 @@
 #include <memory>
 
 #include "tla_core/run/run_directory.h"
+#include "tla_core/run/components.h"
 #include "tla_core/tla/learner.h"
 #include "tla_ros/conversions.h"
 #include "tla_core/common/error.h"
@@ -22,8 +23,7 @@ class LearnerNode {
  public:
   explicit LearnerNode(ros::NodeHandle& nh)
       : config_(load_node_config(nh)),
-        learner_(config_.state_dim, config_.action_dim, config_.max_action,
-                 config_.train.learner_config(config_.max_action), config_.train.seed),
+        learner_(tla::make_learner(config_.train)),
         evaluations_(config_.train.eval_episodes) {
     ros::NodeHandle("~").param<std::string>("weights_dir", weights_dir_, "");  // private: evaluate.launch sets it on the node
     if (config_.run_dir.empty()) throw tla::InvalidInput("run_dir: expected a directory for the run's results");
@@ -34,7 +34,7 @@ class LearnerNode {
     status_pub_ = nh.advertise<tla_msgs::LearnerStatus>("learner/status", 10);
     if (weights_dir_.empty()) {
       run_dir_->write_config(config_.train.to_yaml());
-      publish_weights(learner_.slow_actor(), learner_.fast_actor(), learner_.gate_network(), 0);
+      publish_weights(learner_->slow_actor(), learner_->fast_actor(), learner_->gate_network(), 0);
       // Queue without limit: in sync mode a dropped transition would stall the graph.
       transition_sub_ = nh.subscribe("transition", 0, &LearnerNode::on_transition, this,
                                      ros::TransportHints().tcpNoDelay());
@@ -59,18 +59,18 @@ class LearnerNode {
   }
 
   void on_transition(const tla_msgs::Transition::ConstPtr& msg) {
-    const std::uint64_t before = learner_.version();
+    const std::uint64_t before = learner_->version();
     try {
-      learner_.observe(from_msg(*msg));
+      learner_->observe(from_msg(*msg));
     } catch (const std::exception& e) {
-      learner_.count_rejected();
+      learner_->count_rejected();
       ROS_ERROR("learner: rejected transition (episode %lu step %u total_step %lu): %s",
                 static_cast<unsigned long>(msg->episode), msg->step, static_cast<unsigned long>(msg->total_step), e.what());
       return;
     }
     last_transition_version_ = msg->gate_version;
-    if (learner_.version() != before) {
-      publish_weights(learner_.slow_actor(), learner_.fast_actor(), learner_.gate_network(), learner_.version());
+    if (learner_->version() != before) {
+      publish_weights(learner_->slow_actor(), learner_->fast_actor(), learner_->gate_network(), learner_->version());
     }
   }
 
@@ -88,10 +88,10 @@ class LearnerNode {
       return;
     }
     run_dir_->append_progress(eval, wall);
-    run_dir_->save_weights(learner_.slow_actor(), learner_.fast_actor(), learner_.gate_network(),
+    run_dir_->save_weights(learner_->slow_actor(), learner_->fast_actor(), learner_->gate_network(),
                            "checkpoints/step_" + std::to_string(eval.total_steps));
     if (eval.total_steps >= config_.train.steps) {
-      run_dir_->save_weights(learner_.slow_actor(), learner_.fast_actor(), learner_.gate_network(), "weights");
+      run_dir_->save_weights(learner_->slow_actor(), learner_->fast_actor(), learner_->gate_network(), "weights");
       finish(config_.train.env + " seed " + std::to_string(config_.train.seed), eval);
     }
   }
@@ -102,8 +102,8 @@ class LearnerNode {
     ROS_INFO("learner: final evaluation (%d episodes):\n%s", eval.episodes, table.c_str());
     if (weights_dir_.empty()) {
       ROS_INFO("learner: %lu training steps in %.1f s (%.2f ms per step); results in %s",
-               static_cast<unsigned long>(learner_.stats().transitions), wall,
-               1000.0 * wall / static_cast<double>(std::max<std::uint64_t>(learner_.stats().transitions, 1)),
+               static_cast<unsigned long>(learner_->stats().transitions), wall,
+               1000.0 * wall / static_cast<double>(std::max<std::uint64_t>(learner_->stats().transitions, 1)),
                config_.run_dir.c_str());
     }
     run_dir_->write_text(weights_dir_.empty() ? "final_evaluation.txt" : "evaluation.txt", table);
@@ -111,7 +111,7 @@ class LearnerNode {
   }
 
   void on_status_timer(const ros::WallTimerEvent&) {
-    const tla::LearnerStats& stats = learner_.stats();
+    const tla::LearnerStats& stats = learner_->stats();
     const double wall = (ros::WallTime::now() - started_).toSec();
     const double rate = (static_cast<double>(stats.updates) - last_updates_) / std::max(1e-9, wall - last_wall_);
     last_updates_ = static_cast<double>(stats.updates);
@@ -120,17 +120,18 @@ class LearnerNode {
     status.transitions = stats.transitions;
     status.updates = stats.updates;
     status.rejected = stats.rejected;
-    status.slow_buffer = learner_.slow_buffer().size();
-    status.fast_buffer = learner_.fast_buffer().size();
-    status.gate_buffer = learner_.gate_buffer().size();
+    const tla::StoredTransitions stored = learner_->stored();
+    status.slow_buffer = stored.slow;
+    status.fast_buffer = stored.fast;
+    status.gate_buffer = stored.gate;
     status.slow_critic_loss = stats.slow.critic;
     status.slow_actor_loss = stats.slow.actor;
     status.fast_critic_loss = stats.fast.critic;
     status.fast_actor_loss = stats.fast.actor;
     status.gate_loss = stats.gate_loss;
     status.updates_per_second = rate;
-    status.slow_version = status.fast_version = status.gate_version = learner_.version();
-    status.policy_lag = static_cast<std::int64_t>(learner_.version()) - static_cast<std::int64_t>(last_transition_version_);
+    status.slow_version = status.fast_version = status.gate_version = learner_->version();
+    status.policy_lag = static_cast<std::int64_t>(learner_->version()) - static_cast<std::int64_t>(last_transition_version_);
     status_pub_.publish(status);
     if (weights_dir_.empty() && wall - last_log_ >= 10.0) {
       last_log_ = wall;
@@ -144,7 +145,7 @@ class LearnerNode {
   }
 
   NodeConfig config_;
-  tla::TlaLearner learner_;
+  std::unique_ptr<tla::Learner> learner_;
   tla::EvaluationCollector evaluations_;
   std::unique_ptr<tla::RunDirectory> run_dir_;
   std::string weights_dir_;

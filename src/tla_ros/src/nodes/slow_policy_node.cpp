@@ -6,7 +6,7 @@
 #include <optional>
 
 #include "tla_core/agents/actor_policy.h"
-#include "tla_core/run/trainer.h"
+#include "tla_core/run/components.h"
 #include "tla_core/tla/switch.h"
 #include "tla_ros/conversions.h"
 #include "tla_ros/node_config.h"
@@ -18,8 +18,7 @@ class SlowPolicyNode {
  public:
   explicit SlowPolicyNode(ros::NodeHandle& nh)
       : config_(load_node_config(nh)),
-        policy_(config_.action_dim, config_.max_action, static_cast<float>(config_.train.exploration_noise),
-                tla::Rng(config_.train.seed, tla::streams::kSlowPolicy)),
+        policy_(tla::make_policy(config_.train, tla::streams::kSlowPolicy)),
         weights_(nh, "weights/slow", actor_shape(config_), [this] { try_act(); }) {
     publisher_ = nh.advertise<tla_msgs::Action>("slow/action", 100);
     subscriber_ = nh.subscribe("observation", 1000, &SlowPolicyNode::on_observation, this,
@@ -49,14 +48,14 @@ class SlowPolicyNode {
     tla::ExecutedAction out;
     out.episode = obs.episode;
     out.step = obs.step;
-    out.action = policy_.act(weights_.network(), obs.state, obs.mode);
+    out.action = policy_->act(weights_.network(), obs.state, obs.mode);
     publisher_.publish(to_msg(out, weights_.version()));
     pending_.reset();
   }
 
   NodeConfig config_;
   tla::Layers layers_ = tla::layers_of(tla::algorithm_from_string(config_.train.algo));
-  tla::ActorPolicy policy_;
+  std::unique_ptr<tla::Policy> policy_;
   WeightsCache weights_;
   std::optional<tla::Observation> pending_;
   ros::Publisher publisher_;

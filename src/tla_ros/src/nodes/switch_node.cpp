@@ -27,13 +27,11 @@ class SwitchNode {
  public:
   explicit SwitchNode(ros::NodeHandle& nh)
       : config_(load_node_config(nh)),
-        gate_policy_(static_cast<float>(config_.train.gate_epsilon), tla::Rng(config_.train.seed, tla::streams::kSwitch),
-                     config_.train.gate_choices()),
+        gate_policy_(tla::make_gate(config_.train)),
         algorithm_(tla::algorithm_from_string(config_.train.algo)),
         layers_(tla::layers_of(algorithm_)),
         repeats_(tla::gate_chooses_repeat(algorithm_)),
-        switch_(tla::window_period(algorithm_, config_.train.slow_period),
-                tla::mac_costs(algorithm_, actor_shape(config_), gate_shape(config_), actor_shape(config_)), repeats_),
+        switch_(tla::make_switch(config_.train)),
         weights_(nh, "weights/gate", gate_shape(config_), [this] { advance(); }) {
     action_pub_ = nh.advertise<tla_msgs::Action>("action", 100);
     gate_pub_ = nh.advertise<tla_msgs::GateState>("gate", 100);
@@ -110,7 +108,7 @@ class SwitchNode {
         const tla::Vector* slow = layers_.slow ? slow_actions_.find(key) : &no_slow_action;
         if (slow == nullptr) return;
         if (layers_.gate && obs.mode != tla::ActMode::kWarmup && !weights_.ready_for(obs.weights_version)) return;
-        choice = tla::choose_gate(algorithm_, gate_policy_, weights_.network(), obs, *slow);
+        choice = tla::choose_gate(algorithm_, *gate_policy_, weights_.network(), obs, *slow);
         tla::begin_window(algorithm_, switch_, obs, *slow, choice);
         slow_actions_.erase(key);
       } else if (!switch_.has_window(obs)) {
@@ -147,7 +145,7 @@ class SwitchNode {
       const tla::Vector* action = fast_actions_.find(key);
       if (action == nullptr) return;
       if (obs.mode != tla::ActMode::kWarmup && !weights_.ready_for(obs.weights_version)) return;
-      const tla::GateChoice choice = tla::choose_gate(algorithm_, gate_policy_, weights_.network(), obs, *action);
+      const tla::GateChoice choice = tla::choose_gate(algorithm_, *gate_policy_, weights_.network(), obs, *action);
       tla::begin_window(algorithm_, switch_, obs, *action, choice);
       fast_actions_.erase(key);
     }
@@ -172,7 +170,7 @@ class SwitchNode {
   }
 
   NodeConfig config_;
-  tla::GatePolicy gate_policy_;
+  std::unique_ptr<tla::GateChooser> gate_policy_;
   tla::Algorithm algorithm_;
   tla::Layers layers_;
   bool repeats_;

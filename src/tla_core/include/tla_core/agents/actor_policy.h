@@ -9,10 +9,18 @@
 
 namespace tla {
 
-class ActorPolicy {
+// What the slow and fast layers share, networks and tables alike: an action from a state with
+// the layer's current parameters.
+class Policy {
+ public:
+  virtual ~Policy() = default;
+  virtual Vector act(const Mlp& parameters, const Vector& state, ActMode mode) = 0;
+};
+
+class ActorPolicy final : public Policy {
  public:
   ActorPolicy(int action_dim, float max_action, float exploration_noise, Rng rng);
-  Vector act(const Mlp& actor, const Vector& state, ActMode mode);
+  Vector act(const Mlp& actor, const Vector& state, ActMode mode) override;
   // Forward passes this policy actually ran (warm-up draws run none).
   std::uint64_t passes() const { return passes_; }
 
@@ -31,12 +39,19 @@ struct GateChoice {
   Vector q_values;       // empty during warm-up
 };
 
+// The gate's choice for a window from the state and the action the window would hold.
+class GateChooser {
+ public:
+  virtual ~GateChooser() = default;
+  virtual GateChoice choose(const Mlp& gate_q, const Vector& state, const Vector& held_action, ActMode mode) = 0;
+};
+
 // Epsilon-greedy over the gate Q-network's outputs (ties go to the lowest output: TLA keeps the
 // slow action, TempoRL repeats the least). Uniformly random during warm-up.
-class GatePolicy {
+class GatePolicy final : public GateChooser {
  public:
   GatePolicy(float epsilon, Rng rng, int choices = 2);
-  GateChoice choose(const Mlp& gate_q, const Vector& state, const Vector& held_action, ActMode mode);
+  GateChoice choose(const Mlp& gate_q, const Vector& state, const Vector& held_action, ActMode mode) override;
 
  private:
   float epsilon_;

@@ -35,6 +35,11 @@ class Env {
   // Number of discrete actions (the action is then one value, the action's index); 0 for a
   // continuous action space.
   virtual int discrete_actions() const { return 0; }
+  // Number of discrete states (tabular agents index them with state_index); 0 if continuous.
+  virtual int discrete_states() const { return 0; }
+  // The index in [0, discrete_states()) of an observation; throws InvalidInput if the
+  // observation is not one of the env's states (or the env has no discrete states).
+  virtual int state_index(const Vector& observation) const;
   // Reseeds the env's own random stream, then resets.
   virtual Vector reset(std::uint64_t seed) = 0;
   // Resets, continuing the env's random stream.

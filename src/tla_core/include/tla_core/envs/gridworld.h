@@ -41,10 +41,10 @@ class Gridworld final : public Env {
   const StepResult& step(const Vector& action) override;
 
   const GridLayout& layout() const { return layout_; }
-  int state_count() const { return width_ * height_; }
-  int state_index(const Vector& observation) const;
+  int discrete_states() const override { return width_ * height_; }
+  int state_index(const Vector& observation) const override;
   // Fewest env steps from start to goal when every move is repeated `repeat` times (a
-  // repetition stops at the goal; bumps into walls still cost a step).
+  // repetition stops at the goal; bumps into walls still cost a step); -1 if none reaches it.
   int shortest_path(int repeat = 1) const;
 
  private:

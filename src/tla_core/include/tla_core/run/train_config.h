@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "tla_core/tla/learner.h"
+#include "tla_core/tla/tabular_learner.h"
 #include "tla_core/run/sim_driver.h"
 
 namespace tla {
@@ -41,6 +42,8 @@ struct TrainConfig {
   int decision_budget = -1;  // Decision-Bounded MDP: decisions per episode (-1: unbounded)
   double budget_penalty = 0.0;
   int max_repeat = 0;  // TempoRL's longest repetition J (0: slow_period)
+  double tabular_learning_rate = 0.1;  // the tabular agents' alpha
+  double tabular_epsilon = 0.1;        // the tabular agents' exploration (the gate's: gate_epsilon)
 
   // Sets one key from its text form; throws InvalidInput naming the key.
   void set(const std::string& key, const std::string& value);
@@ -55,6 +58,8 @@ struct TrainConfig {
   static std::vector<std::string> keys();
 
   LearnerConfig learner_config(float max_action) const;
+  TabularConfig tabular_config() const;
+  RewardConfig reward_config(float max_action) const;
   // TempoRL's longest repetition; the gate network's outputs (2 for TLA's gate, J for TempoRL).
   int repeat_limit() const;
   int gate_choices() const;

@@ -9,6 +9,7 @@
 
 #include "tla_core/agents/actor_policy.h"
 #include "tla_core/metrics/evaluation.h"
+#include "tla_core/run/components.h"
 #include "tla_core/run/run_directory.h"
 #include "tla_core/run/sim_driver.h"
 #include "tla_core/run/train_config.h"
@@ -24,19 +25,9 @@ struct TrainResult {
   double wall_seconds = 0.0;
 };
 
-// Component names that seed each random stream (shared with the nodes).
-namespace streams {
-inline constexpr const char* kSlowPolicy = "slow_policy";
-inline constexpr const char* kFastPolicy = "fast_policy";
-inline constexpr const char* kSwitch = "switch";
-}  // namespace streams
-
-// MACs of the forward passes the algorithm runs at a window start and at a fast step.
-MacCosts mac_costs(Algorithm algorithm, const Mlp& slow_actor, const Mlp& gate, const Mlp& fast_actor);
-
 // The gate of a window: the gate policy's choice, or the algorithm's fixed one when it has no gate
 // (which draws no random number). Shared by the trainer and the switch node.
-GateChoice choose_gate(Algorithm algorithm, GatePolicy& gate_policy, const Mlp& gate, const Observation& obs,
+GateChoice choose_gate(Algorithm algorithm, GateChooser& gate_policy, const Mlp& gate, const Observation& obs,
                        const Vector& held_action);
 // The window a gate choice starts: TempoRL holds the action for choice + 1 steps, the others
 // for slow_period steps with the fast layer open or closed.
@@ -49,7 +40,7 @@ class Trainer {
   // run_dir empty: write nothing.
   Trainer(const TrainConfig& config, const std::string& run_dir);
   TrainResult run(const Log& log);
-  const TlaLearner& learner() const { return *learner_; }
+  const Learner& learner() const { return *learner_; }
 
  private:
   ExecutedAction act(const Observation& obs);
@@ -60,11 +51,11 @@ class Trainer {
   int action_dim_ = 0;
   std::unique_ptr<RunDirectory> run_dir_;
   std::unique_ptr<SimDriver> sim_;
-  std::unique_ptr<TlaLearner> learner_;
+  std::unique_ptr<Learner> learner_;
   std::unique_ptr<TlaSwitch> switch_;
-  std::unique_ptr<ActorPolicy> slow_policy_;
-  std::unique_ptr<ActorPolicy> fast_policy_;
-  std::unique_ptr<GatePolicy> gate_policy_;
+  std::unique_ptr<Policy> slow_policy_;
+  std::unique_ptr<Policy> fast_policy_;
+  std::unique_ptr<GateChooser> gate_policy_;
 };
 
 }  // namespace tla

@@ -2,14 +2,16 @@
 // gate and fast policy), TD3 (the fast policy alone, a decision every step), TD3-EA (the slow
 // policy alone, repeating each action for slow_period steps) and TempoRL (the fast policy
 // decides an action, and the gate network, over (state, action), chooses how many steps to
-// repeat it). Absent layers draw no random numbers, run no forward passes and learn nothing.
+// repeat it). The tabular agents of the gridworlds mirror the first three with Q-tables:
+// Q-learning (like TD3, one decision per step), extended-action Q-learning (like TD3-EA) and
+// tabular TLA. Absent layers draw no random numbers, run no forward passes and learn nothing.
 #pragma once
 
 #include <string>
 
 namespace tla {
 
-enum class Algorithm { kTla, kTd3, kTd3Ea, kTempoRl };
+enum class Algorithm { kTla, kTd3, kTd3Ea, kTempoRl, kQ, kQEa, kTlaTabular };
 
 struct Layers {
   bool slow = true;
@@ -29,5 +31,7 @@ bool fixed_gate(Algorithm algorithm);
 // TempoRL: the gate chooses the window's length (its output i means i + 1 steps) for an action
 // the fast policy chose at the window start, instead of opening the fast layer.
 bool gate_chooses_repeat(Algorithm algorithm);
+// Q-tables over discrete states and actions (the gridworlds) instead of networks.
+bool is_tabular(Algorithm algorithm);
 
 }  // namespace tla

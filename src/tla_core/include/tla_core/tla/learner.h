@@ -41,27 +41,69 @@ struct LearnerStats {
   float gate_loss = 0.0f;
 };
 
-class TlaLearner {
+// Transitions held for each agent (replay buffer sizes, or transitions seen by a tabular agent).
+struct StoredTransitions {
+  std::size_t slow = 0;
+  std::size_t fast = 0;
+  std::size_t gate = 0;
+};
+
+// What the trainer and the learner node need of any algorithm's learner.
+class Learner {
+ public:
+  virtual ~Learner() = default;
+  // Stores the step and runs this step's updates. Throws InvalidInput (and changes nothing)
+  // for a record with wrong dimensions, non-finite values or out of sequence.
+  virtual void observe(const StepRecord& record) = 0;
+  virtual const LearnerStats& stats() const = 0;
+  virtual StoredTransitions stored() const = 0;
+  // The parameters the policies act with (networks, or Q-tables for the tabular agents).
+  virtual const Mlp& slow_actor() const = 0;
+  virtual const Mlp& fast_actor() const = 0;
+  virtual const Mlp& gate_network() const = 0;
+  virtual void count_rejected() = 0;
+  std::uint64_t version() const { return stats().updates; }
+
+  // The weights version the policies use at a training step in sync mode: updates done after
+  // total_steps training steps.
+  static std::uint64_t expected_version(std::uint64_t total_steps, std::uint64_t start_steps);
+};
+
+// Checks a record's sequence against the last one accepted (nothing lost, repeated or stale).
+class RecordSequence {
+ public:
+  // Throws InvalidInput naming the field if the record does not follow the last accepted one.
+  void check(const StepRecord& record) const;
+  void accept(const StepRecord& record);
+
+ private:
+  bool has_last_ = false;
+  std::uint64_t last_episode_ = 0;
+  int last_step_ = 0;
+  bool last_ended_ = true;
+  std::uint64_t last_total_step_ = 0;
+};
+
+// Throws InvalidInput unless v has `expected` finite values (the message names `field`).
+void check_vector(const Vector& v, int expected, const char* field);
+
+class TlaLearner final : public Learner {
  public:
   TlaLearner(int state_dim, int action_dim, float max_action, const LearnerConfig& config,
              std::uint64_t seed);
 
-  // Stores the step and runs this step's updates. Throws InvalidInput (and changes nothing)
-  // for a record with wrong dimensions, non-finite values or out of sequence.
-  void observe(const StepRecord& record);
-  // The weights version the policies use at a training step in sync mode: updates done after
-  // total_steps training steps.
-  static std::uint64_t expected_version(std::uint64_t total_steps, std::uint64_t start_steps);
-
-  std::uint64_t version() const { return stats_.updates; }
-  const LearnerStats& stats() const { return stats_; }
-  const Mlp& slow_actor() const { return slow_.actor(); }
-  const Mlp& fast_actor() const { return fast_.actor(); }
-  const Mlp& gate_network() const { return gate_.network(); }
+  void observe(const StepRecord& record) override;
+  const LearnerStats& stats() const override { return stats_; }
+  StoredTransitions stored() const override {
+    return StoredTransitions{slow_buffer_.size(), fast_buffer_.size(), gate_buffer_.size()};
+  }
+  const Mlp& slow_actor() const override { return slow_.actor(); }
+  const Mlp& fast_actor() const override { return fast_.actor(); }
+  const Mlp& gate_network() const override { return gate_.network(); }
+  void count_rejected() override { ++stats_.rejected; }
   const ReplayBuffer& slow_buffer() const { return slow_buffer_; }
   const ReplayBuffer& fast_buffer() const { return fast_buffer_; }
   const ReplayBuffer& gate_buffer() const { return gate_buffer_; }
-  void count_rejected() { ++stats_.rejected; }
 
  private:
   void validate(const StepRecord& record) const;
@@ -81,11 +123,7 @@ class TlaLearner {
   TransitionBuilder builder_;
   RepetitionBuilder repetitions_;
   LearnerStats stats_;
-  bool has_last_ = false;
-  std::uint64_t last_episode_ = 0;
-  int last_step_ = 0;
-  bool last_ended_ = true;
-  std::uint64_t last_total_step_ = 0;
+  RecordSequence sequence_;
   TransitionBatch batch_;
   TransitionBatch fast_batch_;
 };

@@ -1,0 +1,51 @@
+#include "tla_core/agents/tabular_policy.h"
+
+#include <cmath>
+#include <string>
+
+#include "tla_core/agents/q_table.h"
+#include "tla_core/common/error.h"
+
+namespace tla {
+namespace {
+
+// Uniform over n during warm-up, epsilon-greedy while exploring, greedy in evaluation.
+int epsilon_greedy(const Mlp& table, int row, int n, float epsilon, Rng& rng, ActMode mode, bool& explored) {
+  explored = mode == ActMode::kWarmup || (mode == ActMode::kExplore && rng.uniform() < epsilon);
+  if (explored) return static_cast<int>(rng.uniform_int(static_cast<std::uint64_t>(n)));
+  return greedy_action(table, row);
+}
+
+}  // namespace
+
+int gate_row(const Env& states, const Vector& state, const Vector& action) {
+  const int actions = states.discrete_actions();
+  const bool index = action.size() == 1 && action[0] >= 0 && action[0] < actions && action[0] == std::floor(action[0]);
+  if (!index) throw InvalidInput("action: expected one action index in [0, " + std::to_string(actions) + ")");
+  return states.state_index(state) * actions + static_cast<int>(action[0]);
+}
+
+TabularPolicy::TabularPolicy(std::shared_ptr<const Env> states, float epsilon, Rng rng)
+    : states_(std::move(states)), actions_(states_->discrete_actions()), epsilon_(epsilon), rng_(rng) {}
+
+Vector TabularPolicy::act(const Mlp& q_table, const Vector& state, ActMode mode) {
+  // Warm-up draws no row: the state need not be valid then, as for the network policies.
+  const int row = mode == ActMode::kWarmup ? 0 : states_->state_index(state);
+  bool explored = false;
+  return Vector::Constant(1, static_cast<float>(epsilon_greedy(q_table, row, actions_, epsilon_, rng_, mode, explored)));
+}
+
+TabularGatePolicy::TabularGatePolicy(std::shared_ptr<const Env> states, float epsilon, Rng rng)
+    : states_(std::move(states)), actions_(states_->discrete_actions()), epsilon_(epsilon), rng_(rng) {}
+
+GateChoice TabularGatePolicy::choose(const Mlp& gate_table, const Vector& state, const Vector& held_action,
+                                     ActMode mode) {
+  GateChoice choice;
+  const int row = mode == ActMode::kWarmup ? 0 : gate_row(*states_, state, held_action);
+  if (mode != ActMode::kWarmup) choice.q_values = gate_table.weight(0).col(row);
+  choice.choice = epsilon_greedy(gate_table, row, 2, epsilon_, rng_, mode, choice.explored);
+  choice.open = choice.choice == 1;
+  return choice;
+}
+
+}  // namespace tla

@@ -1,0 +1,17 @@
+# Gridworld-Combined as the paper's Decision-Bounded gridworld (D = 60, penalty -100 when the budget
+# runs out), for the tabular agents: algo q, q_ea or tla_tabular (layout: docs/gridworlds.md).
+env: Gridworld-Combined
+algo: tla_tabular
+slow_period: 4            # the repetition of extended-action Q-learning and of TLA's slow layer
+energy_penalty: 1.0       # p
+consistency_penalty: 0.0  # j: no consistency penalty for discrete actions
+decision_budget: 60
+budget_penalty: -100
+steps: 300000           # 75-step paths: tabular TLA needs ~10x the steps of the small grids (~1 s)
+start_steps: 0            # Q-values start at 0; epsilon-greedy from the first step
+eval_frequency: 5000
+eval_episodes: 1          # the env and the greedy policies are deterministic
+tabular_learning_rate: 0.1   # alpha (0.5 oscillates between the optimum and failing the budget)
+tabular_epsilon: 0.1
+gate_epsilon: 0.1
+discount: 0.99

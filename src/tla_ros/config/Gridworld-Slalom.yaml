@@ -12,6 +12,7 @@ start_steps: 0            # Q-values start at 0; epsilon-greedy from the first s
 eval_frequency: 500
 eval_episodes: 1          # the env and the greedy policies are deterministic
 tabular_learning_rate: 0.1   # alpha (0.5 oscillates between the optimum and failing the budget)
-tabular_epsilon: 0.1
-gate_epsilon: 0.1
+tabular_epsilon: 0.0        # greedy: values start at 0 and every step costs 1, so untried actions
+                          # stay best (ties broken at random); see docs/results.md for the sweep
+gate_epsilon: 0.0
 discount: 0.99

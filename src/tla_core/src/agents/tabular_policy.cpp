@@ -9,11 +9,24 @@
 namespace tla {
 namespace {
 
-// Uniform over n during warm-up, epsilon-greedy while exploring, greedy in evaluation.
+// Uniform over n during warm-up, epsilon-greedy while exploring, greedy in evaluation. While
+// exploring, ties between the best values are broken at random: with all values starting at 0
+// and every step costing 1, untried actions stay the best ones, which explores systematically
+// and lets trials of different seeds differ. Evaluation takes the lowest of the best.
 int epsilon_greedy(const Mlp& table, int row, int n, float epsilon, Rng& rng, ActMode mode, bool& explored) {
-  explored = mode == ActMode::kWarmup || (mode == ActMode::kExplore && rng.uniform() < epsilon);
+  explored = mode == ActMode::kWarmup || (mode == ActMode::kExplore && epsilon > 0 && rng.uniform() < epsilon);
   if (explored) return static_cast<int>(rng.uniform_int(static_cast<std::uint64_t>(n)));
-  return greedy_action(table, row);
+  const int best = greedy_action(table, row);
+  if (mode != ActMode::kExplore) return best;
+  const auto values = table.weight(0).col(row);
+  int ties = 0;
+  for (int a = 0; a < n; ++a) ties += values[a] == values[best] ? 1 : 0;
+  if (ties == 1) return best;
+  auto pick = static_cast<int>(rng.uniform_int(static_cast<std::uint64_t>(ties)));
+  for (int a = 0; a < n; ++a) {
+    if (values[a] == values[best] && pick-- == 0) return a;
+  }
+  return best;
 }
 
 }  // namespace

@@ -89,14 +89,27 @@ TEST(TabularLearner, DecisionCountsOfTheTabularAgents) {
 }
 
 // The paper's Straight result: Q-learning cannot reach the goal 30 moves away with 15 decisions
-// (it ends every episode with the budget penalty: -15 - 50), repeating actions can, and TLA
-// learns the optimal return with closed slow windows.
-TEST(TabularLearner, StraightSeparatesTheAgentsAsInThePaper) {
+// (it ends every episode with the budget penalty: -15 - 50), and TLA learns the optimal return.
+TEST(TabularLearner, QLearningFailsStraightUnderTheBudget) {
   const TrainResult q = train("Gridworld-Straight", "q", 30000);
   EXPECT_DOUBLE_EQ(q.evaluations.back().return_mean, -65.0);
-  const TrainResult tla = train("Gridworld-Straight", "tla_tabular", 30000);
-  EXPECT_DOUBLE_EQ(tla.evaluations.back().return_mean, -30.0);
-  EXPECT_LE(tla.evaluations.back().decisions, 15.0);
+  EXPECT_DOUBLE_EQ(q.evaluations.back().decisions, 15.0);
+}
+
+// Tabular TLA reaches the optimal return of every gridworld within its config's steps (seed 0),
+// with fewer decisions than one per step.
+TEST(TabularLearner, TlaReachesTheOptimumOfEveryGridworld) {
+  const struct {
+    const char* env;
+    double optimum;
+  } grids[] = {{"Gridworld-Straight", -30.0}, {"Gridworld-Slalom", -15.0}, {"Gridworld-Combined", -75.0}};
+  for (const auto& grid : grids) {
+    const TrainConfig config = resolve_config(std::string(TLA_CONFIG_DIR) + "/" + grid.env + ".yaml", {"seed=0"});
+    Trainer trainer(config, "");
+    const EvaluationResult final_eval = trainer.run([](const std::string&) {}).evaluations.back();
+    EXPECT_DOUBLE_EQ(final_eval.return_mean, grid.optimum) << grid.env;
+    EXPECT_LT(final_eval.decisions, -grid.optimum) << grid.env;
+  }
 }
 
 TEST(TabularLearner, ExtendedActionsNeverReachTheSlalomGoal) {

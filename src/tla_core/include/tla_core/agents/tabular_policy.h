@@ -1,5 +1,6 @@
-// The tabular agents' policies for the gridworlds: epsilon-greedy over a Q-table row (ties go
-// to the lowest action), uniformly random during warm-up, greedy in evaluation. The action is
+// The tabular agents' policies for the gridworlds: epsilon-greedy over a Q-table row (ties at
+// random while exploring, the lowest action in evaluation), uniformly random during warm-up,
+// greedy in evaluation. The action is
 // one value, the action's index. The env turns observations into table rows.
 #pragma once
 

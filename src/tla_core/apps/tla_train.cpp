@@ -1,5 +1,6 @@
 // tla_train: trains (or evaluates) one run in a single process with the components of the
 // node graph. Example: tla_train --env Pendulum-v1 --algo tla --seed 0 --run-dir runs/pendulum
+// Evaluation of a finished run: tla_train --eval-only runs/pendulum [--episodes 100]
 #include <CLI/CLI.hpp>
 #include <cstdlib>
 #include <filesystem>
@@ -8,6 +9,28 @@
 #include "tla_core/common/error.h"
 #include "tla_core/common/process.h"
 #include "tla_core/run/trainer.h"
+
+namespace {
+
+// Evaluates a finished run's final weights with its own config: 0 training steps, one
+// evaluation of `episodes` deterministic episodes on the run's evaluation env; the AUC column is
+// the training curve's.
+int evaluate_run(const std::string& dir, int episodes, std::vector<std::string> overrides) {
+  overrides.insert(overrides.begin(), {"steps=0", "replay_capacity=1"});
+  if (episodes > 0) overrides.push_back("eval_episodes=" + std::to_string(episodes));
+  const tla::TrainConfig config = tla::resolve_config(dir + "/config.yaml", overrides);
+  tla::Trainer trainer(config, "");
+  trainer.load_weights(dir + "/weights");
+  const tla::TrainResult result = trainer.run([](const std::string&) {});
+  tla::EvaluationResult eval = result.evaluations.back();
+  eval.auc = tla::run_auc(dir);
+  const std::string table = tla::format_table({config.env + " " + config.algo + " seed " + std::to_string(config.seed)}, {eval});
+  std::cout << table;
+  tla::RunDirectory(dir).write_text("evaluation.txt", table);
+  return 0;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   tla::configure_process();
@@ -20,6 +43,8 @@ int main(int argc, char** argv) {
   std::string run_dir;
   std::uint64_t steps = 0;
   std::vector<std::string> overrides;
+  std::string eval_only;
+  int episodes = 0;
   app.add_option("--env", env, "environment name")->capture_default_str();
   app.add_option("--algo", algo, "algorithm: tla, td3, td3_ea, temporl; gridworlds: q, q_ea, tla_tabular")->capture_default_str();
   app.add_option("--seed", seed, "run seed")->capture_default_str();
@@ -28,9 +53,14 @@ int main(int argc, char** argv) {
   app.add_option("--config-dir", config_dir, "directory of per-env YAML configs")->capture_default_str();
   app.add_option("--set", overrides, "override a config key: --set batch_size=128 (repeatable)");
   app.add_option("--run-dir", run_dir, "where to write config, progress.csv and weights (default: runs/<env>-<algo>-seed<seed>)");
+  app.add_option("--eval-only", eval_only,
+                 "evaluate the final weights of this run directory (its config; writes evaluation.txt there)");
+  app.add_option("--episodes", episodes, "with --eval-only: evaluation episodes (default: the run's eval_episodes)")
+      ->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
 
   try {
+    if (!eval_only.empty()) return evaluate_run(eval_only, episodes, overrides);
     const bool explicit_config = !config_file.empty();
     if (config_file.empty()) {
       const std::string candidate = config_dir + "/" + env + ".yaml";

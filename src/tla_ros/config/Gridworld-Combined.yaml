@@ -15,3 +15,6 @@ tabular_learning_rate: 0.1   # alpha (0.5 oscillates between the optimum and fai
 tabular_epsilon: 0.1        # more exploration than the small grids (see docs/results.md for the sweep)
 gate_epsilon: 0.1
 discount: 0.99
+# Normalised AUC range (worst: 60 slow windows of 4 steps and the budget penalty; best: the optimal path)
+return_min: -340
+return_max: -75

@@ -16,3 +16,6 @@ tabular_epsilon: 0.0        # greedy: values start at 0 and every step costs 1, 
                           # stay best (ties broken at random); see docs/results.md for the sweep
 gate_epsilon: 0.0
 discount: 0.99
+# Normalised AUC range (worst: 15 slow windows of 4 steps and the budget penalty; best: the optimal path)
+return_min: -110
+return_max: -15

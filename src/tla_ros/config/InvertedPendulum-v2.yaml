@@ -11,3 +11,6 @@ eval_frequency: 5000
 eval_episodes: 10
 exploration_noise: 0.1
 gate_epsilon: 0.1
+# Normalised AUC range (the bounds of an episode's return: 1 per step, 1000 steps)
+return_min: 0
+return_max: 1000

@@ -22,3 +22,6 @@ policy_frequency: 2
 learning_rate: 0.0003
 hidden: [400, 300]
 gate_target: slow_critic
+# Normalised AUC range (the bounds of an episode's return: -0.1 a^2 per step over 999 steps, +100 at the goal)
+return_min: -99.9
+return_max: 100

@@ -19,3 +19,6 @@ policy_frequency: 2
 learning_rate: 0.0003
 hidden: [400, 300]
 gate_target: slow_critic
+# Normalised AUC range (the bounds of an episode's return: 200 steps of reward in [-16.27, 0])
+return_min: -3254.7
+return_max: 0

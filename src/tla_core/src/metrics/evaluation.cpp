@@ -36,26 +36,42 @@ EvaluationResult summarize_evaluation(const std::vector<EpisodeSummary>& episode
   return r;
 }
 
+double normalised_auc(const std::vector<EvaluationResult>& curve, const ReturnRange& range) {
+  if (!range.defined() || curve.empty()) return std::nan("");
+  const auto normalised = [&](const EvaluationResult& r) {
+    return std::clamp((r.return_mean - range.min) / (range.max - range.min), 0.0, 1.0);
+  };
+  if (curve.size() == 1) return normalised(curve.front());
+  double area = 0.0;
+  for (std::size_t i = 1; i < curve.size(); ++i) {
+    const double span = static_cast<double>(curve[i].total_steps) - static_cast<double>(curve[i - 1].total_steps);
+    area += 0.5 * (normalised(curve[i]) + normalised(curve[i - 1])) * span;
+  }
+  const double steps = static_cast<double>(curve.back().total_steps) - static_cast<double>(curve.front().total_steps);
+  return steps > 0 ? area / steps : normalised(curve.back());
+}
+
 bool EvaluationCollector::add(const EpisodeSummary& episode) {
   if (!episode.evaluation) return false;
   pending_.push_back(episode);
   if (static_cast<int>(pending_.size()) < per_evaluation_) return false;
   result_ = summarize_evaluation(pending_);
   history_.push_back(result_);
+  result_.auc = history_.back().auc = normalised_auc(history_, range_);
   pending_.clear();
   return true;
 }
 
 std::string csv_header() {
   return "total_steps,return_mean,return_std,length,decisions,slow_steps,fast_steps,action_repetition,jerk,macs,"
-         "wall_seconds\n";
+         "auc,wall_seconds\n";
 }
 
 std::string csv_row(const EvaluationResult& r, double wall_seconds) {
   char line[512];
-  std::snprintf(line, sizeof(line), "%llu,%.6f,%.6f,%.3f,%.3f,%.3f,%.3f,%.4f,%.6f,%.1f,%.2f\n",
+  std::snprintf(line, sizeof(line), "%llu,%.6f,%.6f,%.3f,%.3f,%.3f,%.3f,%.4f,%.6f,%.1f,%.4f,%.2f\n",
                 static_cast<unsigned long long>(r.total_steps), r.return_mean, r.return_std, r.length, r.decisions,
-                r.slow_steps, r.fast_steps, r.action_repetition, r.jerk, r.macs, wall_seconds);
+                r.slow_steps, r.fast_steps, r.action_repetition, r.jerk, r.macs, r.auc, wall_seconds);
   return line;
 }
 
@@ -64,14 +80,14 @@ std::string format_table(const std::vector<std::string>& labels, const std::vect
   char line[1024];
   int width = 24;  // the label column fits the longest label
   for (const auto& label : labels) width = std::max(width, static_cast<int>(std::min<std::size_t>(label.size(), 200)));
-  std::snprintf(line, sizeof(line), "%-*s %8s %10s %9s %10s %10s %10s %9s %9s %10s\n", width, "run", "episodes",
-                "return", "(std)", "decisions", "fast_steps", "repeat_%", "jerk", "MMACs", "length");
+  std::snprintf(line, sizeof(line), "%-*s %8s %10s %9s %10s %10s %10s %9s %9s %10s %7s\n", width, "run", "episodes",
+                "return", "(std)", "decisions", "fast_steps", "repeat_%", "jerk", "MMACs", "length", "AUC");
   out += line;
   for (std::size_t i = 0; i < results.size(); ++i) {
     const auto& r = results[i];
-    std::snprintf(line, sizeof(line), "%-*s %8d %10.2f %9.2f %10.2f %10.2f %10.2f %9.4f %9.3f %10.1f\n",
+    std::snprintf(line, sizeof(line), "%-*s %8d %10.2f %9.2f %10.2f %10.2f %10.2f %9.4f %9.3f %10.1f %7.3f\n",
                   width, labels[i].substr(0, 200).c_str(), r.episodes, r.return_mean, r.return_std, r.decisions, r.fast_steps,
-                  r.action_repetition, r.jerk, r.macs / 1e6, r.length);
+                  r.action_repetition, r.jerk, r.macs / 1e6, r.length, r.auc);
     out += line;
   }
   return out;

@@ -1,5 +1,6 @@
 #include "tla_core/run/run_directory.h"
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
@@ -105,6 +106,37 @@ void RunDirectory::save_weights(const Mlp& slow_actor, const Mlp& fast_actor, co
   save_network(slow_actor, weights_path(subdir, "slow"));
   save_network(fast_actor, weights_path(subdir, "fast"));
   save_network(gate, weights_path(subdir, "gate"));
+}
+
+double run_auc(const std::string& run_dir) {
+  std::ifstream in(run_dir + "/progress.csv");
+  std::string header;
+  if (!std::getline(in, header)) return std::nan("");
+  int column = -1;
+  {
+    std::istringstream names(header);
+    std::string name;
+    for (int i = 0; std::getline(names, name, ','); ++i) {
+      if (name == "auc") column = i;
+    }
+  }
+  if (column < 0) return std::nan("");
+  std::string line, last;
+  while (std::getline(in, line)) {
+    if (!line.empty()) last = line;
+  }
+  std::istringstream fields(last);
+  std::string field;
+  for (int i = 0; std::getline(fields, field, ','); ++i) {
+    if (i == column) {
+      try {
+        return std::stod(field);
+      } catch (const std::exception&) {
+        return std::nan("");
+      }
+    }
+  }
+  return std::nan("");
 }
 
 }  // namespace tla

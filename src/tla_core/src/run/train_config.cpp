@@ -108,7 +108,7 @@ const std::map<std::string, Field>& fields() {
       TLA_REAL(noise_clip), TLA_INT(policy_frequency), TLA_REAL(learning_rate), TLA_TEXT(gate_target),
       TLA_BOOL(zero_slow_action_when_fast), TLA_BOOL(sync),
       TLA_INT(decision_budget), TLA_REAL(budget_penalty), TLA_BOOL(parallel_updates), TLA_INT(max_repeat),
-      TLA_REAL(tabular_learning_rate), TLA_REAL(tabular_epsilon),
+      TLA_REAL(tabular_learning_rate), TLA_REAL(tabular_epsilon), TLA_REAL(return_min), TLA_REAL(return_max),
       {"hidden", {[](TrainConfig& c, const std::string& k, const std::string& v) { c.hidden = parse_sizes(k, v); },
                   [](const TrainConfig& c) { return join_sizes(c.hidden); }}},
   };
@@ -229,6 +229,8 @@ void TrainConfig::validate() const {
   require(learning_rate > 0, "learning_rate: expected > 0, got " + real_text(learning_rate));
   require(policy_noise >= 0, "policy_noise: expected >= 0, got " + real_text(policy_noise));
   require(noise_clip >= 0, "noise_clip: expected >= 0, got " + real_text(noise_clip));
+  require(return_max >= return_min, "return_max: expected >= return_min (" + real_text(return_min) + "), got " +
+                                        real_text(return_max));
   require(tabular_learning_rate > 0 && tabular_learning_rate <= 1,
           "tabular_learning_rate: expected a number in (0, 1], got " + real_text(tabular_learning_rate));
   require(tabular_epsilon >= 0 && tabular_epsilon <= 1,

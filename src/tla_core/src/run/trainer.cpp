@@ -45,6 +45,10 @@ Trainer::Trainer(const TrainConfig& config, const std::string& run_dir) : config
   }
 }
 
+void Trainer::load_weights(const std::string& dir) {
+  learner_->load(load_network(dir + "/slow.bin"), load_network(dir + "/fast.bin"), load_network(dir + "/gate.bin"));
+}
+
 ExecutedAction Trainer::act(const Observation& obs) {
   if (switch_->window_due(obs)) {
     // TempoRL holds the fast policy's action. Without a slow layer (TD3) the window holds zeros:
@@ -74,7 +78,7 @@ TrainResult Trainer::run(const Log& log) {
     return std::chrono::duration<double>(Clock::now() - t).count();
   };
   TrainResult result;
-  EvaluationCollector evaluations(config_.eval_episodes);
+  EvaluationCollector evaluations(config_.eval_episodes, config_.return_range());
   Observation to_act;
   auto last_report = started;
 

@@ -20,6 +20,22 @@ void check_vector(const Vector& v, int expected, const char* field) {
   }
 }
 
+void copy_parameters(const Mlp& source, Mlp& target, const char* agent) {
+  if (source.layer_sizes() != target.layer_sizes()) {
+    std::string expected;
+    for (const int s : target.layer_sizes()) expected += (expected.empty() ? "" : "x") + std::to_string(s);
+    throw InvalidInput(std::string(agent) + " weights: expected layer sizes " + expected);
+  }
+  const std::vector<float> values = source.parameters();
+  target.set_parameters(values.data(), values.size());
+}
+
+void TlaLearner::load(const Mlp& slow_actor, const Mlp& fast_actor, const Mlp& gate) {
+  copy_parameters(slow_actor, slow_.mutable_actor(), "slow");
+  copy_parameters(fast_actor, fast_.mutable_actor(), "fast");
+  copy_parameters(gate, gate_.mutable_network(), "gate");
+}
+
 TlaLearner::TlaLearner(int state_dim, int action_dim, float max_action, const LearnerConfig& config,
                        std::uint64_t seed)
     : state_dim_(state_dim),

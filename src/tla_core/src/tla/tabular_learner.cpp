@@ -20,6 +20,12 @@ TabularLearner::TabularLearner(std::shared_ptr<const Env> states, const TabularC
   }
 }
 
+void TabularLearner::load(const Mlp& slow_actor, const Mlp& fast_actor, const Mlp& gate) {
+  copy_parameters(slow_actor, slow_, "slow");
+  copy_parameters(fast_actor, fast_, "fast");
+  copy_parameters(gate, gate_, "gate");
+}
+
 void TabularLearner::validate(const StepRecord& r) const {
   const int dim = states_->observation_spec().size();
   check_vector(r.state, dim, "state");

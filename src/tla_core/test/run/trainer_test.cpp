@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tla_core/common/error.h"
+
 namespace tla {
 namespace {
 
@@ -75,6 +77,27 @@ TEST(Trainer, ParallelUpdatesGiveTheSameRunBitForBit) {
   EXPECT_EQ(a.learner().slow_actor().parameters(), b.learner().slow_actor().parameters());
   EXPECT_EQ(a.learner().gate_network().parameters(), b.learner().gate_network().parameters());
   EXPECT_EQ(ra.learner.updates, 400u);
+}
+
+}  // namespace tla
+
+namespace tla {
+
+// A run evaluated again from its saved weights (tla_train --eval-only) reproduces its final
+// evaluation: same env seed, same deterministic policies.
+TEST(Trainer, SavedWeightsReproduceTheFinalEvaluation) {
+  const std::string dir = ::testing::TempDir() + "/tla_trainer_eval_only";
+  const TrainConfig config = resolve_config("", {"steps=400", "start_steps=100", "eval_frequency=0", "eval_episodes=2",
+                                                 "hidden=[16,16]", "batch_size=16"});
+  const TrainResult trained = Trainer(config, dir).run([](const std::string&) {});
+  const TrainConfig again = resolve_config(dir + "/config.yaml", {"steps=0", "replay_capacity=1"});
+  Trainer evaluator(again, "");
+  evaluator.load_weights(dir + "/weights");
+  const TrainResult evaluated = evaluator.run([](const std::string&) {});
+  ASSERT_FALSE(evaluated.evaluations.empty());
+  EXPECT_EQ(evaluated.evaluations.back().return_mean, trained.evaluations.back().return_mean);
+  EXPECT_EQ(evaluated.evaluations.back().decisions, trained.evaluations.back().decisions);
+  EXPECT_THROW(evaluator.load_weights(dir + "/missing"), InvalidInput);
 }
 
 }  // namespace tla

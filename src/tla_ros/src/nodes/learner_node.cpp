@@ -24,7 +24,7 @@ class LearnerNode {
   explicit LearnerNode(ros::NodeHandle& nh)
       : config_(load_node_config(nh)),
         learner_(tla::make_learner(config_.train)),
-        evaluations_(config_.train.eval_episodes) {
+        evaluations_(config_.train.eval_episodes, config_.train.return_range()) {
     ros::NodeHandle("~").param<std::string>("weights_dir", weights_dir_, "");  // private: evaluate.launch sets it on the node
     if (config_.run_dir.empty()) throw tla::InvalidInput("run_dir: expected a directory for the run's results");
     run_dir_ = std::make_unique<tla::RunDirectory>(config_.run_dir);
@@ -84,7 +84,10 @@ class LearnerNode {
              static_cast<unsigned long>(eval.total_steps), eval.return_mean, eval.return_std, eval.decisions,
              eval.fast_steps);
     if (!weights_dir_.empty()) {
-      finish("evaluation of " + weights_dir_, eval);
+      // Evaluating saved weights: the AUC is the training run's, from its progress.csv.
+      tla::EvaluationResult evaluated = eval;
+      evaluated.auc = tla::run_auc(config_.run_dir);
+      finish("evaluation of " + weights_dir_, evaluated);
       return;
     }
     run_dir_->append_progress(eval, wall);

@@ -20,7 +20,7 @@ namespace tla_ros {
 class RecorderNode {
  public:
   explicit RecorderNode(ros::NodeHandle& nh)
-      : config_(load_node_config(nh)), evaluations_(config_.train.eval_episodes) {
+      : config_(load_node_config(nh)), evaluations_(config_.train.eval_episodes, config_.train.return_range()) {
     if (config_.run_dir.empty()) throw tla::InvalidInput("run_dir: expected a directory for the bag");
     std::filesystem::create_directories(config_.run_dir);
     std::string bag_name;

@@ -1,6 +1,8 @@
-// One evaluation: the mean (and spread) of the metrics of its deterministic episodes.
+// One evaluation: the mean (and spread) of the metrics of its deterministic episodes, and the
+// normalised area under the evaluation-return curve up to it.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -21,14 +23,29 @@ struct EvaluationResult {
   double action_repetition = 0.0;
   double jerk = 0.0;
   double macs = 0.0;
+  double auc = std::nan("");  // normalised AUC of the curve so far; NaN without a return range
 };
+
+// The return range an env's AUC is normalised by (config keys return_min, return_max).
+struct ReturnRange {
+  double min = 0.0;
+  double max = 0.0;
+  bool defined() const { return max > min; }
+};
+
+// Area under the evaluation-return curve against training steps (trapezoids), each return first
+// mapped to [0, 1] by the range (clamped), divided by the steps it spans: 1 for a run at the best
+// return from its first evaluation on. One evaluation: its normalised return. NaN if the range
+// is not defined or the curve is empty.
+double normalised_auc(const std::vector<EvaluationResult>& curve, const ReturnRange& range);
 
 EvaluationResult summarize_evaluation(const std::vector<EpisodeSummary>& episodes);
 
 // Collects evaluation episodes and reports each evaluation when its last episode arrives.
 class EvaluationCollector {
  public:
-  explicit EvaluationCollector(int episodes_per_evaluation) : per_evaluation_(episodes_per_evaluation) {}
+  explicit EvaluationCollector(int episodes_per_evaluation, ReturnRange range = {})
+      : per_evaluation_(episodes_per_evaluation), range_(range) {}
   // Returns true when this episode completed an evaluation (then result() holds it).
   bool add(const EpisodeSummary& episode);
   const EvaluationResult& result() const { return result_; }
@@ -36,6 +53,7 @@ class EvaluationCollector {
 
  private:
   int per_evaluation_;
+  ReturnRange range_;
   std::vector<EpisodeSummary> pending_;
   EvaluationResult result_;
   std::vector<EvaluationResult> history_;

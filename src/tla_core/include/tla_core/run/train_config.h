@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "tla_core/metrics/evaluation.h"
 #include "tla_core/tla/learner.h"
 #include "tla_core/tla/tabular_learner.h"
 #include "tla_core/run/sim_driver.h"
@@ -44,6 +45,9 @@ struct TrainConfig {
   int max_repeat = 0;  // TempoRL's longest repetition J (0: slow_period)
   double tabular_learning_rate = 0.1;  // the tabular agents' alpha
   double tabular_epsilon = 0.1;        // the tabular agents' exploration (the gate's: gate_epsilon)
+  // The env's return range for the normalised AUC (none if return_max <= return_min).
+  double return_min = 0.0;
+  double return_max = 0.0;
 
   // Sets one key from its text form; throws InvalidInput naming the key.
   void set(const std::string& key, const std::string& value);
@@ -60,6 +64,7 @@ struct TrainConfig {
   LearnerConfig learner_config(float max_action) const;
   TabularConfig tabular_config() const;
   RewardConfig reward_config(float max_action) const;
+  ReturnRange return_range() const { return ReturnRange{return_min, return_max}; }
   // TempoRL's longest repetition; the gate network's outputs (2 for TLA's gate, J for TempoRL).
   int repeat_limit() const;
   int gate_choices() const;

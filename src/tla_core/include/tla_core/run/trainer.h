@@ -40,6 +40,9 @@ class Trainer {
   // run_dir empty: write nothing.
   Trainer(const TrainConfig& config, const std::string& run_dir);
   TrainResult run(const Log& log);
+  // Acts with the weights saved in dir (slow.bin, fast.bin, gate.bin), e.g. for a run of 0 steps
+  // that only evaluates. Throws InvalidInput for a missing file or a shape that does not match.
+  void load_weights(const std::string& dir);
   const Learner& learner() const { return *learner_; }
 
  private:

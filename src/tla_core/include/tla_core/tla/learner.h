@@ -62,6 +62,9 @@ class Learner {
   virtual const Mlp& fast_actor() const = 0;
   virtual const Mlp& gate_network() const = 0;
   virtual void count_rejected() = 0;
+  // Replaces the parameters the policies act with (to evaluate saved weights; the critics and
+  // optimiser state are not restored). Throws InvalidInput naming a shape that does not match.
+  virtual void load(const Mlp& slow_actor, const Mlp& fast_actor, const Mlp& gate) = 0;
   std::uint64_t version() const { return stats().updates; }
 
   // The weights version the policies use at a training step in sync mode: updates done after
@@ -86,6 +89,9 @@ class RecordSequence {
 
 // Throws InvalidInput unless v has `expected` finite values (the message names `field`).
 void check_vector(const Vector& v, int expected, const char* field);
+// Copies source's parameters into target; throws InvalidInput (naming `agent`) unless the layer
+// sizes match.
+void copy_parameters(const Mlp& source, Mlp& target, const char* agent);
 
 class TlaLearner final : public Learner {
  public:
@@ -101,6 +107,7 @@ class TlaLearner final : public Learner {
   const Mlp& fast_actor() const override { return fast_.actor(); }
   const Mlp& gate_network() const override { return gate_.network(); }
   void count_rejected() override { ++stats_.rejected; }
+  void load(const Mlp& slow_actor, const Mlp& fast_actor, const Mlp& gate) override;
   const ReplayBuffer& slow_buffer() const { return slow_buffer_; }
   const ReplayBuffer& fast_buffer() const { return fast_buffer_; }
   const ReplayBuffer& gate_buffer() const { return gate_buffer_; }

@@ -34,6 +34,7 @@ class TabularLearner final : public Learner {
   const Mlp& fast_actor() const override { return fast_; }
   const Mlp& gate_network() const override { return gate_; }
   void count_rejected() override { ++stats_.rejected; }
+  void load(const Mlp& slow_actor, const Mlp& fast_actor, const Mlp& gate) override;
 
  private:
   void validate(const StepRecord& record) const;

@@ -7,8 +7,8 @@ endif()
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
-find_package(catkin REQUIRED COMPONENTS roscpp rosbag rosgraph_msgs tla_msgs tla_core)
-catkin_package(CATKIN_DEPENDS roscpp rosbag rosgraph_msgs tla_msgs tla_core)
+find_package(catkin REQUIRED COMPONENTS roscpp rosbag rosgraph_msgs tla_msgs tla_core nodelet pluginlib std_msgs)
+catkin_package(CATKIN_DEPENDS roscpp rosbag rosgraph_msgs tla_msgs tla_core nodelet pluginlib std_msgs)
 
 add_library(tla_ros_common src/conversions.cpp src/node_config.cpp src/weights_cache.cpp)
 target_include_directories(tla_ros_common PUBLIC include ${catkin_INCLUDE_DIRS})
@@ -21,8 +21,17 @@ foreach(node sim slow_policy fast_policy switch learner recorder)
   install(TARGETS ${node} RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endforeach()
 
+# The same node sources once more as nodelets (TLA_NODELET swaps each main for a plugin export).
+add_library(tla_nodelets
+  src/nodes/sim_node.cpp src/nodes/slow_policy_node.cpp src/nodes/fast_policy_node.cpp
+  src/nodes/switch_node.cpp src/nodes/learner_node.cpp src/nodes/recorder_node.cpp)
+target_compile_definitions(tla_nodelets PRIVATE TLA_NODELET)
+target_link_libraries(tla_nodelets tla_ros_common)
+install(TARGETS tla_nodelets LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
 install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-catkin_install_python(PROGRAMS scripts/plot_run DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+catkin_install_python(PROGRAMS scripts/plot_run scripts/graph_benchmark DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
@@ -37,6 +46,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/graph_equals_trainer_td3_ea.test)
   add_rostest(test/graph_equals_trainer_temporl.test)
   add_rostest(test/graph_equals_trainer_tabular.test)
+  add_rostest(test/graph_equals_trainer_processes.test)
   add_rostest(test/bad_input.test)
   add_rostest(test/bad_launch.test)
   add_rostest(test/evaluate.test)

@@ -11,6 +11,12 @@
   <depend>rosgraph_msgs</depend>
   <depend>tla_msgs</depend>
   <depend>tla_core</depend>
+  <depend>std_msgs</depend>
+  <depend>nodelet</depend>
+  <depend>pluginlib</depend>
   <test_depend>rostest</test_depend>
   <test_depend>rospy</test_depend>
+  <export>
+    <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
+  </export>
 </package>

@@ -2,6 +2,7 @@
 // node graph. Example: tla_train --env Pendulum-v1 --algo tla --seed 0 --run-dir runs/pendulum
 // Evaluation of a finished run: tla_train --eval-only runs/pendulum [--episodes 100]
 #include <CLI/CLI.hpp>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -26,6 +27,9 @@ int evaluate_run(const std::string& dir, int episodes, std::vector<std::string> 
   eval.auc = tla::run_auc(dir);
   const std::string table = tla::format_table({config.env + " " + config.algo + " seed " + std::to_string(config.seed)}, {eval});
   std::cout << table;
+  const double env_steps = eval.length * eval.episodes;
+  std::printf("%.0f env steps in %.3f s (%.1f env steps/s)\n", env_steps, result.wall_seconds,
+              env_steps / std::max(result.wall_seconds, 1e-9));
   tla::RunDirectory(dir).write_text("evaluation.txt", table);
   return 0;
 }
@@ -71,7 +75,7 @@ int main(int argc, char** argv) {
     if (app.count("--env") || !explicit_config) all.push_back("env=" + env);
     if (app.count("--algo")) all.push_back("algo=" + algo);
     if (app.count("--seed")) all.push_back("seed=" + std::to_string(seed));
-    if (steps > 0) all.push_back("steps=" + std::to_string(steps));
+    if (app.count("--steps")) all.push_back("steps=" + std::to_string(steps));
     all.insert(all.end(), overrides.begin(), overrides.end());
     const tla::TrainConfig config = tla::resolve_config(config_file, all);
     if (run_dir.empty()) run_dir = "runs/" + config.env + "-" + config.algo + "-seed" + std::to_string(config.seed);

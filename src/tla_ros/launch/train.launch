@@ -11,6 +11,7 @@
   <arg name="run_dir" default="$(env HOME)/.ros/tla_runs/$(arg env)-$(arg algo)-seed$(arg seed)" doc="where results go"/>
   <arg name="ns" default="tla" doc="namespace of the actor group"/>
   <arg name="required" default="true" doc="end the launch when a node of the graph stops"/>
+  <arg name="nodelet" default="true" doc="run the graph in one nodelet manager (zero-copy messages); false: one process per node"/>
 
   <group ns="$(arg ns)">
     <param name="config_file" value="$(arg config_file)"/>
@@ -20,14 +21,14 @@
     <param name="steps" type="str" value="$(arg steps)"/>
     <param name="config_overrides" type="str" value="$(arg overrides)"/>
     <param name="run_dir" value="$(arg run_dir)"/>
-    <param name="expected_subscribers" value="4" if="$(arg record)"/>
-    <param name="expected_subscribers" value="3" unless="$(arg record)"/>
+    <!-- the nodes the sim waits for before the first observation -->
+    <param name="ready_nodes" value="slow_policy fast_policy switch learner recorder" if="$(arg record)"/>
+    <param name="ready_nodes" value="slow_policy fast_policy switch learner" unless="$(arg record)"/>
 
-    <node name="learner" pkg="tla_ros" type="learner" output="screen" required="$(arg required)"/>
-    <node name="sim" pkg="tla_ros" type="sim" output="screen" required="$(arg required)"/>
-    <node name="slow_policy" pkg="tla_ros" type="slow_policy" output="screen" required="$(arg required)"/>
-    <node name="fast_policy" pkg="tla_ros" type="fast_policy" output="screen" required="$(arg required)"/>
-    <node name="switch" pkg="tla_ros" type="switch" output="screen" required="$(arg required)"/>
-    <node if="$(arg record)" name="recorder" pkg="tla_ros" type="recorder" output="screen"/>
+    <include file="$(find tla_ros)/launch/nodes.launch">
+      <arg name="nodelet" value="$(arg nodelet)"/>
+      <arg name="required" value="$(arg required)"/>
+      <arg name="record" value="$(arg record)"/>
+    </include>
   </group>
 </launch>

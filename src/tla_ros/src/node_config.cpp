@@ -1,5 +1,7 @@
 #include "tla_ros/node_config.h"
 
+#include <std_msgs/String.h>
+
 #include "tla_core/envs/registry.h"
 #include "tla_core/run/components.h"
 
@@ -30,6 +32,14 @@ NodeConfig load_node_config(const ros::NodeHandle& nh) {
   config.max_action = env->action_spec().high[0];
   nh.param<std::string>("run_dir", config.run_dir, "");
   return config;
+}
+
+ReadyAnnouncement::ReadyAnnouncement(ros::NodeHandle& nh, const ros::NodeHandle& private_nh)
+    : publisher_(nh.advertise<std_msgs::String>("ready", 10, true)) {
+  const std::string& ns = private_nh.getNamespace();
+  std_msgs::String name;
+  name.data = ns.substr(ns.find_last_of('/') + 1);
+  publisher_.publish(name);
 }
 
 tla::Mlp actor_shape(const NodeConfig& config) { return tla::actor_shape(config.train); }

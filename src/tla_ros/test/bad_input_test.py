@@ -32,7 +32,10 @@ class BadInput(unittest.TestCase):
         return condition()
 
     def error_from(self, node, text):
-        return any(m.level >= Log.ERROR and m.name == node and text in m.msg for m in self.logs)
+        # In a nodelet manager every node logs under the manager's name; the message names the node.
+        short = node.split('/')[-1] + ':'
+        return any(m.level >= Log.ERROR and (m.name == node or m.msg.startswith(short)) and text in m.msg
+                   for m in self.logs)
 
     def test_rejects_and_keeps_running(self):
         self.assertTrue(self.wait_for(lambda: self.status is not None and self.status.updates > 20))

@@ -9,6 +9,7 @@ from collections import defaultdict
 
 import rosbag
 import rospy
+from std_msgs.msg import String
 import rostest
 from tla_msgs.msg import Action, EpisodeStats, GateState, Observation, PolicyWeights, Transition
 
@@ -25,8 +26,10 @@ class GraphTest(unittest.TestCase):
         rospy.Subscriber('/tla/transition', Transition, lambda m: self.transitions.append((m.total_step, m.episode, m.step)), queue_size=10000)
         rospy.Subscriber('/tla/weights/slow', PolicyWeights, lambda m: self.versions.append(m.version), queue_size=10000)
         rospy.Subscriber('/tla/episode', EpisodeStats, lambda m: self.episodes.append(m), queue_size=10000)
-        # Subscribed last: the sim waits for this subscriber, so nothing above is missed.
         rospy.Subscriber('/tla/observation', Observation, lambda m: None, queue_size=10000)
+        # The sim waits for this announcement (ready_nodes), so nothing above is missed.
+        self.ready = rospy.Publisher('/tla/ready', String, queue_size=1, latch=True)
+        self.ready.publish(String(data='graph_test'))
 
     def test_graph_runs_the_algorithm(self):
         steps = rospy.get_param('~steps')

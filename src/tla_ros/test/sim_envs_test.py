@@ -6,6 +6,7 @@ import time
 import unittest
 
 import rospy
+from std_msgs.msg import String
 import rostest
 from tla_msgs.msg import Action, EpisodeStats, Observation
 
@@ -27,10 +28,12 @@ class SimEnvs(unittest.TestCase):
         observations = []
         rospy.set_param('/%s/env' % ns, env)
         rospy.set_param('/%s/config_overrides' % ns, 'steps=5 eval_episodes=1 eval_frequency=0')
-        rospy.set_param('/%s/expected_subscribers' % ns, 1)
+        rospy.set_param('/%s/ready_nodes' % ns, 'sim_envs_test')
         action_pub = rospy.Publisher('/%s/action' % ns, Action, queue_size=10)
         episode_sub = rospy.Subscriber('/%s/episode' % ns, EpisodeStats, lambda m: None)
         obs_sub = rospy.Subscriber('/%s/observation' % ns, Observation, observations.append)
+        ready = rospy.Publisher('/%s/ready' % ns, String, queue_size=1, latch=True)
+        ready.publish(String(data='sim_envs_test'))
         sim = subprocess.Popen(['rosrun', 'tla_ros', 'sim', '__ns:=/' + ns, '__name:=sim'],
                                stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
         try:

@@ -5,7 +5,9 @@
 
 #include <ros/ros.h>
 
+#include <boost/make_shared.hpp>
 #include <cstdio>
+#include <utility>
 #include <string>
 
 #include "tla_core/common/process.h"
@@ -29,6 +31,26 @@ NodeConfig load_node_config(const ros::NodeHandle& nh);
 tla::Mlp actor_shape(const NodeConfig& config);
 tla::Mlp gate_shape(const NodeConfig& config);
 
+// Tells the sim that a node's subscriptions are in place: its name (the last part of its private
+// namespace, e.g. "switch"), latched on <ns>/ready. The sim starts the run once every name of its
+// ready_nodes parameter has been announced. (Counting subscribers cannot tell: all nodes of one
+// nodelet manager share one connection per topic.)
+class ReadyAnnouncement {
+ public:
+  ReadyAnnouncement() = default;
+  ReadyAnnouncement(ros::NodeHandle& nh, const ros::NodeHandle& private_nh);
+
+ private:
+  ros::Publisher publisher_;
+};
+
+// Publishes through a shared pointer: a subscriber in the same nodelet manager receives this
+// very message, without serialisation.
+template <typename Msg>
+void publish_shared(const ros::Publisher& publisher, Msg message) {
+  publisher.publish(boost::make_shared<Msg>(std::move(message)));
+}
+
 // Runs a node's main: builds the node, reports a configuration error as FATAL and exits 1.
 template <typename Node>
 int run_node(int argc, char** argv, const char* name) {
@@ -37,8 +59,9 @@ int run_node(int argc, char** argv, const char* name) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
   ros::init(argc, argv, name);
   ros::NodeHandle nh;
+  ros::NodeHandle private_nh("~");
   try {
-    Node node(nh);
+    Node node(nh, private_nh);
     ros::spin();
   } catch (const std::exception& e) {
     ROS_FATAL("%s: %s", name, e.what());

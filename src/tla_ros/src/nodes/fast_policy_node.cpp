@@ -18,7 +18,7 @@ namespace tla_ros {
 
 class FastPolicyNode {
  public:
-  explicit FastPolicyNode(ros::NodeHandle& nh)
+  FastPolicyNode(ros::NodeHandle& nh, ros::NodeHandle& private_nh)
       : config_(load_node_config(nh)),
         policy_(tla::make_policy(config_.train, tla::streams::kFastPolicy)),
         weights_(nh, "weights/fast", actor_shape(config_), [this] { try_act(); }) {
@@ -26,6 +26,7 @@ class FastPolicyNode {
     observation_sub_ = nh.subscribe("observation", 1000, &FastPolicyNode::on_observation, this,
                                  ros::TransportHints().tcpNoDelay());
     gate_sub_ = nh.subscribe("gate", 1000, &FastPolicyNode::on_gate, this, ros::TransportHints().tcpNoDelay());
+    ready_ = ReadyAnnouncement(nh, private_nh);
     ROS_INFO("fast_policy: %s, acts while the gate is open", config_.train.env.c_str());
   }
 
@@ -60,7 +61,7 @@ class FastPolicyNode {
     out.step = obs->step;
     out.fast = true;
     out.action = policy_->act(weights_.network(), obs->state, obs->mode);
-    publisher_.publish(to_msg(out, weights_.version()));
+    publish_shared(publisher_, to_msg(out, weights_.version()));
     observations_.erase(*last_gate_);
     last_gate_.reset();
   }
@@ -71,10 +72,16 @@ class FastPolicyNode {
   PendingByStep<tla::Observation> observations_;
   std::optional<StepKey> last_gate_;
   ros::Publisher publisher_;
+  ReadyAnnouncement ready_;
   ros::Subscriber observation_sub_;
   ros::Subscriber gate_sub_;
 };
 
 }  // namespace tla_ros
 
+#ifdef TLA_NODELET
+#include "tla_ros/nodelet.h"
+TLA_ROS_EXPORT_NODELET(FastPolicyNode)
+#else
 int main(int argc, char** argv) { return tla_ros::run_node<tla_ros::FastPolicyNode>(argc, argv, "fast_policy"); }
+#endif

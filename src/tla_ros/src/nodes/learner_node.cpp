@@ -21,11 +21,11 @@ namespace tla_ros {
 
 class LearnerNode {
  public:
-  explicit LearnerNode(ros::NodeHandle& nh)
+  LearnerNode(ros::NodeHandle& nh, ros::NodeHandle& private_nh)
       : config_(load_node_config(nh)),
         learner_(tla::make_learner(config_.train)),
         evaluations_(config_.train.eval_episodes, config_.train.return_range()) {
-    ros::NodeHandle("~").param<std::string>("weights_dir", weights_dir_, "");  // private: evaluate.launch sets it on the node
+    private_nh.param<std::string>("weights_dir", weights_dir_, "");  // private: evaluate.launch sets it on the node
     if (config_.run_dir.empty()) throw tla::InvalidInput("run_dir: expected a directory for the run's results");
     run_dir_ = std::make_unique<tla::RunDirectory>(config_.run_dir);
     slow_pub_ = nh.advertise<tla_msgs::PolicyWeights>("weights/slow", 1, true);
@@ -47,15 +47,16 @@ class LearnerNode {
     episode_sub_ = nh.subscribe("episode", 1000, &LearnerNode::on_episode, this);
     status_timer_ = nh.createWallTimer(ros::WallDuration(1.0), &LearnerNode::on_status_timer, this);
     started_ = ros::WallTime::now();
+    ready_ = ReadyAnnouncement(nh, private_nh);
     ROS_INFO("learner: %s, batch %d, start learning after %lu steps, run dir %s", config_.train.env.c_str(),
              config_.train.batch_size, static_cast<unsigned long>(config_.train.start_steps), config_.run_dir.c_str());
   }
 
  private:
   void publish_weights(const tla::Mlp& slow, const tla::Mlp& fast, const tla::Mlp& gate, std::uint64_t version) {
-    slow_pub_.publish(to_msg(slow, "slow", version));
-    fast_pub_.publish(to_msg(fast, "fast", version));
-    gate_pub_.publish(to_msg(gate, "gate", version));
+    publish_shared(slow_pub_, to_msg(slow, "slow", version));
+    publish_shared(fast_pub_, to_msg(fast, "fast", version));
+    publish_shared(gate_pub_, to_msg(gate, "gate", version));
   }
 
   void on_transition(const tla_msgs::Transition::ConstPtr& msg) {
@@ -135,7 +136,7 @@ class LearnerNode {
     status.updates_per_second = rate;
     status.slow_version = status.fast_version = status.gate_version = learner_->version();
     status.policy_lag = static_cast<std::int64_t>(learner_->version()) - static_cast<std::int64_t>(last_transition_version_);
-    status_pub_.publish(status);
+    publish_shared(status_pub_, status);
     if (weights_dir_.empty() && wall - last_log_ >= 10.0) {
       last_log_ = wall;
       const double steps_per_s = static_cast<double>(stats.transitions) / std::max(wall, 1e-9);
@@ -155,6 +156,7 @@ class LearnerNode {
   std::uint64_t last_transition_version_ = 0;
   ros::Publisher slow_pub_, fast_pub_, gate_pub_, status_pub_;
   ros::Subscriber transition_sub_, episode_sub_;
+  ReadyAnnouncement ready_;
   ros::WallTimer status_timer_;
   ros::WallTime started_;
   double last_updates_ = 0.0;
@@ -164,4 +166,9 @@ class LearnerNode {
 
 }  // namespace tla_ros
 
+#ifdef TLA_NODELET
+#include "tla_ros/nodelet.h"
+TLA_ROS_EXPORT_NODELET(LearnerNode)
+#else
 int main(int argc, char** argv) { return tla_ros::run_node<tla_ros::LearnerNode>(argc, argv, "learner"); }
+#endif

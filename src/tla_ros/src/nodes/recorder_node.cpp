@@ -19,12 +19,12 @@ namespace tla_ros {
 
 class RecorderNode {
  public:
-  explicit RecorderNode(ros::NodeHandle& nh)
+  RecorderNode(ros::NodeHandle& nh, ros::NodeHandle& private_nh)
       : config_(load_node_config(nh)), evaluations_(config_.train.eval_episodes, config_.train.return_range()) {
     if (config_.run_dir.empty()) throw tla::InvalidInput("run_dir: expected a directory for the bag");
     std::filesystem::create_directories(config_.run_dir);
     std::string bag_name;
-    ros::NodeHandle("~").param<std::string>("bag_name", bag_name, "episodes.bag");  // evaluate.launch: evaluation.bag
+    private_nh.param<std::string>("bag_name", bag_name, "episodes.bag");  // evaluate.launch: evaluation.bag
     path_ = config_.run_dir + "/" + bag_name;
     bag_.open(path_, rosbag::bagmode::Write);
     record<tla_msgs::Observation>(nh, "observation");
@@ -33,6 +33,7 @@ class RecorderNode {
     record<tla_msgs::Action>(nh, "action");
     record<tla_msgs::GateState>(nh, "gate");
     record<tla_msgs::EpisodeStats>(nh, "episode");
+    ready_ = ReadyAnnouncement(nh, private_nh);
     ROS_INFO("recorder: writing %s", path_.c_str());
   }
   ~RecorderNode() { close(); }
@@ -65,8 +66,14 @@ class RecorderNode {
   std::string path_;
   rosbag::Bag bag_;
   std::vector<ros::Subscriber> subscribers_;
+  ReadyAnnouncement ready_;
 };
 
 }  // namespace tla_ros
 
+#ifdef TLA_NODELET
+#include "tla_ros/nodelet.h"
+TLA_ROS_EXPORT_NODELET(RecorderNode)
+#else
 int main(int argc, char** argv) { return tla_ros::run_node<tla_ros::RecorderNode>(argc, argv, "recorder"); }
+#endif

@@ -16,13 +16,14 @@ namespace tla_ros {
 
 class SlowPolicyNode {
  public:
-  explicit SlowPolicyNode(ros::NodeHandle& nh)
+  SlowPolicyNode(ros::NodeHandle& nh, ros::NodeHandle& private_nh)
       : config_(load_node_config(nh)),
         policy_(tla::make_policy(config_.train, tla::streams::kSlowPolicy)),
         weights_(nh, "weights/slow", actor_shape(config_), [this] { try_act(); }) {
     publisher_ = nh.advertise<tla_msgs::Action>("slow/action", 100);
     subscriber_ = nh.subscribe("observation", 1000, &SlowPolicyNode::on_observation, this,
                                ros::TransportHints().tcpNoDelay());
+    ready_ = ReadyAnnouncement(nh, private_nh);
     ROS_INFO("slow_policy: %s, acts every %d steps", config_.train.env.c_str(), config_.train.slow_period);
   }
 
@@ -49,7 +50,7 @@ class SlowPolicyNode {
     out.episode = obs.episode;
     out.step = obs.step;
     out.action = policy_->act(weights_.network(), obs.state, obs.mode);
-    publisher_.publish(to_msg(out, weights_.version()));
+    publish_shared(publisher_, to_msg(out, weights_.version()));
     pending_.reset();
   }
 
@@ -59,9 +60,15 @@ class SlowPolicyNode {
   WeightsCache weights_;
   std::optional<tla::Observation> pending_;
   ros::Publisher publisher_;
+  ReadyAnnouncement ready_;
   ros::Subscriber subscriber_;
 };
 
 }  // namespace tla_ros
 
+#ifdef TLA_NODELET
+#include "tla_ros/nodelet.h"
+TLA_ROS_EXPORT_NODELET(SlowPolicyNode)
+#else
 int main(int argc, char** argv) { return tla_ros::run_node<tla_ros::SlowPolicyNode>(argc, argv, "slow_policy"); }
+#endif

@@ -25,7 +25,7 @@ namespace tla_ros {
 
 class SwitchNode {
  public:
-  explicit SwitchNode(ros::NodeHandle& nh)
+  SwitchNode(ros::NodeHandle& nh, ros::NodeHandle& private_nh)
       : config_(load_node_config(nh)),
         gate_policy_(tla::make_gate(config_.train)),
         algorithm_(tla::algorithm_from_string(config_.train.algo)),
@@ -38,14 +38,22 @@ class SwitchNode {
     transition_pub_ = nh.advertise<tla_msgs::Transition>("transition", 10000);
     slow_sub_ = nh.subscribe("slow/action", 100, &SwitchNode::on_slow_action, this, ros::TransportHints().tcpNoDelay());
     fast_sub_ = nh.subscribe("fast/action", 100, &SwitchNode::on_fast_action, this, ros::TransportHints().tcpNoDelay());
-    // Transitions must not be lost: wait for the learner before taking observations.
+    // Transitions must not be lost: wait for the learner before taking observations. A timer, not
+    // a loop: in a nodelet manager the learner may only be loaded after this constructor returns.
     bool wait_for_learner = true;
-    ros::NodeHandle("~").param("wait_for_learner", wait_for_learner, true);
-    while (wait_for_learner && ros::ok() && transition_pub_.getNumSubscribers() == 0) {
-      ROS_INFO_THROTTLE(5.0, "switch: waiting for the learner to subscribe to %s", transition_pub_.getTopic().c_str());
-      ros::WallDuration(0.05).sleep();
+    private_nh.param("wait_for_learner", wait_for_learner, true);
+    if (wait_for_learner) {
+      wait_timer_ = nh.createWallTimer(ros::WallDuration(0.05), [this, nh, private_nh](const ros::WallTimerEvent&) mutable {
+        if (transition_pub_.getNumSubscribers() == 0) {
+          ROS_INFO_THROTTLE(5.0, "switch: waiting for the learner to subscribe to %s", transition_pub_.getTopic().c_str());
+          return;
+        }
+        wait_timer_.stop();
+        subscribe_observations(nh, private_nh);
+      });
+    } else {
+      subscribe_observations(nh, private_nh);
     }
-    obs_sub_ = nh.subscribe("observation", 1000, &SwitchNode::on_observation, this, ros::TransportHints().tcpNoDelay());
     if (repeats_) {
       ROS_INFO("switch: %s repetition controller, repeats 1..%d, epsilon %.2f", config_.train.algo.c_str(),
                config_.train.repeat_limit(), config_.train.gate_epsilon);
@@ -56,6 +64,11 @@ class SwitchNode {
   }
 
  private:
+  void subscribe_observations(ros::NodeHandle& nh, const ros::NodeHandle& private_nh) {
+    obs_sub_ = nh.subscribe("observation", 1000, &SwitchNode::on_observation, this, ros::TransportHints().tcpNoDelay());
+    ready_ = ReadyAnnouncement(nh, private_nh);
+  }
+
   void on_observation(const tla_msgs::Observation::ConstPtr& msg) {
     tla::Observation obs;
     try {
@@ -68,7 +81,7 @@ class SwitchNode {
     if (auto record = switch_.complete(obs)) {
       tla_msgs::Transition transition = to_msg(*record);
       transition.gate_version = weights_.version();
-      transition_pub_.publish(transition);
+      publish_shared(transition_pub_, transition);
     }
     if (!obs.act) return;
     current_ = std::move(obs);
@@ -129,7 +142,7 @@ class SwitchNode {
     } else {
       executed = switch_.execute(obs, nullptr);
     }
-    action_pub_.publish(to_msg(executed, weights_.version()));
+    publish_shared(action_pub_, to_msg(executed, weights_.version()));
     current_.reset();
   }
 
@@ -149,7 +162,7 @@ class SwitchNode {
       tla::begin_window(algorithm_, switch_, obs, *action, choice);
       fast_actions_.erase(key);
     }
-    action_pub_.publish(to_msg(switch_.execute(obs, nullptr), weights_.version()));
+    publish_shared(action_pub_, to_msg(switch_.execute(obs, nullptr), weights_.version()));
     current_.reset();
   }
 
@@ -166,7 +179,7 @@ class SwitchNode {
     gate.slow_steps = static_cast<std::uint32_t>(counts.slow_steps);
     gate.fast_steps = static_cast<std::uint32_t>(counts.fast_steps);
     gate.policy_version = weights_.version();
-    gate_pub_.publish(gate);
+    publish_shared(gate_pub_, gate);
   }
 
   NodeConfig config_;
@@ -182,8 +195,15 @@ class SwitchNode {
   PendingByStep<tla::Vector> fast_actions_;
   ros::Publisher action_pub_, gate_pub_, transition_pub_;
   ros::Subscriber obs_sub_, slow_sub_, fast_sub_;
+  ros::WallTimer wait_timer_;
+  ReadyAnnouncement ready_;
 };
 
 }  // namespace tla_ros
 
+#ifdef TLA_NODELET
+#include "tla_ros/nodelet.h"
+TLA_ROS_EXPORT_NODELET(SwitchNode)
+#else
 int main(int argc, char** argv) { return tla_ros::run_node<tla_ros::SwitchNode>(argc, argv, "switch"); }
+#endif

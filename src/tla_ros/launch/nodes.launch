@@ -1,0 +1,48 @@
+<!-- The nodes of one actor group (included by train.launch and evaluate.launch inside the
+     group's namespace): in one nodelet manager (nodelet:=true, zero-copy messages) or as
+     separate processes (nodelet:=false). -->
+<launch>
+  <arg name="nodelet" default="true"/>
+  <arg name="required" default="true"/>
+  <arg name="record" default="false"/>
+  <arg name="bag_name" default="episodes.bag"/>
+  <arg name="weights_dir" default=""/>
+  <arg name="wait_for_learner" default="true"/>
+  <arg name="worker_threads" default="4"/>
+
+  <!-- One manager for the whole graph; each nodelet's callbacks still run one at a time. -->
+  <node if="$(arg nodelet)" name="manager" pkg="nodelet" type="nodelet" args="manager" output="screen"
+        required="$(arg required)">
+    <param name="num_worker_threads" value="$(arg worker_threads)"/>
+  </node>
+
+  <arg name="kind" value="nodelet" if="$(arg nodelet)"/>
+  <arg name="kind" value="node" unless="$(arg nodelet)"/>
+  <include file="$(find tla_ros)/launch/one_node.launch">
+    <arg name="name" value="learner"/> <arg name="class" value="LearnerNodelet"/> <arg name="kind" value="$(arg kind)"/>
+    <arg name="required" value="$(arg required)"/>
+    <arg name="param_name" value="weights_dir"/> <arg name="param_value" value="$(arg weights_dir)"/>
+  </include>
+  <include file="$(find tla_ros)/launch/one_node.launch">
+    <arg name="name" value="sim"/> <arg name="class" value="SimNodelet"/> <arg name="kind" value="$(arg kind)"/>
+    <arg name="required" value="$(arg required)"/>
+  </include>
+  <include file="$(find tla_ros)/launch/one_node.launch">
+    <arg name="name" value="slow_policy"/> <arg name="class" value="SlowPolicyNodelet"/> <arg name="kind" value="$(arg kind)"/>
+    <arg name="required" value="$(arg required)"/>
+  </include>
+  <include file="$(find tla_ros)/launch/one_node.launch">
+    <arg name="name" value="fast_policy"/> <arg name="class" value="FastPolicyNodelet"/> <arg name="kind" value="$(arg kind)"/>
+    <arg name="required" value="$(arg required)"/>
+  </include>
+  <include file="$(find tla_ros)/launch/one_node.launch">
+    <arg name="name" value="switch"/> <arg name="class" value="SwitchNodelet"/> <arg name="kind" value="$(arg kind)"/>
+    <arg name="required" value="$(arg required)"/>
+    <arg name="param_name" value="wait_for_learner"/> <arg name="param_value" value="$(arg wait_for_learner)"/>
+  </include>
+  <include if="$(arg record)" file="$(find tla_ros)/launch/one_node.launch">
+    <arg name="name" value="recorder"/> <arg name="class" value="RecorderNodelet"/> <arg name="kind" value="$(arg kind)"/>
+    <arg name="required" value="false"/>
+    <arg name="param_name" value="bag_name"/> <arg name="param_value" value="$(arg bag_name)"/>
+  </include>
+</launch>

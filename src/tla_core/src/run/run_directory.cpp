@@ -66,10 +66,9 @@ void RunDirectory::write_text(const std::string& name, const std::string& text) 
 
 void RunDirectory::append_progress(const EvaluationResult& result, double wall_seconds) {
   if (!progress_.is_open()) {
-    const std::string file = path_ + "/progress.csv";
-    const bool fresh = !std::filesystem::exists(file);
-    progress_.open(file, std::ios::app);
-    if (fresh) progress_ << csv_header();
+    // A new run in an old directory replaces its rows: appending would splice two curves into one.
+    progress_.open(path_ + "/progress.csv", std::ios::trunc);
+    progress_ << csv_header();
   }
   progress_ << csv_row(result, wall_seconds);
   progress_.flush();
@@ -77,13 +76,9 @@ void RunDirectory::append_progress(const EvaluationResult& result, double wall_s
 
 void RunDirectory::append_episode(const EpisodeSummary& e) {
   if (!episodes_.is_open()) {
-    const std::string file = path_ + "/episodes.csv";
-    const bool fresh = !std::filesystem::exists(file);
-    episodes_.open(file, std::ios::app);
-    if (fresh) {
-      episodes_ << "episode,evaluation,total_steps,return,length,decisions,slow_steps,fast_steps,action_repetition,jerk,"
-                   "macs,terminal,truncated\n";
-    }
+    episodes_.open(path_ + "/episodes.csv", std::ios::trunc);
+    episodes_ << "episode,evaluation,total_steps,return,length,decisions,slow_steps,fast_steps,action_repetition,jerk,"
+                 "macs,terminal,truncated\n";
   }
   char line[512];
   // %.17g keeps every bit of the doubles, so two runs can be compared exactly.

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <string>
+
 #include "tla_core/common/error.h"
 
 namespace tla {
@@ -98,6 +101,24 @@ TEST(Trainer, SavedWeightsReproduceTheFinalEvaluation) {
   EXPECT_EQ(evaluated.evaluations.back().return_mean, trained.evaluations.back().return_mean);
   EXPECT_EQ(evaluated.evaluations.back().decisions, trained.evaluations.back().decisions);
   EXPECT_THROW(evaluator.load_weights(dir + "/missing"), InvalidInput);
+}
+
+}  // namespace tla
+
+namespace tla {
+
+// A run written into the directory of an earlier run replaces its curve instead of appending
+// to it (a spliced progress.csv had two evaluations at step 0).
+TEST(Trainer, ARerunReplacesTheProgressOfTheEarlierRun) {
+  const std::string dir = ::testing::TempDir() + "/tla_trainer_rerun";
+  const TrainConfig config = resolve_config("", {"steps=300", "start_steps=100", "eval_frequency=150", "eval_episodes=1",
+                                                 "hidden=[8,8]", "batch_size=8"});
+  Trainer(config, dir).run([](const std::string&) {});
+  Trainer(config, dir).run([](const std::string&) {});
+  std::ifstream progress(dir + "/progress.csv");
+  int lines = 0;
+  for (std::string line; std::getline(progress, line);) ++lines;
+  EXPECT_EQ(lines, 1 + 3);  // header, evaluations at 0, 150 and 300 steps
 }
 
 }  // namespace tla

@@ -26,9 +26,9 @@ class RunDirectory {
   void write_config(const std::string& yaml) const;
   // Writes (replaces) a text file of the run, e.g. final_evaluation.txt.
   void write_text(const std::string& name, const std::string& text) const;
-  // Appends a row to progress.csv (writing the header first if the file is new).
+  // Appends a row to progress.csv; the first row of this RunDirectory replaces the file's rows.
   void append_progress(const EvaluationResult& result, double wall_seconds);
-  // Appends a row to episodes.csv (every training and evaluation episode).
+  // Appends a row to episodes.csv (every training and evaluation episode); as progress.csv.
   void append_episode(const EpisodeSummary& episode);
   void save_weights(const Mlp& slow_actor, const Mlp& fast_actor, const Mlp& gate, const std::string& subdir) const;
   std::string weights_path(const std::string& subdir, const std::string& agent) const;

@@ -25,6 +25,7 @@ endforeach()
 add_library(tla_nodelets
   src/nodes/sim_node.cpp src/nodes/slow_policy_node.cpp src/nodes/fast_policy_node.cpp
   src/nodes/switch_node.cpp src/nodes/learner_node.cpp src/nodes/recorder_node.cpp)
+target_sources(tla_nodelets PRIVATE src/nodelet.cpp)
 target_compile_definitions(tla_nodelets PRIVATE TLA_NODELET)
 target_link_libraries(tla_nodelets tla_ros_common)
 install(TARGETS tla_nodelets LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})

@@ -8,6 +8,8 @@
 #include <tla_msgs/PolicyWeights.h>
 #include <tla_msgs/Transition.h>
 
+#include <cstdio>
+#include <cstdlib>
 #include <memory>
 
 #include "tla_core/run/run_directory.h"
@@ -24,7 +26,9 @@ class LearnerNode {
   LearnerNode(ros::NodeHandle& nh, ros::NodeHandle& private_nh)
       : config_(load_node_config(nh)),
         learner_(tla::make_learner(config_.train)),
-        evaluations_(config_.train.eval_episodes, config_.train.return_range()) {
+        evaluations_(config_.train.eval_episodes, config_.train.return_range()),
+        nh_(nh) {
+    in_manager_ = ros::this_node::getName() != private_nh.getNamespace();
     private_nh.param<std::string>("weights_dir", weights_dir_, "");  // private: evaluate.launch sets it on the node
     if (config_.run_dir.empty()) throw tla::InvalidInput("run_dir: expected a directory for the run's results");
     run_dir_ = std::make_unique<tla::RunDirectory>(config_.run_dir);
@@ -111,7 +115,24 @@ class LearnerNode {
                config_.run_dir.c_str());
     }
     run_dir_->write_text(weights_dir_.empty() ? "final_evaluation.txt" : "evaluation.txt", table);
-    ros::shutdown();
+    // End the run a moment later, not inside this callback: the other nodes (the recorder closing
+    // its bag) still handle this last episode, in a nodelet manager on the same thread after us.
+    shutdown_timer_ = nh_.createWallTimer(ros::WallDuration(0.2), [this](const ros::WallTimerEvent&) { end_run(); }, true);
+  }
+
+  // A node process shuts ROS down and exits. In a nodelet manager the learner ends the manager
+  // itself: everything of the run is on disk by now (rows and weights are written as they come,
+  // the recorder has closed its bag), and the manager's own teardown of its nodelets at exit
+  // crashes in the nodelet library.
+  void end_run() {
+    if (!in_manager_) {
+      ros::shutdown();
+      return;
+    }
+    ROS_INFO("learner: run complete, ending the nodelet manager");
+    std::fflush(stdout);
+    std::fflush(stderr);
+    std::_Exit(0);
   }
 
   void on_status_timer(const ros::WallTimerEvent&) {
@@ -158,6 +179,9 @@ class LearnerNode {
   ros::Subscriber transition_sub_, episode_sub_;
   ReadyAnnouncement ready_;
   ros::WallTimer status_timer_;
+  ros::WallTimer shutdown_timer_;
+  ros::NodeHandle nh_;
+  bool in_manager_ = false;  // loaded as a nodelet (the process is the manager's)
   ros::WallTime started_;
   double last_updates_ = 0.0;
   double last_wall_ = 0.0;

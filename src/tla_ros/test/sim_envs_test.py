@@ -20,6 +20,9 @@ ENVS = {  # name: (observation size, action size)
     'Walker2d-v2': (17, 6),
     'HalfCheetah-v2': (17, 6),
     'Ant-v2': (111, 8),
+    'Gridworld-Straight': (2, 1),
+    'Gridworld-Slalom': (2, 1),
+    'Gridworld-Combined': (2, 1),
 }
 
 
@@ -27,7 +30,10 @@ class SimEnvs(unittest.TestCase):
     def serve(self, env, ns):
         observations = []
         rospy.set_param('/%s/env' % ns, env)
-        rospy.set_param('/%s/config_overrides' % ns, 'steps=5 eval_episodes=1 eval_frequency=0')
+        overrides = 'steps=5 eval_episodes=1 eval_frequency=0'
+        if env.startswith('Gridworld'):
+            overrides += ' algo=tla_tabular'  # the gridworlds take the tabular agents
+        rospy.set_param('/%s/config_overrides' % ns, overrides)
         rospy.set_param('/%s/ready_nodes' % ns, 'sim_envs_test')
         action_pub = rospy.Publisher('/%s/action' % ns, Action, queue_size=10)
         episode_sub = rospy.Subscriber('/%s/episode' % ns, EpisodeStats, lambda m: None)

@@ -57,12 +57,17 @@ TEST(TrainConfig, BadValuesNameTheKeyAndTheExpectation) {
 }
 
 // Every env of the paper resolves with its own config file (the settings the paper used).
-TEST(TrainConfig, EveryContinuousEnvHasAConfig) {
+TEST(TrainConfig, EveryEnvHasAConfig) {
   for (const char* env : {"Pendulum-v1", "MountainCarContinuous-v0", "LunarLanderContinuous-v2", "InvertedPendulum-v2",
-                          "InvertedDoublePendulum-v2", "Hopper-v2", "Walker2d-v2", "HalfCheetah-v2", "Ant-v2"}) {
+                          "InvertedDoublePendulum-v2", "Hopper-v2", "Walker2d-v2", "HalfCheetah-v2", "Ant-v2",
+                          "Gridworld-Straight", "Gridworld-Slalom", "Gridworld-Combined"}) {
     const TrainConfig c = resolve_config(std::string(TLA_CONFIG_DIR) + "/" + env + ".yaml", {});
     EXPECT_EQ(c.env, env);
   }
+  // The paper's unbounded MountainCar task: the same env without the decision budget.
+  const TrainConfig unbounded = resolve_config(std::string(TLA_CONFIG_DIR) + "/MountainCarContinuous-v0-unbounded.yaml", {});
+  EXPECT_EQ(unbounded.env, "MountainCarContinuous-v0");
+  EXPECT_EQ(unbounded.decision_budget, -1);
   EXPECT_EQ(resolve_config(std::string(TLA_CONFIG_DIR) + "/LunarLanderContinuous-v2.yaml", {}).decision_budget, 70);
   EXPECT_EQ(resolve_config(std::string(TLA_CONFIG_DIR) + "/MountainCarContinuous-v0.yaml", {}).slow_period, 11);
   EXPECT_TRUE(resolve_config(std::string(TLA_CONFIG_DIR) + "/Ant-v2.yaml", {}).zero_slow_action_when_fast);

@@ -7,11 +7,11 @@ energy_penalty: 1.0       # p
 consistency_penalty: 0.0  # j: no consistency penalty for discrete actions
 decision_budget: 60
 budget_penalty: -100
-steps: 1000000          # 75-step paths; about 3 s
+steps: 3000000          # 75-step paths; about 9 s
 start_steps: 0            # Q-values start at 0; epsilon-greedy from the first step
-eval_frequency: 50000
+eval_frequency: 100000
 eval_episodes: 1          # the env and the greedy policies are deterministic
-tabular_learning_rate: 0.1   # alpha (0.5 oscillates between the optimum and failing the budget)
+tabular_learning_rate: 0.05  # alpha (see docs/results.md for the sweep)
 tabular_epsilon: 0.1        # more exploration than the small grids (see docs/results.md for the sweep)
 gate_epsilon: 0.1
 discount: 0.99

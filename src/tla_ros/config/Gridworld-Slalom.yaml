@@ -7,11 +7,11 @@ energy_penalty: 1.0       # p
 consistency_penalty: 0.0  # j: no consistency penalty for discrete actions
 decision_budget: 15
 budget_penalty: -50
-steps: 30000
+steps: 100000
 start_steps: 0            # Q-values start at 0; epsilon-greedy from the first step
-eval_frequency: 500
+eval_frequency: 2000
 eval_episodes: 1          # the env and the greedy policies are deterministic
-tabular_learning_rate: 0.1   # alpha (0.5 oscillates between the optimum and failing the budget)
+tabular_learning_rate: 0.05  # alpha (see docs/results.md for the sweep)
 tabular_epsilon: 0.0        # greedy: values start at 0 and every step costs 1, so untried actions
                           # stay best (ties broken at random); see docs/results.md for the sweep
 gate_epsilon: 0.0

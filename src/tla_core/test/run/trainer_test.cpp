@@ -59,9 +59,7 @@ TEST(Trainer, EpisodesCountDecisionsOfTheTlaSchedule) {
   EXPECT_GT(with_fast, 0);  // warm-up opens the gate at random
 }
 
-}  // namespace tla
 
-namespace tla {
 
 // The fast update on its own thread changes nothing: same episodes, same weights.
 TEST(Trainer, ParallelUpdatesGiveTheSameRunBitForBit) {
@@ -82,9 +80,7 @@ TEST(Trainer, ParallelUpdatesGiveTheSameRunBitForBit) {
   EXPECT_EQ(ra.learner.updates, 400u);
 }
 
-}  // namespace tla
 
-namespace tla {
 
 // A run evaluated again from its saved weights (tla_train --eval-only) reproduces its final
 // evaluation: same env seed, same deterministic policies.
@@ -103,9 +99,7 @@ TEST(Trainer, SavedWeightsReproduceTheFinalEvaluation) {
   EXPECT_THROW(evaluator.load_weights(dir + "/missing"), InvalidInput);
 }
 
-}  // namespace tla
 
-namespace tla {
 
 // A run written into the directory of an earlier run replaces its curve instead of appending
 // to it (a spliced progress.csv had two evaluations at step 0).

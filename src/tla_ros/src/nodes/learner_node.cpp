@@ -117,7 +117,10 @@ class LearnerNode {
     run_dir_->write_text(weights_dir_.empty() ? "final_evaluation.txt" : "evaluation.txt", table);
     // End the run a moment later, not inside this callback: the other nodes (the recorder closing
     // its bag) still handle this last episode, in a nodelet manager on the same thread after us.
-    shutdown_timer_ = nh_.createWallTimer(ros::WallDuration(0.2), [this](const ros::WallTimerEvent&) { end_run(); }, true);
+    // In a manager the process ends at once (below), dropping what its publishers still queue for
+    // subscribers in other processes (rostopic, a test): give them a second to drain.
+    const double delay = in_manager_ ? 1.0 : 0.2;
+    shutdown_timer_ = nh_.createWallTimer(ros::WallDuration(delay), [this](const ros::WallTimerEvent&) { end_run(); }, true);
   }
 
   // A node process shuts ROS down and exits. In a nodelet manager the learner ends the manager

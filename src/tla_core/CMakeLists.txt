@@ -51,6 +51,7 @@ add_library(tla_core
   src/tla/switch.cpp
   src/tla/transition_builder.cpp
   src/tla/repetition_builder.cpp
+  src/tla/agent_updates.cpp
   src/tla/learner.cpp
   src/tla/tabular_learner.cpp
   src/metrics/episode_metrics.cpp
@@ -92,7 +93,7 @@ install(TARGETS tla_core tla_train env_benchmark learner_benchmark
 install(DIRECTORY include/tla_core DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  set(TLA_CORE_TESTS common/rng envs/env envs/pendulum envs/mountain_car envs/decision_budget envs/gridworld envs/inverted_pendulum envs/inverted_double_pendulum envs/hopper envs/walker2d envs/half_cheetah envs/ant envs/lunar_lander nn/mlp nn/adam replay/replay_buffer agents/td3 agents/gate_q
+  set(TLA_CORE_TESTS common/rng common/handoff envs/env envs/pendulum envs/mountain_car envs/decision_budget envs/gridworld envs/inverted_pendulum envs/inverted_double_pendulum envs/hopper envs/walker2d envs/half_cheetah envs/ant envs/lunar_lander nn/mlp nn/adam replay/replay_buffer agents/td3 agents/gate_q
       agents/actor_policy agents/q_table agents/tabular_policy tla/algorithm tla/switch tla/transition_builder tla/repetition_builder tla/learner tla/tabular_learner metrics/episode_metrics metrics/evaluation
       run/sim_driver run/train_config run/trainer)
   foreach(test_path ${TLA_CORE_TESTS})

@@ -1,17 +1,21 @@
 // How fast the learner computes, against this machine's own GEMM throughput, for the Pendulum
 // (3 -> 1), Hopper (11 -> 3) and Ant (111 -> 8) shapes with the paper's 400-300 networks:
 //   actor inference for one state, one TD3 update, one gate update, one full TLA step (slow TD3
-//   + gate + fast TD3 on batches of 256), and sgemm on the same matrix shapes.
+//   + gate + fast TD3 on batches of 256) on one and on two threads, and sgemm on the same
+//   matrix shapes.
 // Prints, per shape, the MACs of a TLA step, the MAC/s it achieves and that as a fraction of the
-// GEMM throughput. Then, beside our TD3 update, PyTorch's time for the same update on the same
-// shapes (bench/torch_td3_reference.py, needs python3-torch), and the replay memory of a full
-// learner.   rosrun tla_core learner_benchmark
+// GEMM throughput, and the TLA step on two threads (the learner's default) against one. Then
+// PyTorch's time for the same TD3 update on the same shapes, timed in alternation with ours
+// (bench/torch_td3_reference.py, needs python3-torch), and the replay memory of a full learner.
+//   rosrun tla_core learner_benchmark
 // TLA_SKIP_TORCH=1 skips the PyTorch reference, TLA_SKIP_MEMORY=1 the replay memory.
 #include <benchmark/benchmark.h>
 #include <cblas.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -25,6 +29,7 @@
 #include "tla_core/common/process.h"
 #include "tla_core/nn/mlp.h"
 #include "tla_core/run/train_config.h"
+#include "tla_core/tla/agent_updates.h"
 #include "tla_core/tla/learner.h"
 
 namespace {
@@ -122,7 +127,9 @@ void gate_update(benchmark::State& state, Shape shape) {
   for (auto _ : state) gate.update(batches[i++ % batches.size()], slow);
 }
 
-void tla_step(benchmark::State& state, Shape shape) {
+// One TLA step on the learner's two schedules: the three updates one after the other on one
+// core, or spread over both cores (the learner's default, parallel_updates).
+void tla_step(benchmark::State& state, Shape shape, bool two_threads) {
   tla::Rng rng(5);
   tla::Td3 slow = make_td3(shape, 1);
   tla::Td3 fast = make_td3(shape, 2);
@@ -133,9 +140,17 @@ void tla_step(benchmark::State& state, Shape shape) {
   std::size_t i = 0;
   for (auto _ : state) {
     const tla::TransitionBatch& batch = batches[i++ % batches.size()];
-    slow.update(batch);
-    gate.update(batch, slow);
-    fast.update(batch);
+    tla::AgentUpdates updates;
+    updates.slow = {&slow, &batch};
+    updates.fast = {&fast, &batch};
+    updates.gate = &gate;
+    updates.gate_batch = &batch;
+    updates.gate_bootstrap = &slow;
+    if (two_threads) {
+      tla::run_on_two_threads(updates);
+    } else {
+      tla::run_in_sequence(updates);
+    }
   }
   state.counters["GMAC/s"] = benchmark::Counter(tla_step_macs(shape) * 1e-9, benchmark::Counter::kIsIterationInvariantRate);
 }
@@ -205,13 +220,17 @@ class SummaryReporter : public benchmark::ConsoleReporter {
   // Median wall time per iteration of each benchmark that ran, e.g. "td3_update/Hopper".
   const std::map<std::string, double>& milliseconds() const { return milliseconds_; }
   void print() const {
-    std::printf("\n%-10s %12s %14s %14s %10s\n", "shape", "TLA GMAC", "TLA GMAC/s", "sgemm GMAC/s", "fraction");
+    std::printf("\n%-10s %10s %12s %14s %10s %16s %10s\n", "shape", "TLA GMAC", "TLA GMAC/s", "sgemm GMAC/s", "fraction",
+                "2 threads GMAC/s", "speed-up");
     for (const Shape& s : kShapes) {
       const auto step = gmacs_.find(std::string("tla_step/") + s.name);
       const auto peak = gmacs_.find(std::string("sgemm/") + s.name);
+      const auto two = gmacs_.find(std::string("tla_step_two_threads/") + s.name);
       if (step == gmacs_.end() || peak == gmacs_.end()) continue;
-      std::printf("%-10s %12.3f %14.1f %14.1f %9.1f%%\n", s.name, tla_step_macs(s) * 1e-9, step->second, peak->second,
+      std::printf("%-10s %10.3f %12.1f %14.1f %9.1f%%", s.name, tla_step_macs(s) * 1e-9, step->second, peak->second,
                   100.0 * step->second / peak->second);
+      if (two != gmacs_.end()) std::printf(" %16.1f %9.2fx", two->second, two->second / step->second);
+      std::printf("\n");
     }
     const char* core = std::getenv("OPENBLAS_CORETYPE");
     std::printf("OPENBLAS_CORETYPE=%s, one BLAS thread\n", core ? core : "(unset)");
@@ -222,16 +241,60 @@ class SummaryReporter : public benchmark::ConsoleReporter {
   std::map<std::string, double> milliseconds_;
 };
 
-// PyTorch's time for the TD3 update our td3_update benchmark times (same shapes, batches of 256,
-// float32, one BLAS thread: the script inherits this environment), so the learner's speed is
-// read against a common implementation rather than only against sgemm. The script times the
-// mean over an even run of updates, half with the actor step, as td3_update does.
+// Our TD3 update timed the way the PyTorch script times its own: the mean over `iterations`
+// updates (even, so half carry the actor step) after `warmup` untimed ones.
+double our_td3_update_ms(const Shape& shape, int warmup, int iterations) {
+  tla::Rng rng(2);
+  tla::Td3 td3 = make_td3(shape, 1);
+  const auto batches = random_batches(shape, rng);
+  std::size_t i = 0;
+  for (int k = 0; k < warmup; ++k) td3.update(batches[i++ % batches.size()]);
+  const auto start = std::chrono::steady_clock::now();
+  for (int k = 0; k < iterations; ++k) td3.update(batches[i++ % batches.size()]);
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() / iterations;
+}
+
+// The script's time for one shape (one timed run), or a negative value if it failed; `header`
+// receives its description line.
+double torch_td3_update_ms(const std::string& script, const Shape& shape, int warmup, int iterations,
+                           std::string& header) {
+  const std::string command = "python3 '" + script + "' --repetitions 1 --warmup " + std::to_string(warmup) +
+                              " --iterations " + std::to_string(iterations) + " --shapes " + shape.name;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return -1.0;
+  double result = -1.0;
+  char line[512];
+  while (std::fgets(line, sizeof line, pipe) != nullptr) {
+    char name[32];
+    double ms = 0.0;
+    if (std::sscanf(line, "torch_td3_update shape=%31s ms=%lf", name, &ms) == 2) {
+      result = ms;
+    } else if (std::string(line).rfind("torch_td3_reference ", 0) == 0) {
+      header = std::string(line).substr(std::string("torch_td3_reference ").size());
+      if (!header.empty() && header.back() == '\n') header.pop_back();
+    }
+  }
+  const int status = pclose(pipe);
+  if (status == -1 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) return -1.0;
+  return result;
+}
+
+double median(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+// PyTorch's time for the same TD3 update (bench/torch_td3_reference.py: same shapes, batches of
+// 256, float32, one BLAS thread, as the script inherits this environment), so the learner's
+// speed is read against a common implementation rather than only against sgemm. This VM's speed
+// drifts by a third within minutes, so the two are timed in alternation, ours then PyTorch's,
+// shape by shape for several rounds, and the ratio is the median of the rounds' ratios.
 void compare_with_torch(const std::map<std::string, double>& ours_ms) {
   // Only the shapes whose update ran here (--benchmark_filter may have left some out).
-  std::string shapes;
+  std::vector<Shape> shapes;
   for (const Shape& s : kShapes) {
-    if (ours_ms.count(std::string("td3_update/") + s.name) == 0) continue;
-    shapes += (shapes.empty() ? "" : ",") + std::string(s.name);
+    if (ours_ms.count(std::string("td3_update/") + s.name) != 0) shapes.push_back(s);
   }
   if (shapes.empty()) return;
   const std::string script = TLA_TORCH_REFERENCE;
@@ -249,40 +312,33 @@ void compare_with_torch(const std::map<std::string, double>& ours_ms) {
                 "(scripts/install.sh) and put /usr/bin first on PATH\n");
     return;
   }
-  std::printf("\nPyTorch reference (%s), about a minute:\n", script.c_str());
+  constexpr int kRounds = 5, kWarmup = 40, kIterations = 120;
+  std::printf("\nPyTorch reference (%s), %d rounds of ours then PyTorch's per shape, a few minutes:\n",
+              script.c_str(), kRounds);
   std::fflush(stdout);  // the script's errors reach stderr while this output is still buffered
-  FILE* pipe = popen(("python3 '" + script + "' --shapes " + shapes).c_str(), "r");
-  if (pipe == nullptr) {
-    std::printf("PyTorch reference skipped: could not start python3\n");
-    return;
-  }
-  std::map<std::string, double> torch_ms;
   std::string header;
-  char line[512];
-  while (std::fgets(line, sizeof line, pipe) != nullptr) {
-    char name[32];
-    double ms = 0.0;
-    if (std::sscanf(line, "torch_td3_update shape=%31s ms=%lf", name, &ms) == 2) {
-      torch_ms[name] = ms;
-    } else if (std::string(line).rfind("torch_td3_reference ", 0) == 0) {
-      header = std::string(line).substr(std::string("torch_td3_reference ").size());
-      if (!header.empty() && header.back() == '\n') header.pop_back();
+  std::map<std::string, std::vector<double>> ours, theirs, ratios;
+  for (int round = 0; round < kRounds; ++round) {
+    for (const Shape& s : shapes) {
+      const double mine = our_td3_update_ms(s, kWarmup, kIterations);
+      const double torch = torch_td3_update_ms(script, s, kWarmup, kIterations, header);
+      if (torch <= 0.0) {
+        std::printf("PyTorch reference failed for %s; no comparison\n", s.name);
+        return;
+      }
+      ours[s.name].push_back(mine);
+      theirs[s.name].push_back(torch);
+      ratios[s.name].push_back(torch / mine);
     }
   }
-  const int status = pclose(pipe);
-  if (status == -1 || !WIFEXITED(status) || WEXITSTATUS(status) != 0 || torch_ms.empty()) {
-    std::printf("PyTorch reference failed (exit status %d); no comparison\n",
-                status != -1 && WIFEXITED(status) ? WEXITSTATUS(status) : -1);
-    return;
+  std::printf("%s\n%-10s %16s %16s %14s %18s\n", header.c_str(), "shape", "TD3 update ms", "PyTorch ms",
+              "pytorch/ours", "rounds' range");
+  for (const Shape& s : shapes) {
+    const std::vector<double>& r = ratios[s.name];
+    std::printf("%-10s %16.3f %16.3f %14.2f %11.2f-%.2f\n", s.name, median(ours[s.name]), median(theirs[s.name]),
+                median(r), *std::min_element(r.begin(), r.end()), *std::max_element(r.begin(), r.end()));
   }
-  std::printf("%s\n%-10s %16s %16s %14s\n", header.c_str(), "shape", "TD3 update ms", "PyTorch ms",
-              "pytorch/ours");
-  for (const Shape& s : kShapes) {
-    const auto ours = ours_ms.find(std::string("td3_update/") + s.name);
-    const auto theirs = torch_ms.find(s.name);
-    if (ours == ours_ms.end() || theirs == torch_ms.end()) continue;
-    std::printf("%-10s %16.3f %16.3f %14.2f\n", s.name, ours->second, theirs->second, theirs->second / ours->second);
-  }
+  std::printf("(medians over the rounds; the ratio is the median of each round's ratio)\n");
 }
 
 double peak_resident_mib() {
@@ -320,9 +376,9 @@ void report_replay_memory() {
               peak_resident_mib(), before);
 }
 
-template <typename Fn>
-void add(const std::string& name, Fn fn, const Shape& shape) {
-  benchmark::RegisterBenchmark(name.c_str(), fn, shape)->Repetitions(3)->ReportAggregatesOnly(true)->Unit(benchmark::kMicrosecond);
+template <typename Fn, typename... Args>
+void add(const std::string& name, Fn fn, const Args&... args) {
+  benchmark::RegisterBenchmark(name.c_str(), fn, args...)->Repetitions(3)->ReportAggregatesOnly(true)->Unit(benchmark::kMicrosecond);
 }
 
 }  // namespace
@@ -334,7 +390,8 @@ int main(int argc, char** argv) {
     add("actor_inference" + suffix, actor_inference, shape);
     add("td3_update" + suffix, td3_update, shape);
     add("gate_update" + suffix, gate_update, shape);
-    add("tla_step" + suffix, tla_step, shape);
+    add("tla_step" + suffix, tla_step, shape, false);
+    add("tla_step_two_threads" + suffix, tla_step, shape, true);
     add("sgemm" + suffix, gemm, shape);
   }
   benchmark::Initialize(&argc, argv);

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "tla_core/common/error.h"
+
 namespace tla {
 namespace {
 
@@ -61,29 +63,41 @@ Matrix Td3::critic_target(const TransitionBatch& batch) {
 }
 
 void Td3::update(const TransitionBatch& batch) {
+  begin_update(batch);
+  update_critic(0);
+  update_critic(1);
+  update_actor();
+  end_update();
+}
+
+void Td3::begin_update(const TransitionBatch& batch) {
   ++iterations_;
+  batch_ = &batch;
+  target_ = critic_target(batch);
+  concat_rows(batch.state, batch.action, joint_);  // both critics' input, read-only from here
+}
+
+// Critic loss: mse(Q1, y) + mse(Q2, y); each critic's gradient is its own term's.
+void Td3::update_critic(int index) {
+  if (index != 0 && index != 1) throw InvalidInput("update_critic: expected index 0 or 1");
+  Mlp& critic = index == 0 ? critic1_ : critic2_;
+  Mlp::Trace& trace = index == 0 ? trace_a_ : trace_b_;
+  MlpGradients& grads = index == 0 ? critic1_grads_ : critic2_grads_;
+  const float n = static_cast<float>(batch_->state.cols());
+  const Matrix error = critic.forward(joint_, trace) - target_;
+  squared_error_[index] = error.squaredNorm();
+  critic.backward(trace, (2.0f / n) * error, &grads, nullptr);
+  (index == 0 ? critic1_optimizer_ : critic2_optimizer_).step(critic, grads);
+}
+
+// Actor loss: -mean Q1(s, pi(s)); the gradient reaches the actor through the critic's input.
+void Td3::update_actor() {
+  if (!actor_due()) return;
+  const TransitionBatch& batch = *batch_;
   const int n = static_cast<int>(batch.state.cols());
-  const Matrix target = critic_target(batch);
-
-  // Critic loss: mse(Q1, y) + mse(Q2, y).
-  concat_rows(batch.state, batch.action, joint_);
-  const Matrix& q1 = critic1_.forward(joint_, trace_a_);
-  const Matrix& q2 = critic2_.forward(joint_, trace_b_);
-  const Matrix d1 = q1 - target;
-  const Matrix d2 = q2 - target;
-  losses_.critic = (d1.squaredNorm() + d2.squaredNorm()) / static_cast<float>(n);
-  const float scale = 2.0f / static_cast<float>(n);
-  critic1_.backward(trace_a_, scale * d1, &critic1_grads_, nullptr);
-  critic2_.backward(trace_b_, scale * d2, &critic2_grads_, nullptr);
-  critic1_optimizer_.step(critic1_, critic1_grads_);
-  critic2_optimizer_.step(critic2_, critic2_grads_);
-
-  if (iterations_ % config_.policy_frequency != 0) return;
-
-  // Actor loss: -mean Q1(s, pi(s)); the gradient reaches the actor through the critic's input.
   const Matrix& action = actor_.forward(batch.state, trace_c_);
-  concat_rows(batch.state, action, joint_);
-  const Matrix& q = critic1_.forward(joint_, trace_a_);
+  concat_rows(batch.state, action, actor_joint_);
+  const Matrix& q = critic1_.forward(actor_joint_, trace_a_);
   losses_.actor = -q.mean();
   Matrix joint_grad;
   critic1_.backward(trace_a_, Matrix::Constant(1, n, -1.0f / static_cast<float>(n)), nullptr,
@@ -91,7 +105,12 @@ void Td3::update(const TransitionBatch& batch) {
   const Matrix action_grad = joint_grad.bottomRows(action.rows());
   actor_.backward(trace_c_, action_grad, &actor_grads_, nullptr);
   actor_optimizer_.step(actor_, actor_grads_);
+}
 
+void Td3::end_update() {
+  losses_.critic = (squared_error_[0] + squared_error_[1]) / static_cast<float>(batch_->state.cols());
+  batch_ = nullptr;
+  if (!actor_due()) return;
   critic1_target_.soft_update_from(critic1_, config_.polyak);
   critic2_target_.soft_update_from(critic2_, config_.polyak);
   actor_target_.soft_update_from(actor_, config_.polyak);

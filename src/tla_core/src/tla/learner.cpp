@@ -2,9 +2,9 @@
 
 #include <cmath>
 #include <string>
-#include <thread>
 
 #include "tla_core/common/error.h"
+#include "tla_core/tla/agent_updates.h"
 
 namespace tla {
 
@@ -120,36 +120,35 @@ void TlaLearner::observe(const StepRecord& record) {
   ++stats_.transitions;
 
   if (record.total_step < config_.start_steps) return;
-  const auto update_fast = [this] {
-    fast_buffer_.sample(config_.batch_size, fast_sampler_, fast_batch_);
-    fast_.update(fast_batch_);
-  };
-  const bool beside = config_.parallel_updates && layers.fast && layers.slow;
-  std::thread fast_thread;
-  struct JoinOnExit {  // never leave the fast update running if the slow one throws
-    std::thread& thread;
-    ~JoinOnExit() {
-      if (thread.joinable()) thread.join();
-    }
-  } join_on_exit{fast_thread};
-  if (beside) fast_thread = std::thread(update_fast);
-  if (layers.slow && slow_buffer_.size() > 0) {
-    slow_buffer_.sample(config_.batch_size, slow_sampler_, batch_);
-    slow_.update(batch_);
-  }
-  if (layers.gate && gate_buffer_.size() > 0) {
-    gate_buffer_.sample(config_.batch_size, gate_sampler_, batch_);
-    gate_.update(batch_, config_.gate_chooses_repeat ? fast_ : slow_);
-  }
-  if (beside) {
-    fast_thread.join();
-  } else if (layers.fast) {
-    update_fast();
-  }
+  update();
   ++stats_.updates;
   stats_.slow = slow_.last_losses();
   stats_.fast = fast_.last_losses();
   stats_.gate_loss = gate_.last_loss();
+}
+
+void TlaLearner::update() {
+  const Layers& layers = config_.layers;
+  AgentUpdates updates;
+  if (layers.slow && slow_buffer_.size() > 0) {
+    slow_buffer_.sample(config_.batch_size, slow_sampler_, slow_batch_);
+    updates.slow = {&slow_, &slow_batch_};
+  }
+  if (layers.fast) {
+    fast_buffer_.sample(config_.batch_size, fast_sampler_, fast_batch_);
+    updates.fast = {&fast_, &fast_batch_};
+  }
+  if (layers.gate && gate_buffer_.size() > 0) {
+    gate_buffer_.sample(config_.batch_size, gate_sampler_, gate_batch_);
+    updates.gate = &gate_;
+    updates.gate_batch = &gate_batch_;
+    updates.gate_bootstrap = config_.gate_chooses_repeat ? &fast_ : &slow_;
+  }
+  if (config_.parallel_updates) {
+    run_on_two_threads(updates);
+  } else {
+    run_in_sequence(updates);
+  }
 }
 
 }  // namespace tla

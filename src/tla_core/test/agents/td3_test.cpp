@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tla_core/common/error.h"
+
 namespace tla {
 namespace {
 
@@ -90,6 +92,29 @@ TEST(Td3, SameSeedsGiveIdenticalUpdates) {
   }
   EXPECT_EQ(a.actor().parameters(), b.actor().parameters());
   EXPECT_EQ(a.critic1().parameters(), b.critic1().parameters());
+}
+
+// The phases in the other order a two-thread caller may run them (critic 2 first, the actor step
+// before critic 2's) give the same networks as update(), bit for bit.
+TEST(Td3, PhasesInAnotherOrderEqualUpdate) {
+  const TransitionBatch batch = tiny_batch();
+  Td3 whole(3, 1, 2.0f, small_config(), Rng(1), Rng(2));
+  Td3 phased(3, 1, 2.0f, small_config(), Rng(1), Rng(2));
+  for (int i = 0; i < 4; ++i) {  // two of them step the actor and the targets
+    whole.update(batch);
+    phased.begin_update(batch);
+    phased.update_critic(0);
+    phased.update_actor();
+    phased.update_critic(1);
+    phased.end_update();
+    EXPECT_EQ(whole.last_losses().critic, phased.last_losses().critic);
+  }
+  EXPECT_EQ(whole.actor().parameters(), phased.actor().parameters());
+  EXPECT_EQ(whole.critic1().parameters(), phased.critic1().parameters());
+  EXPECT_EQ(whole.critic2_target().parameters(), phased.critic2_target().parameters());
+  EXPECT_EQ(whole.actor_target().parameters(), phased.actor_target().parameters());
+  EXPECT_NE(whole.actor().parameters(), Td3(3, 1, 2.0f, small_config(), Rng(1), Rng(2)).actor().parameters());
+  EXPECT_THROW(phased.update_critic(2), InvalidInput);
 }
 
 }  // namespace tla

@@ -61,26 +61,30 @@ TEST(Trainer, EpisodesCountDecisionsOfTheTlaSchedule) {
 
 
 
-// The fast update on its own thread changes nothing: same episodes, same weights.
+// Each step's updates spread over two threads change nothing: same episodes, same weights, for
+// every algorithm's split (TLA: the slow TD3 split, the fast TD3 beside it, the gate after; TD3
+// and TD3-EA: the one TD3 split; TempoRL: the repeat network beside the fast TD3).
 TEST(Trainer, ParallelUpdatesGiveTheSameRunBitForBit) {
   const auto quiet = [](const std::string&) {};
-  TrainConfig parallel = resolve_config("", {"steps=700", "start_steps=300", "eval_frequency=350", "eval_episodes=2",
-                                             "hidden=[16,16]", "batch_size=16", "parallel_updates=true"});
-  TrainConfig sequential = parallel;
-  sequential.parallel_updates = false;
-  Trainer a(parallel, "");
-  Trainer b(sequential, "");
-  const TrainResult ra = a.run(quiet);
-  const TrainResult rb = b.run(quiet);
-  ASSERT_EQ(ra.episodes.size(), rb.episodes.size());
-  for (std::size_t i = 0; i < ra.episodes.size(); ++i) EXPECT_EQ(ra.episodes[i].episode_return, rb.episodes[i].episode_return);
-  EXPECT_EQ(a.learner().fast_actor().parameters(), b.learner().fast_actor().parameters());
-  EXPECT_EQ(a.learner().slow_actor().parameters(), b.learner().slow_actor().parameters());
-  EXPECT_EQ(a.learner().gate_network().parameters(), b.learner().gate_network().parameters());
-  EXPECT_EQ(ra.learner.updates, 400u);
+  for (const std::string algo : {"tla", "td3", "td3_ea", "temporl"}) {
+    SCOPED_TRACE(algo);
+    TrainConfig parallel = resolve_config("", {"algo=" + algo, "steps=700", "start_steps=300", "eval_frequency=350",
+                                               "eval_episodes=2", "hidden=[16,16]", "batch_size=16",
+                                               "parallel_updates=true"});
+    TrainConfig sequential = parallel;
+    sequential.parallel_updates = false;
+    Trainer a(parallel, "");
+    Trainer b(sequential, "");
+    const TrainResult ra = a.run(quiet);
+    const TrainResult rb = b.run(quiet);
+    ASSERT_EQ(ra.episodes.size(), rb.episodes.size());
+    for (std::size_t i = 0; i < ra.episodes.size(); ++i) EXPECT_EQ(ra.episodes[i].episode_return, rb.episodes[i].episode_return);
+    EXPECT_EQ(a.learner().fast_actor().parameters(), b.learner().fast_actor().parameters());
+    EXPECT_EQ(a.learner().slow_actor().parameters(), b.learner().slow_actor().parameters());
+    EXPECT_EQ(a.learner().gate_network().parameters(), b.learner().gate_network().parameters());
+    EXPECT_EQ(ra.learner.updates, 400u);
+  }
 }
-
-
 
 // A run evaluated again from its saved weights (tla_train --eval-only) reproduces its final
 // evaluation: same env seed, same deterministic policies.

@@ -33,7 +33,16 @@ class Td3 {
   Td3(int state_dim, int action_dim, float max_action, const Td3Config& config, Rng init_rng,
       Rng noise_rng);
 
+  // One update: begin_update, update_critic(0), update_critic(1), update_actor, end_update.
   void update(const TransitionBatch& batch);
+  // The same update in phases, for a caller that steps the twin critics on two threads:
+  // begin_update first (batch must outlive the update); then update_critic(0) and (1), in any
+  // order or concurrently; update_actor once critic 0 has stepped (it reads only that critic);
+  // end_update once all of them are done.
+  void begin_update(const TransitionBatch& batch);
+  void update_critic(int index);
+  void update_actor();  // does nothing but every policy_frequency-th update
+  void end_update();
   // y = r + not_done * discount * min(Q1', Q2')(s', clip(pi'(s') + clip(noise)))
   Matrix critic_target(const TransitionBatch& batch);
 
@@ -56,10 +65,18 @@ class Td3 {
   Adam actor_optimizer_, critic1_optimizer_, critic2_optimizer_;
   long iterations_ = 0;
   Td3Losses losses_;
-  // Reused between updates so an update allocates little.
+  bool actor_due() const { return iterations_ % config_.policy_frequency == 0; }
+
+  // The update in progress: its batch, critic target and each critic's squared error.
+  const TransitionBatch* batch_ = nullptr;
+  Matrix target_;
+  float squared_error_[2] = {0.0f, 0.0f};
+  // Reused between updates so an update allocates little; each phase that may run beside
+  // another has its own (critic 1: trace_a_, critic 2: trace_b_, the actor step: trace_c_ and
+  // actor_joint_ besides critic 1's trace).
   Mlp::Trace trace_a_, trace_b_, trace_c_;
   MlpGradients critic1_grads_, critic2_grads_, actor_grads_;
-  Matrix joint_;
+  Matrix joint_, actor_joint_;
 };
 
 // Stacks state (rows on top) and action into one critic input.

@@ -39,7 +39,7 @@ struct TrainConfig {
   std::string gate_target = "slow_critic";
   bool zero_slow_action_when_fast = false;
   bool sync = true;
-  bool parallel_updates = true;  // the fast update on a second core (same results)
+  bool parallel_updates = true;  // each step's updates on two cores (same results)
   int decision_budget = -1;  // Decision-Bounded MDP: decisions per episode (-1: unbounded)
   double budget_penalty = 0.0;
   int max_repeat = 0;  // TempoRL's longest repetition J (0: slow_period)

@@ -24,9 +24,9 @@ struct LearnerConfig {
   GateConfig gate;
   RewardConfig rewards;
   int batch_size = 256;
-  // Run the fast TD3 update on a second thread beside the slow one (the gate follows the slow
-  // update, whose target networks it reads). Each update owns its data and random streams, so
-  // the results are the same bit for bit as one after the other.
+  // Spread each step's updates over two threads (TlaLearner::update). Each phase that runs
+  // beside another owns its data and random streams, so the results are the same bit for bit
+  // as one after the other.
   bool parallel_updates = true;
   std::size_t replay_capacity = 1000000;
   std::uint64_t start_steps = 1000;
@@ -114,6 +114,8 @@ class TlaLearner final : public Learner {
 
  private:
   void validate(const StepRecord& record) const;
+  // This step's update of each agent that learns (config_.parallel_updates: on two threads).
+  void update();
 
   int state_dim_;
   int action_dim_;
@@ -131,8 +133,9 @@ class TlaLearner final : public Learner {
   RepetitionBuilder repetitions_;
   LearnerStats stats_;
   RecordSequence sequence_;
-  TransitionBatch batch_;
+  TransitionBatch slow_batch_;
   TransitionBatch fast_batch_;
+  TransitionBatch gate_batch_;
 };
 
 }  // namespace tla

@@ -287,14 +287,15 @@ double median(std::vector<double> values) {
 
 // PyTorch's time for the same TD3 update (bench/torch_td3_reference.py: same shapes, batches of
 // 256, float32, one BLAS thread, as the script inherits this environment), so the learner's
-// speed is read against a common implementation rather than only against sgemm. This VM's speed
-// drifts by a third within minutes, so the two are timed in alternation, ours then PyTorch's,
+// speed is read against a common implementation rather than only against sgemm. The VM's speed
+// drifts by up to 2x within an hour, so the two are timed in alternation, ours then PyTorch's,
 // shape by shape for several rounds, and the ratio is the median of the rounds' ratios.
-void compare_with_torch(const std::map<std::string, double>& ours_ms) {
+// `ran` (benchmark name -> ms) only selects the shapes.
+void compare_with_torch(const std::map<std::string, double>& ran) {
   // Only the shapes whose update ran here (--benchmark_filter may have left some out).
   std::vector<Shape> shapes;
   for (const Shape& s : kShapes) {
-    if (ours_ms.count(std::string("td3_update/") + s.name) != 0) shapes.push_back(s);
+    if (ran.count(std::string("td3_update/") + s.name) != 0) shapes.push_back(s);
   }
   if (shapes.empty()) return;
   const std::string script = TLA_TORCH_REFERENCE;

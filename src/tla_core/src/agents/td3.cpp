@@ -80,6 +80,7 @@ void Td3::begin_update(const TransitionBatch& batch) {
 // Critic loss: mse(Q1, y) + mse(Q2, y); each critic's gradient is its own term's.
 void Td3::update_critic(int index) {
   if (index != 0 && index != 1) throw InvalidInput("update_critic: expected index 0 or 1");
+  if (batch_ == nullptr) throw InvalidInput("update_critic: expected begin_update first");
   Mlp& critic = index == 0 ? critic1_ : critic2_;
   Mlp::Trace& trace = index == 0 ? trace_a_ : trace_b_;
   MlpGradients& grads = index == 0 ? critic1_grads_ : critic2_grads_;
@@ -92,6 +93,7 @@ void Td3::update_critic(int index) {
 
 // Actor loss: -mean Q1(s, pi(s)); the gradient reaches the actor through the critic's input.
 void Td3::update_actor() {
+  if (batch_ == nullptr) throw InvalidInput("update_actor: expected begin_update first");
   if (!actor_due()) return;
   const TransitionBatch& batch = *batch_;
   const int n = static_cast<int>(batch.state.cols());
@@ -108,6 +110,7 @@ void Td3::update_actor() {
 }
 
 void Td3::end_update() {
+  if (batch_ == nullptr) throw InvalidInput("end_update: expected begin_update first");
   losses_.critic = (squared_error_[0] + squared_error_[1]) / static_cast<float>(batch_->state.cols());
   batch_ = nullptr;
   if (!actor_due()) return;

@@ -115,6 +115,8 @@ TEST(Td3, PhasesInAnotherOrderEqualUpdate) {
   EXPECT_EQ(whole.actor_target().parameters(), phased.actor_target().parameters());
   EXPECT_NE(whole.actor().parameters(), Td3(3, 1, 2.0f, small_config(), Rng(1), Rng(2)).actor().parameters());
   EXPECT_THROW(phased.update_critic(2), InvalidInput);
+  EXPECT_THROW(phased.update_critic(0), InvalidInput);  // no update begun: nothing to step on
+  EXPECT_THROW(phased.end_update(), InvalidInput);
 }
 
 }  // namespace tla

@@ -16,6 +16,11 @@ find_package(mujoco REQUIRED)
 find_package(box2d REQUIRED)
 find_package(Threads REQUIRED)
 find_package(OpenSSL REQUIRED)
+# oneDNN's sgemm for the networks' products; its threads are OpenMP's, which gemm.cpp limits
+# (the library only: no source is compiled with -fopenmp).
+find_library(DNNL_LIBRARY NAMES dnnl REQUIRED)
+find_path(DNNL_INCLUDE_DIR oneapi/dnnl/dnnl.h REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
 
 catkin_package(
   INCLUDE_DIRS include
@@ -40,9 +45,12 @@ add_library(tla_core
   src/envs/ant.cpp
   src/envs/lunar_lander.cpp
   src/envs/registry.cpp
+  src/nn/gemm.cpp
   src/nn/mlp.cpp
+  src/nn/packed_mlp.cpp
   src/nn/adam.cpp
   src/common/process.cpp
+  src/common/worker_thread.cpp
   src/replay/replay_buffer.cpp
   src/agents/td3.cpp
   src/agents/gate_q.cpp
@@ -64,15 +72,17 @@ add_library(tla_core
   src/run/run_directory.cpp
   src/run/components.cpp
   src/run/trainer.cpp)
-target_include_directories(tla_core PUBLIC include)
-# Every product of the networks goes to OpenBLAS (4x plain Eigen on this machine); every
-# translation unit must agree on EIGEN_USE_BLAS, hence PUBLIC.
+target_include_directories(tla_core PUBLIC include PRIVATE ${DNNL_INCLUDE_DIR})
+# The networks' products go through nn/gemm (oneDNN); Eigen's remaining products go to OpenBLAS
+# (4x plain Eigen on this machine). Every translation unit must agree on EIGEN_USE_BLAS, hence PUBLIC.
 target_compile_definitions(tla_core PUBLIC EIGEN_USE_BLAS)
 # GCC 12 reports a false -Wmaybe-uninitialized inside its AVX-512 intrinsics when inlining Eigen.
 target_compile_options(tla_core PUBLIC -Wall -Wextra -Wno-maybe-uninitialized -O3 -march=native)
 # Gym's start states to the last bit: NumPy rounds the product and the sum separately.
 set_source_files_properties(src/common/gym_random_state.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
-target_link_libraries(tla_core PUBLIC Eigen3::Eigen ${OPENBLAS_LIBRARY} yaml-cpp Threads::Threads PRIVATE mujoco::mujoco box2d::box2d OpenSSL::Crypto)
+# Adam's fused loop vectorises only if sqrt need not set errno (its argument is never negative).
+set_source_files_properties(src/nn/adam.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
+target_link_libraries(tla_core PUBLIC Eigen3::Eigen ${OPENBLAS_LIBRARY} yaml-cpp Threads::Threads PRIVATE mujoco::mujoco box2d::box2d OpenSSL::Crypto ${DNNL_LIBRARY} ${OpenMP_CXX_LIBRARIES})
 # The project's MJCF models; TLA_MODEL_DIR in the environment overrides the path.
 target_compile_definitions(tla_core PRIVATE TLA_MODEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")
 
@@ -100,7 +110,7 @@ install(TARGETS tla_core tla_train pendulum_optimum env_benchmark learner_benchm
 install(DIRECTORY include/tla_core DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  set(TLA_CORE_TESTS common/rng common/gym_random_state common/handoff envs/env envs/pendulum envs/mountain_car envs/decision_budget envs/gridworld envs/inverted_pendulum envs/inverted_double_pendulum envs/hopper envs/walker2d envs/half_cheetah envs/ant envs/lunar_lander nn/mlp nn/adam replay/replay_buffer agents/td3 agents/gate_q
+  set(TLA_CORE_TESTS common/rng common/gym_random_state common/handoff common/worker_thread envs/env envs/pendulum envs/mountain_car envs/decision_budget envs/gridworld envs/inverted_pendulum envs/inverted_double_pendulum envs/hopper envs/walker2d envs/half_cheetah envs/ant envs/lunar_lander nn/gemm nn/mlp nn/packed_mlp nn/adam replay/replay_buffer agents/td3 agents/gate_q
       agents/actor_policy agents/q_table agents/tabular_policy tla/algorithm tla/switch tla/transition_builder tla/repetition_builder tla/learner tla/tabular_learner metrics/episode_metrics metrics/evaluation
       run/sim_driver run/train_config run/trainer analysis/pendulum_optimum)
   foreach(test_path ${TLA_CORE_TESTS})

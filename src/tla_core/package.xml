@@ -11,5 +11,6 @@
   <depend>libmujoco-dev</depend>
   <depend>libbox2d-dev</depend>
   <depend>openssl</depend>
+  <depend>libdnnl-dev</depend>
   <test_depend>gtest</test_depend>
 </package>

@@ -2,9 +2,9 @@
 // (3 -> 1), Hopper (11 -> 3) and Ant (111 -> 8) shapes with the paper's 400-300 networks:
 //   actor inference for one state, one TD3 update, one gate update, one full TLA step (slow TD3
 //   + gate + fast TD3 on batches of 256) on one and on two threads, and sgemm on the same
-//   matrix shapes.
+//   matrix shapes, by OpenBLAS and by oneDNN (what the networks use, through nn/gemm).
 // Prints, per shape, the MACs of a TLA step, the MAC/s it achieves and that as a fraction of the
-// GEMM throughput, and the TLA step on two threads (the learner's default) against one. Then
+// faster GEMM's throughput, and the TLA step on two threads (the learner's default) against one. Then
 // PyTorch's time for the same TD3 update on the same shapes, timed in alternation with ours
 // (bench/torch_td3_reference.py, needs python3-torch), and the replay memory of a full learner.
 //   rosrun tla_core learner_benchmark
@@ -27,6 +27,7 @@
 #include "tla_core/agents/td3.h"
 #include "tla_core/common/rng.h"
 #include "tla_core/common/process.h"
+#include "tla_core/nn/gemm.h"
 #include "tla_core/nn/mlp.h"
 #include "tla_core/run/train_config.h"
 #include "tla_core/tla/agent_updates.h"
@@ -91,13 +92,39 @@ double tla_step_macs(const Shape& s) {
   return 2 * td3 + gate_update;
 }
 
-void actor_inference(benchmark::State& state, Shape shape) {
+// An actor with PyTorch's initial weights and one random state for it.
+struct ActorAndState {
+  tla::Mlp actor;
+  tla::Vector state;
+};
+
+ActorAndState actor_and_state(const Shape& shape) {
   tla::Rng rng(1);
   tla::Mlp actor(sizes(shape.state_dim, shape.action_dim), tla::OutputActivation::kTanh, 1.0f);
   actor.init_uniform(rng);
-  const tla::Vector input = random_matrix(shape.state_dim, 1, rng).col(0);
+  return {actor, random_matrix(shape.state_dim, 1, rng).col(0)};
+}
+
+void actor_inference(benchmark::State& state, Shape shape) {
+  const ActorAndState a = actor_and_state(shape);
   for (auto _ : state) {
-    tla::Vector action = actor.forward(input);
+    tla::Vector action = a.actor.forward(a.state);
+    benchmark::DoNotOptimize(action.data());
+  }
+}
+
+// The same actor on Eigen's gemv (OpenBLAS sgemv), layer by layer: the single-state pass before
+// nn/packed_mlp, timed beside it as the baseline.
+void actor_inference_gemv(benchmark::State& state, Shape shape) {
+  const ActorAndState a = actor_and_state(shape);
+  for (auto _ : state) {
+    tla::Vector x = a.state;
+    for (int l = 0; l < a.actor.layer_count(); ++l) {
+      tla::Vector z = a.actor.bias(l);
+      z.noalias() += a.actor.weight(l) * x;
+      x = l + 1 < a.actor.layer_count() ? tla::Vector(z.cwiseMax(0.0f)) : z;
+    }
+    tla::Vector action = x.array().tanh();
     benchmark::DoNotOptimize(action.data());
   }
 }
@@ -137,6 +164,7 @@ void tla_step(benchmark::State& state, Shape shape, bool two_threads) {
   config.hidden = kHidden;
   tla::GateQ gate(shape.state_dim, shape.action_dim, config, tla::Rng(6));
   const auto batches = random_batches(shape, rng);
+  tla::WorkerThread helper;
   std::size_t i = 0;
   for (auto _ : state) {
     const tla::TransitionBatch& batch = batches[i++ % batches.size()];
@@ -147,7 +175,7 @@ void tla_step(benchmark::State& state, Shape shape, bool two_threads) {
     updates.gate_batch = &batch;
     updates.gate_bootstrap = &slow;
     if (two_threads) {
-      tla::run_on_two_threads(updates);
+      tla::run_on_two_threads(updates, helper);
     } else {
       tla::run_in_sequence(updates);
     }
@@ -160,7 +188,9 @@ void tla_step(benchmark::State& state, Shape shape, bool two_threads) {
 // and the input gradient dX = Wᵀ dY, each as often as one TLA step runs them:
 //   actor  4 forward, 1 backward;  critic 10 forward, 5 backward;  gate 1 forward, 1 backward
 // (the same passes tla_step_macs counts).
-void gemm(benchmark::State& state, Shape shape) {
+enum class GemmLibrary { kOpenBlas, kOneDnn };
+
+void gemm(benchmark::State& state, Shape shape, GemmLibrary library) {
   tla::Rng rng(7);
   struct Network {
     std::vector<int> sizes;
@@ -189,14 +219,23 @@ void gemm(benchmark::State& state, Shape shape) {
     for (Layer& p : layers) {
       const int out = static_cast<int>(p.w.rows()), in = static_cast<int>(p.w.cols());
       for (int k = 0; k < p.forward; ++k) {
-        cblas_sgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, out, kBatch, in, 1.0f, p.w.data(), out, p.x.data(), in,
-                    0.0f, p.y.data(), out);
+        if (library == GemmLibrary::kOneDnn) {
+          tla::gemm(p.w, tla::Transpose::kNo, p.x, tla::Transpose::kNo, p.y);
+        } else {
+          cblas_sgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, out, kBatch, in, 1.0f, p.w.data(), out, p.x.data(),
+                      in, 0.0f, p.y.data(), out);
+        }
       }
       for (int k = 0; k < p.backward; ++k) {
-        cblas_sgemm(CblasColMajor, CblasNoTrans, CblasTrans, out, in, kBatch, 1.0f, p.dy.data(), out, p.x.data(), in,
-                    0.0f, p.dw.data(), out);
-        cblas_sgemm(CblasColMajor, CblasTrans, CblasNoTrans, in, kBatch, out, 1.0f, p.w.data(), out, p.dy.data(), out,
-                    0.0f, p.dx.data(), in);
+        if (library == GemmLibrary::kOneDnn) {
+          tla::gemm(p.dy, tla::Transpose::kNo, p.x, tla::Transpose::kYes, p.dw);
+          tla::gemm(p.w, tla::Transpose::kYes, p.dy, tla::Transpose::kNo, p.dx);
+        } else {
+          cblas_sgemm(CblasColMajor, CblasNoTrans, CblasTrans, out, in, kBatch, 1.0f, p.dy.data(), out, p.x.data(),
+                      in, 0.0f, p.dw.data(), out);
+          cblas_sgemm(CblasColMajor, CblasTrans, CblasNoTrans, in, kBatch, out, 1.0f, p.w.data(), out, p.dy.data(),
+                      out, 0.0f, p.dx.data(), in);
+        }
       }
     }
     benchmark::ClobberMemory();
@@ -220,17 +259,27 @@ class SummaryReporter : public benchmark::ConsoleReporter {
   // Median wall time per iteration of each benchmark that ran, e.g. "td3_update/Hopper".
   const std::map<std::string, double>& milliseconds() const { return milliseconds_; }
   void print() const {
-    std::printf("\n%-10s %10s %12s %14s %10s %16s %10s\n", "shape", "TLA GMAC", "TLA GMAC/s", "sgemm GMAC/s", "fraction",
-                "2 threads GMAC/s", "speed-up");
+    std::printf("\n%-10s %9s %11s %15s %14s %9s %17s %9s\n", "shape", "TLA GMAC", "TLA GMAC/s", "OpenBLAS GMAC/s",
+                "oneDNN GMAC/s", "fraction", "2 threads GMAC/s", "speed-up");
     for (const Shape& s : kShapes) {
       const auto step = gmacs_.find(std::string("tla_step/") + s.name);
-      const auto peak = gmacs_.find(std::string("sgemm/") + s.name);
+      const auto openblas = gmacs_.find(std::string("sgemm_openblas/") + s.name);
+      const auto onednn = gmacs_.find(std::string("sgemm_onednn/") + s.name);
       const auto two = gmacs_.find(std::string("tla_step_two_threads/") + s.name);
-      if (step == gmacs_.end() || peak == gmacs_.end()) continue;
-      std::printf("%-10s %10.3f %12.1f %14.1f %9.1f%%", s.name, tla_step_macs(s) * 1e-9, step->second, peak->second,
-                  100.0 * step->second / peak->second);
-      if (two != gmacs_.end()) std::printf(" %16.1f %9.2fx", two->second, two->second / step->second);
+      if (step == gmacs_.end() || openblas == gmacs_.end() || onednn == gmacs_.end()) continue;
+      const double peak = std::max(openblas->second, onednn->second);
+      std::printf("%-10s %9.3f %11.1f %15.1f %14.1f %8.1f%%", s.name, tla_step_macs(s) * 1e-9, step->second,
+                  openblas->second, onednn->second, 100.0 * step->second / peak);
+      if (two != gmacs_.end()) std::printf(" %17.1f %8.2fx", two->second, two->second / step->second);
       std::printf("\n");
+    }
+    std::printf("fraction: the TLA step's GMAC/s over the faster GEMM's\n");
+    for (const Shape& s : kShapes) {
+      const auto packed = milliseconds_.find(std::string("actor_inference/") + s.name);
+      const auto gemv = milliseconds_.find(std::string("actor_inference_gemv/") + s.name);
+      if (packed == milliseconds_.end() || gemv == milliseconds_.end()) continue;
+      std::printf("actor inference %-9s %6.2f us packed, %6.2f us gemv: %.2fx\n", s.name, packed->second * 1e3,
+                  gemv->second * 1e3, gemv->second / packed->second);
     }
     const char* core = std::getenv("OPENBLAS_CORETYPE");
     std::printf("OPENBLAS_CORETYPE=%s, one BLAS thread\n", core ? core : "(unset)");
@@ -389,11 +438,13 @@ int main(int argc, char** argv) {
   for (const Shape& shape : kShapes) {
     const std::string suffix = std::string("/") + shape.name;
     add("actor_inference" + suffix, actor_inference, shape);
+    add("actor_inference_gemv" + suffix, actor_inference_gemv, shape);
     add("td3_update" + suffix, td3_update, shape);
     add("gate_update" + suffix, gate_update, shape);
     add("tla_step" + suffix, tla_step, shape, false);
     add("tla_step_two_threads" + suffix, tla_step, shape, true);
-    add("sgemm" + suffix, gemm, shape);
+    add("sgemm_openblas" + suffix, gemm, shape, GemmLibrary::kOpenBlas);
+    add("sgemm_onednn" + suffix, gemm, shape, GemmLibrary::kOneDnn);
   }
   benchmark::Initialize(&argc, argv);
   SummaryReporter reporter;

@@ -5,12 +5,18 @@
 namespace tla {
 namespace {
 
-template <typename Param, typename Moment>
-void adam_update(Param& param, const Moment& grad, Moment& m, Moment& v, const AdamConfig& c,
-                 float step_size, float bias_correction2_sqrt) {
-  m = c.beta1 * m + (1.0f - c.beta1) * grad;
-  v = c.beta2 * v + (1.0f - c.beta2) * grad.cwiseProduct(grad);
-  param.array() -= step_size * m.array() / (v.array().sqrt() / bias_correction2_sqrt + c.epsilon);
+// One fused pass per tensor (PyTorch's Adam, element by element): reading param, grad and both
+// moments once each matters here, as the step is memory-bound.
+void adam_update(float* __restrict param, const float* __restrict grad, float* __restrict m, float* __restrict v,
+                 Eigen::Index size,
+                 const AdamConfig& c, float step_size, float bias_correction2_sqrt) {
+  const float keep1 = 1.0f - c.beta1, keep2 = 1.0f - c.beta2;
+  for (Eigen::Index i = 0; i < size; ++i) {
+    const float g = grad[i];
+    m[i] = c.beta1 * m[i] + keep1 * g;
+    v[i] = c.beta2 * v[i] + keep2 * (g * g);
+    param[i] -= step_size * m[i] / (std::sqrt(v[i]) / bias_correction2_sqrt + c.epsilon);
+  }
 }
 
 }  // namespace
@@ -27,10 +33,10 @@ void Adam::step(Mlp& network, const MlpGradients& grads) {
   const auto step_size = static_cast<float>(config_.learning_rate / bias_correction1);
   const auto bc2_sqrt = static_cast<float>(std::sqrt(bias_correction2));
   for (int l = 0; l < network.layer_count(); ++l) {
-    adam_update(network.weight(l), grads.weight[l], first_moment_.weight[l],
-                second_moment_.weight[l], config_, step_size, bc2_sqrt);
-    adam_update(network.bias(l), grads.bias[l], first_moment_.bias[l], second_moment_.bias[l],
-                config_, step_size, bc2_sqrt);
+    adam_update(network.weight(l).data(), grads.weight[l].data(), first_moment_.weight[l].data(),
+                second_moment_.weight[l].data(), network.weight(l).size(), config_, step_size, bc2_sqrt);
+    adam_update(network.bias(l).data(), grads.bias[l].data(), first_moment_.bias[l].data(),
+                second_moment_.bias[l].data(), network.bias(l).size(), config_, step_size, bc2_sqrt);
   }
 }
 

@@ -3,6 +3,8 @@
 #include <cmath>
 
 #include "tla_core/common/error.h"
+#include "tla_core/nn/gemm.h"
+#include "tla_core/nn/packed_mlp.h"
 
 namespace tla {
 
@@ -29,6 +31,7 @@ Mlp::Mlp(std::vector<int> layer_sizes, OutputActivation output, float output_sca
 }
 
 void Mlp::init_uniform(Rng& rng) {
+  ++revision_;
   for (int l = 0; l < layer_count(); ++l) {
     const double bound = 1.0 / std::sqrt(static_cast<double>(weights_[l].cols()));
     for (Eigen::Index i = 0; i < weights_[l].size(); ++i) {
@@ -45,30 +48,36 @@ Matrix Mlp::forward(const Matrix& input) const {
   return forward(input, trace);
 }
 
-Vector Mlp::forward(const Vector& input) const {
-  Vector x = input;
-  for (int l = 0; l < layer_count(); ++l) {
-    Vector z = biases_[l];
-    z.noalias() += weights_[l] * x;
-    if (l + 1 < layer_count()) {
-      x = z.cwiseMax(0.0f);
-    } else {
-      x = std::move(z);
-    }
+Vector Mlp::forward(const Vector& input) const { return packed_.get(*this, revision_)->forward(input); }
+
+Mlp::PackedCache& Mlp::PackedCache::operator=(const PackedCache&) {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  packed_.reset();
+  return *this;
+}
+
+std::shared_ptr<const PackedMlp> Mlp::PackedCache::get(const Mlp& network, std::uint64_t revision) const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  if (!packed_ || revision_ != revision) {
+    packed_ = std::make_shared<const PackedMlp>(network);
+    revision_ = revision;
   }
-  if (output_ == OutputActivation::kTanh) x = output_scale_ * x.array().tanh();
-  return x;
+  return packed_;
 }
 
 const Matrix& Mlp::forward(const Matrix& input, Trace& trace) const {
   trace.inputs.resize(weights_.size());
   trace.inputs[0] = input;
   for (int l = 0; l < layer_count(); ++l) {
-    Matrix& z = (l + 1 < layer_count()) ? trace.inputs[l + 1] : trace.output;
-    z.resize(weights_[l].rows(), input.cols());
-    z.noalias() = weights_[l] * trace.inputs[l];
-    z.colwise() += biases_[l];
-    if (l + 1 < layer_count()) z = z.cwiseMax(0.0f);
+    const bool hidden = l + 1 < layer_count();
+    Matrix& z = hidden ? trace.inputs[l + 1] : trace.output;
+    gemm(weights_[l], Transpose::kNo, trace.inputs[l], Transpose::kNo, z);
+    // Bias and ReLU in one pass over the product.
+    if (hidden) {
+      z = (z.colwise() + biases_[l]).cwiseMax(0.0f);
+    } else {
+      z.colwise() += biases_[l];
+    }
   }
   if (output_ == OutputActivation::kTanh) trace.output = output_scale_ * trace.output.array().tanh();
   return trace.output;
@@ -87,21 +96,25 @@ void Mlp::backward(const Trace& trace, const Matrix& output_grad, MlpGradients* 
   Matrix previous;
   for (int l = layer_count() - 1; l >= 0; --l) {
     if (grads != nullptr) {
-      grads->weight[l].noalias() = delta * trace.inputs[l].transpose();
-      grads->bias[l] = delta.rowwise().sum();
+      gemm(delta, Transpose::kNo, trace.inputs[l], Transpose::kYes, grads->weight[l]);
+      // Column by column: contiguous reads (a row-wise sum strides across the batch).
+      Vector& bias_grad = grads->bias[l];
+      bias_grad.setZero(delta.rows());
+      for (Eigen::Index b = 0; b < delta.cols(); ++b) bias_grad += delta.col(b);
     }
     if (l == 0 && input_grad == nullptr) break;
-    previous.resize(weights_[l].cols(), delta.cols());
-    previous.noalias() = weights_[l].transpose() * delta;
+    gemm(weights_[l], Transpose::kYes, delta, Transpose::kNo, previous);
     if (l > 0) {
       // ReLU: the gradient passes where the activation was positive.
-      delta = (trace.inputs[l].array() > 0.0f).select(previous.array(), 0.0f).matrix();
+      previous = (trace.inputs[l].array() > 0.0f).select(previous.array(), 0.0f).matrix();
+      std::swap(delta, previous);
     }
   }
   if (input_grad != nullptr) *input_grad = std::move(previous);
 }
 
 void Mlp::soft_update_from(const Mlp& source, float tau) {
+  ++revision_;
   const float keep = 1.0f - tau;
   for (int l = 0; l < layer_count(); ++l) {
     weights_[l] = tau * source.weights_[l] + keep * weights_[l];
@@ -135,6 +148,7 @@ void Mlp::set_parameters(const float* data, std::size_t size) {
       throw InvalidInput("parameters[" + std::to_string(i) + "]: expected a finite number");
     }
   }
+  ++revision_;
   for (int l = 0; l < layer_count(); ++l) {
     std::copy(data, data + weights_[l].size(), weights_[l].data());
     data += weights_[l].size();

@@ -1,7 +1,6 @@
 #include "tla_core/tla/agent_updates.h"
 
 #include <exception>
-#include <thread>
 
 #include "tla_core/common/handoff.h"
 
@@ -33,7 +32,7 @@ void run_in_sequence(const AgentUpdates& u) {
   if (u.fast.agent != nullptr) u.fast.agent->update(*u.fast.batch);
 }
 
-void run_on_two_threads(const AgentUpdates& u) {
+void run_on_two_threads(const AgentUpdates& u, WorkerThread& helper) {
   const Td3Update split = u.slow.agent != nullptr ? u.slow : u.fast;
   if (split.agent == nullptr) return run_in_sequence(u);
   // The other TD3 when both update (then the split one is the slow one).
@@ -44,7 +43,7 @@ void run_on_two_threads(const AgentUpdates& u) {
   Handoff target_ready;  // split's begin_update is done: its second critic may step
   Handoff helper_done;   // split's second critic (and the gate before it) have stepped
   std::exception_ptr helper_error;
-  std::thread helper([&] {
+  helper.start([&] {
     try {
       if (gate_first) update_gate(u);
       if (other.agent != nullptr) other.agent->begin_update(*other.batch);
@@ -75,7 +74,7 @@ void run_on_two_threads(const AgentUpdates& u) {
     own_error = std::current_exception();
     target_ready.failed();
   }
-  helper.join();
+  helper.wait();  // the task reads this frame's locals
   // The thread that failed first has the error worth reporting; the other only stopped waiting.
   if (own_error && !abandoned(own_error)) std::rethrow_exception(own_error);
   if (helper_error) std::rethrow_exception(helper_error);

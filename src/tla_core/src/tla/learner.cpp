@@ -145,7 +145,8 @@ void TlaLearner::update() {
     updates.gate_bootstrap = config_.gate_chooses_repeat ? &fast_ : &slow_;
   }
   if (config_.parallel_updates) {
-    run_on_two_threads(updates);
+    if (!update_helper_) update_helper_ = std::make_unique<WorkerThread>();
+    run_on_two_threads(updates, *update_helper_);
   } else {
     run_in_sequence(updates);
   }

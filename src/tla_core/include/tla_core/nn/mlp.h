@@ -1,9 +1,12 @@
 // A float32 multi-layer perceptron: linear layers with ReLU between them and a linear or
 // scaled-tanh output; forward, backprop, and (de)serialisation to one flat float vector.
-// Batches are matrices with one sample per column, so every layer is one GEMM (BLAS).
+// Batches are matrices with one sample per column, so every layer is one GEMM (nn/gemm); a
+// single state runs on a packed copy of the weights (nn/packed_mlp), cached here.
 #pragma once
 
 #include <cstdint>
+#include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -16,6 +19,8 @@ enum class OutputActivation { kLinear, kTanh };
 
 std::string to_string(OutputActivation activation);
 OutputActivation output_activation_from_string(const std::string& name);
+
+class PackedMlp;
 
 struct MlpGradients {
   std::vector<Matrix> weight;
@@ -39,6 +44,8 @@ class Mlp {
   void init_uniform(Rng& rng);
 
   Matrix forward(const Matrix& input) const;
+  // One state (acting): runs on the packed copy, rebuilt after the weights change. Safe to call
+  // from several threads at once. Throws InvalidInput on a wrong input size.
   Vector forward(const Vector& input) const;
   const Matrix& forward(const Matrix& input, Trace& trace) const;
   // Given dL/d(output) of the traced pass, sets grads (if given) and dL/d(input) (if given).
@@ -64,8 +71,15 @@ class Mlp {
 
   const Matrix& weight(int layer) const { return weights_[layer]; }
   const Vector& bias(int layer) const { return biases_[layer]; }
-  Matrix& weight(int layer) { return weights_[layer]; }
-  Vector& bias(int layer) { return biases_[layer]; }
+  // For writing (the optimiser): the packed copy is rebuilt before the next single-state pass.
+  Matrix& weight(int layer) {
+    ++revision_;
+    return weights_[layer];
+  }
+  Vector& bias(int layer) {
+    ++revision_;
+    return biases_[layer];
+  }
   MlpGradients zero_gradients() const;
 
  private:
@@ -74,6 +88,23 @@ class Mlp {
   float output_scale_ = 1.0f;
   std::vector<Matrix> weights_;  // out x in
   std::vector<Vector> biases_;
+
+  // The packed copy of some revision of the weights; a copied or assigned-to network starts
+  // without one (its revision number may equal the one the old copy was packed at).
+  class PackedCache {
+   public:
+    PackedCache() = default;
+    PackedCache(const PackedCache&) {}
+    PackedCache& operator=(const PackedCache&);
+    std::shared_ptr<const PackedMlp> get(const Mlp& network, std::uint64_t revision) const;
+
+   private:
+    mutable std::mutex mutex_;
+    mutable std::shared_ptr<const PackedMlp> packed_;
+    mutable std::uint64_t revision_ = 0;
+  };
+  std::uint64_t revision_ = 0;  // bumped by every change of the weights
+  PackedCache packed_;
 };
 
 }  // namespace tla

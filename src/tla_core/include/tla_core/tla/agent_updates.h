@@ -4,6 +4,7 @@
 
 #include "tla_core/agents/gate_q.h"
 #include "tla_core/agents/td3.h"
+#include "tla_core/common/worker_thread.h"
 #include "tla_core/replay/replay_buffer.h"
 
 namespace tla {
@@ -26,10 +27,10 @@ struct AgentUpdates {
 // Slow TD3, gate, fast TD3, in that order.
 void run_in_sequence(const AgentUpdates& updates);
 
-// The same operations on two threads (this one and a helper): the slow TD3 (or, without it, the
+// The same operations on two threads (this one and helper, which must be idle): the slow TD3 (or, without it, the
 // fast one) steps its second critic on the helper, which also runs the other TD3 and TempoRL's
 // repeat network; the gate that follows the slow update runs here. Rethrows the first failure
 // of either thread after both have stopped.
-void run_on_two_threads(const AgentUpdates& updates);
+void run_on_two_threads(const AgentUpdates& updates, WorkerThread& helper);
 
 }  // namespace tla

@@ -4,10 +4,12 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 
 #include "tla_core/agents/gate_q.h"
 #include "tla_core/agents/td3.h"
+#include "tla_core/common/worker_thread.h"
 #include "tla_core/replay/replay_buffer.h"
 #include "tla_core/tla/algorithm.h"
 #include "tla_core/tla/repetition_builder.h"
@@ -136,6 +138,7 @@ class TlaLearner final : public Learner {
   TransitionBatch slow_batch_;
   TransitionBatch fast_batch_;
   TransitionBatch gate_batch_;
+  std::unique_ptr<WorkerThread> update_helper_;  // started by the first parallel update
 };
 
 }  // namespace tla

@@ -1,0 +1,41 @@
+// A thread kept alive to run its owner's tasks one at a time. The training step hands half of
+// its updates to one every step; starting and joining a thread per step cost 1.3-1.9 ms of a
+// 17-19 ms step here (learner_benchmark, two threads).
+#pragma once
+
+#include <condition_variable>
+#include <exception>
+#include <functional>
+#include <mutex>
+#include <thread>
+
+namespace tla {
+
+class WorkerThread {
+ public:
+  WorkerThread();
+  // Waits for the task in progress, then stops the thread.
+  ~WorkerThread();
+  WorkerThread(const WorkerThread&) = delete;
+  WorkerThread& operator=(const WorkerThread&) = delete;
+
+  // Runs task on the worker and returns at once. Throws std::logic_error if a task is still
+  // running (wait for it first).
+  void start(std::function<void()> task);
+  // Blocks until the task started last has returned; rethrows what it threw. Returns at once
+  // if no task was started.
+  void wait();
+
+ private:
+  void run();
+
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::function<void()> task_;
+  bool busy_ = false;
+  bool stopping_ = false;
+  std::exception_ptr error_;
+  std::thread thread_;  // last: starts once the members it reads exist
+};
+
+}  // namespace tla

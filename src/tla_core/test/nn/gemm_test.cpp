@@ -1,0 +1,92 @@
+#include "tla_core/nn/gemm.h"
+
+#include <gtest/gtest.h>
+
+#include <thread>
+
+#include "tla_core/common/error.h"
+
+namespace tla {
+namespace {
+
+// The product computed in double, as the reference.
+Matrix reference(const Matrix& a, Transpose op_a, const Matrix& b, Transpose op_b) {
+  Eigen::MatrixXd da = a.cast<double>(), db = b.cast<double>();
+  if (op_a == Transpose::kYes) da.transposeInPlace();
+  if (op_b == Transpose::kYes) db.transposeInPlace();
+  return (da * db).cast<float>();
+}
+
+Matrix random(Eigen::Index rows, Eigen::Index cols, unsigned seed) {
+  std::srand(seed);
+  return Matrix::Random(rows, cols);
+}
+
+TEST(Gemm, AllFourTranspositionsMatchTheProduct) {
+  // Odd sizes, so no dimension is a multiple of a kernel's block.
+  const Eigen::Index m = 37, k = 53, n = 29;
+  for (const Transpose op_a : {Transpose::kNo, Transpose::kYes}) {
+    for (const Transpose op_b : {Transpose::kNo, Transpose::kYes}) {
+      const Matrix a = op_a == Transpose::kNo ? random(m, k, 1) : random(k, m, 1);
+      const Matrix b = op_b == Transpose::kNo ? random(k, n, 2) : random(n, k, 2);
+      Matrix c(3, 3);  // the wrong shape: gemm resizes it
+      gemm(a, op_a, b, op_b, c);
+      ASSERT_EQ(c.rows(), m);
+      ASSERT_EQ(c.cols(), n);
+      EXPECT_LT((c - reference(a, op_a, b, op_b)).cwiseAbs().maxCoeff(), 1e-4f)
+          << "op_a " << (op_a == Transpose::kYes) << " op_b " << (op_b == Transpose::kYes);
+    }
+  }
+}
+
+TEST(Gemm, NetworkShapesMatchTheProduct) {
+  // A 400-300 layer's forward product on a batch of 256, and a single-output layer's.
+  const Matrix w = random(300, 400, 3), x = random(400, 256, 4), v = random(1, 300, 5);
+  Matrix y, q;
+  gemm(w, Transpose::kNo, x, Transpose::kNo, y);
+  EXPECT_LT((y - reference(w, Transpose::kNo, x, Transpose::kNo)).cwiseAbs().maxCoeff(), 1e-3f);
+  gemm(v, Transpose::kNo, y, Transpose::kNo, q);
+  EXPECT_LT((q - reference(v, Transpose::kNo, y, Transpose::kNo)).cwiseAbs().maxCoeff(), 1e-2f);
+}
+
+TEST(Gemm, OverwritesWhatTheOutputHeld) {
+  const Matrix a = random(8, 5, 6), b = random(5, 4, 7);
+  Matrix c = Matrix::Constant(8, 4, 1e6f);
+  gemm(a, Transpose::kNo, b, Transpose::kNo, c);
+  EXPECT_LT((c - reference(a, Transpose::kNo, b, Transpose::kNo)).cwiseAbs().maxCoeff(), 1e-5f);
+}
+
+TEST(Gemm, EmptyInnerDimensionGivesZeros) {
+  const Matrix a(4, 0), b(0, 3);
+  Matrix c = Matrix::Constant(4, 3, 7.0f);
+  gemm(a, Transpose::kNo, b, Transpose::kNo, c);
+  EXPECT_EQ(c, Matrix::Zero(4, 3));
+}
+
+TEST(Gemm, MismatchedInnerDimensionsAreRejected) {
+  const Matrix a = random(4, 5, 8), b = random(6, 3, 9);
+  Matrix c;
+  try {
+    gemm(a, Transpose::kNo, b, Transpose::kNo, c);
+    FAIL() << "expected InvalidInput";
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("5 rows, got 6"), std::string::npos) << e.what();
+  }
+}
+
+// Sync mode's bit-for-bit guarantee needs the same bits whichever thread computes a product.
+TEST(Gemm, SameBitsOnAnotherThread) {
+  const Matrix a = random(300, 400, 10), b = random(400, 256, 11);
+  Matrix here, there;
+  gemm(a, Transpose::kYes, a, Transpose::kNo, here);  // 400 x 400
+  std::thread other([&] { gemm(a, Transpose::kYes, a, Transpose::kNo, there); });
+  other.join();
+  EXPECT_EQ(here, there);
+  gemm(a, Transpose::kNo, b, Transpose::kNo, here);
+  std::thread again([&] { gemm(a, Transpose::kNo, b, Transpose::kNo, there); });
+  again.join();
+  EXPECT_EQ(here, there);
+}
+
+}  // namespace
+}  // namespace tla

@@ -25,8 +25,10 @@
 
 #include "tla_core/agents/gate_q.h"
 #include "tla_core/agents/td3.h"
+#include "tla_core/common/flush_denormals.h"
 #include "tla_core/common/rng.h"
 #include "tla_core/common/process.h"
+#include "tla_core/nn/adam.h"
 #include "tla_core/nn/gemm.h"
 #include "tla_core/nn/mlp.h"
 #include "tla_core/run/train_config.h"
@@ -126,6 +128,27 @@ void actor_inference_gemv(benchmark::State& state, Shape shape) {
     }
     tla::Vector action = x.array().tanh();
     benchmark::DoNotOptimize(action.data());
+  }
+}
+
+// One Adam step of a Hopper-shaped critic whose gradients are tiny (1e-20, so their squares and
+// the second moments are denormal), as after many training steps on weights that barely move:
+// with and without flushing denormals (what the training step does).
+void adam_step_denormal(benchmark::State& state, bool flush) {
+  tla::Rng rng(3);
+  tla::Mlp critic(sizes(14, 1), tla::OutputActivation::kLinear);
+  critic.init_uniform(rng);
+  tla::Adam adam(critic, tla::AdamConfig{});
+  tla::MlpGradients grads = critic.zero_gradients();
+  for (tla::Matrix& w : grads.weight) w.setConstant(1e-20f);
+  for (tla::Vector& b : grads.bias) b.setConstant(1e-20f);
+  for (auto _ : state) {
+    if (flush) {
+      const tla::FlushDenormals flushing;
+      adam.step(critic, grads);
+    } else {
+      adam.step(critic, grads);
+    }
   }
 }
 
@@ -281,6 +304,12 @@ class SummaryReporter : public benchmark::ConsoleReporter {
       std::printf("actor inference %-9s %6.2f us packed, %6.2f us gemv: %.2fx\n", s.name, packed->second * 1e3,
                   gemv->second * 1e3, gemv->second / packed->second);
     }
+    const auto flushed = milliseconds_.find("adam_step_denormal/flushed");
+    const auto not_flushed = milliseconds_.find("adam_step_denormal/not_flushed");
+    if (flushed != milliseconds_.end() && not_flushed != milliseconds_.end()) {
+      std::printf("Adam step on denormal moments: %.3f ms with denormals flushed, %.3f ms without: %.1fx\n",
+                  flushed->second, not_flushed->second, not_flushed->second / flushed->second);
+    }
     const char* core = std::getenv("OPENBLAS_CORETYPE");
     std::printf("OPENBLAS_CORETYPE=%s, one BLAS thread\n", core ? core : "(unset)");
   }
@@ -435,6 +464,8 @@ void add(const std::string& name, Fn fn, const Args&... args) {
 
 int main(int argc, char** argv) {
   tla::configure_process();
+  add("adam_step_denormal/flushed", adam_step_denormal, true);
+  add("adam_step_denormal/not_flushed", adam_step_denormal, false);
   for (const Shape& shape : kShapes) {
     const std::string suffix = std::string("/") + shape.name;
     add("actor_inference" + suffix, actor_inference, shape);

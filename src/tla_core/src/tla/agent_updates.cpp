@@ -2,6 +2,7 @@
 
 #include <exception>
 
+#include "tla_core/common/flush_denormals.h"
 #include "tla_core/common/handoff.h"
 
 namespace tla {
@@ -27,6 +28,7 @@ bool abandoned(const std::exception_ptr& error) {
 }  // namespace
 
 void run_in_sequence(const AgentUpdates& u) {
+  const FlushDenormals flush;
   if (u.slow.agent != nullptr) u.slow.agent->update(*u.slow.batch);
   if (u.gate != nullptr) update_gate(u);  // after the slow update, before the fast one
   if (u.fast.agent != nullptr) u.fast.agent->update(*u.fast.batch);
@@ -35,6 +37,7 @@ void run_in_sequence(const AgentUpdates& u) {
 void run_on_two_threads(const AgentUpdates& u, WorkerThread& helper) {
   const Td3Update split = u.slow.agent != nullptr ? u.slow : u.fast;
   if (split.agent == nullptr) return run_in_sequence(u);
+  const FlushDenormals flush;  // and on the helper, below: the same arithmetic on both threads
   // The other TD3 when both update (then the split one is the slow one).
   const Td3Update other = u.slow.agent != nullptr ? u.fast : Td3Update{};
   const bool gate_first = gate_before_fast(u);
@@ -44,6 +47,7 @@ void run_on_two_threads(const AgentUpdates& u, WorkerThread& helper) {
   Handoff helper_done;   // split's second critic (and the gate before it) have stepped
   std::exception_ptr helper_error;
   helper.start([&] {
+    const FlushDenormals helper_flush;
     try {
       if (gate_first) update_gate(u);
       if (other.agent != nullptr) other.agent->begin_update(*other.batch);

@@ -24,6 +24,8 @@ struct AgentUpdates {
   const Td3* gate_bootstrap = nullptr;
 };
 
+// Both run with denormals flushed to zero (common/flush_denormals.h) on every thread they use.
+
 // Slow TD3, gate, fast TD3, in that order.
 void run_in_sequence(const AgentUpdates& updates);
 

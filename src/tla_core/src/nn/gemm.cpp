@@ -27,6 +27,8 @@ Eigen::Index cols(const Matrix& m, Transpose op) { return op == Transpose::kNo ?
 }  // namespace
 
 void gemm(const Matrix& a, Transpose op_a, const Matrix& b, Transpose op_b, Matrix& c) {
+  // c is resized and written while a and b are read.
+  if (&c == &a || &c == &b) throw InvalidInput("gemm: expected an output that is neither input");
   const Eigen::Index m = rows(a, op_a), k = cols(a, op_a), n = cols(b, op_b);
   if (rows(b, op_b) != k) {
     throw InvalidInput("gemm: expected op(b) with " + std::to_string(k) + " rows, got " +

@@ -20,16 +20,18 @@ struct Term {
   float scale;
 };
 
-// y = bias + sum over j of x[j] * column j, skipping the zero inputs. The nonzero inputs are
-// gathered first: a branch per column would mispredict on about half of them. Padding lanes
-// stay zero (zero weights and bias), so ReLU and the next layer may run over whole blocks.
+// y = bias + sum over j of x[j] * column j, skipping the zero inputs unless the layer has a
+// non-finite weight (0 * inf is NaN, as in the batch pass). The nonzero inputs are gathered
+// first: a branch per column would mispredict on about half of them. Padding lanes stay zero
+// (zero weights and bias), so ReLU and the next layer may run over whole blocks.
 void layer_forward(const Lanes* __restrict weights, const Lanes* __restrict bias, unsigned blocks, unsigned cols,
-                   const Lanes* __restrict x, bool relu, Term* __restrict terms, Lanes* __restrict out) {
+                   bool skip_zero_inputs, const Lanes* __restrict x, bool relu, Term* __restrict terms,
+                   Lanes* __restrict out) {
   unsigned count = 0;
   for (unsigned j = 0; j < cols; ++j) {
     const float scale = lane(x, j);
     terms[count] = {weights + static_cast<std::size_t>(j) * blocks, scale};
-    count += scale != 0.0f;
+    count += scale != 0.0f || !skip_zero_inputs;
   }
   for (unsigned i = 0; i < blocks; ++i) out[i] = bias[i];
   // Four columns per pass over the output: a quarter of the output loads and stores, and the
@@ -51,8 +53,9 @@ void layer_forward(const Lanes* __restrict weights, const Lanes* __restrict bias
     for (unsigned i = 0; i < blocks; ++i) out[i] += t.column[i] * t.scale;
   }
   if (relu) {
+    // NaN stays NaN, as in the batch pass's max(x, 0).
     const Lanes zero = {};
-    for (unsigned i = 0; i < blocks; ++i) out[i] = out[i] > zero ? out[i] : zero;
+    for (unsigned i = 0; i < blocks; ++i) out[i] = out[i] < zero ? zero : out[i];
   }
 }
 
@@ -73,6 +76,7 @@ PackedMlp::PackedMlp(const Mlp& network)
       for (int i = 0; i < layer.rows; ++i) column[i / 16].lanes[i % 16] = w(i, j);
     }
     for (int i = 0; i < layer.rows; ++i) layer.bias[i / 16].lanes[i % 16] = network.bias(l)[i];
+    layer.skip_zero_inputs = w.allFinite();
     widest_ = std::max({widest_, layer.blocks, (layer.cols + 15) / 16});
     most_inputs_ = std::max(most_inputs_, layer.cols);
     layers_.push_back(std::move(layer));
@@ -80,6 +84,9 @@ PackedMlp::PackedMlp(const Mlp& network)
 }
 
 Vector PackedMlp::forward(const Vector& input) const {
+  if (layers_.empty()) {  // a network without layers (default-constructed) passes its input on
+    return output_ == OutputActivation::kTanh ? Vector(output_scale_ * input.array().tanh()) : input;
+  }
   const int in = layers_.front().cols;
   if (input.size() != in) {
     throw InvalidInput("network input: expected " + std::to_string(in) + " values, got " +
@@ -95,7 +102,7 @@ Vector PackedMlp::forward(const Vector& input) const {
   for (std::size_t l = 0; l < layers_.size(); ++l) {
     const Layer& layer = layers_[l];
     layer_forward(reinterpret_cast<const Lanes*>(layer.weights.data()), reinterpret_cast<const Lanes*>(layer.bias.data()),
-                  layer.blocks, layer.cols, x, l + 1 < layers_.size(), terms.data(), y);
+                  layer.blocks, layer.cols, layer.skip_zero_inputs, x, l + 1 < layers_.size(), terms.data(), y);
     std::swap(x, y);
   }
   const int out = layers_.back().rows;

@@ -74,6 +74,14 @@ TEST(Gemm, MismatchedInnerDimensionsAreRejected) {
   }
 }
 
+TEST(Gemm, AnOutputThatIsAnInputIsRejected) {
+  Matrix a = random(4, 4, 12);
+  const Matrix b = random(4, 4, 13);
+  const Matrix before = a;
+  EXPECT_THROW(gemm(a, Transpose::kNo, b, Transpose::kNo, a), InvalidInput);
+  EXPECT_EQ(a, before);  // untouched
+}
+
 // Sync mode's bit-for-bit guarantee needs the same bits whichever thread computes a product.
 TEST(Gemm, SameBitsOnAnotherThread) {
   const Matrix a = random(300, 400, 10), b = random(400, 256, 11);

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <thread>
 
 #include "tla_core/common/error.h"
@@ -49,6 +50,34 @@ TEST(PackedMlp, ZeroInputsAndDeadUnitsGiveTheBiases) {
   net.bias(0).setConstant(-100.0f);
   const Vector out = PackedMlp(net).forward(Vector::Ones(4));
   EXPECT_EQ(out, net.bias(1));
+}
+
+// A diverged network must give non-finite actions (which the env rejects), as the batch pass does.
+TEST(PackedMlp, NonFiniteWeightsAndInputsGiveNonFiniteOutputs) {
+  Mlp net = random_network({3, 20, 2}, OutputActivation::kLinear, 10);
+  const Vector state = Vector::Ones(3);
+  Mlp nan_weight = net;
+  nan_weight.weight(0)(4, 1) = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_FALSE(PackedMlp(nan_weight).forward(state).allFinite());
+  EXPECT_FALSE(batch_forward(nan_weight, state).allFinite());
+  // An infinite weight on an input that is zero: 0 * inf is NaN in both passes.
+  Mlp inf_weight = net;
+  inf_weight.weight(0)(0, 2) = std::numeric_limits<float>::infinity();
+  Vector zero_last = state;
+  zero_last[2] = 0.0f;
+  EXPECT_FALSE(PackedMlp(inf_weight).forward(zero_last).allFinite());
+  EXPECT_FALSE(batch_forward(inf_weight, zero_last).allFinite());
+  // A NaN in the state.
+  Vector nan_state = state;
+  nan_state[0] = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_FALSE(PackedMlp(net).forward(nan_state).allFinite());
+}
+
+TEST(PackedMlp, ANetworkWithoutLayersPassesItsInputOn) {
+  const Mlp empty;
+  const Vector state = Vector::Random(3);
+  EXPECT_EQ(PackedMlp(empty).forward(state), state);
+  EXPECT_EQ(empty.forward(state), state);
 }
 
 TEST(PackedMlp, WrongInputSizeIsRejected) {

@@ -45,7 +45,8 @@ class Mlp {
 
   Matrix forward(const Matrix& input) const;
   // One state (acting): runs on the packed copy, rebuilt after the weights change. Safe to call
-  // from several threads at once. Throws InvalidInput on a wrong input size.
+  // from several threads at once while none changes the weights. Throws InvalidInput on a wrong
+  // input size.
   Vector forward(const Vector& input) const;
   const Matrix& forward(const Matrix& input, Trace& trace) const;
   // Given dL/d(output) of the traced pass, sets grads (if given) and dL/d(input) (if given).
@@ -71,7 +72,8 @@ class Mlp {
 
   const Matrix& weight(int layer) const { return weights_[layer]; }
   const Vector& bias(int layer) const { return biases_[layer]; }
-  // For writing (the optimiser): the packed copy is rebuilt before the next single-state pass.
+  // For writing (the optimiser). Each call marks the packed copy out of date, so write through
+  // the reference before the next single-state pass; never hold it across one.
   Matrix& weight(int layer) {
     ++revision_;
     return weights_[layer];

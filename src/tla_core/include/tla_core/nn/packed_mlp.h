@@ -15,7 +15,8 @@ class PackedMlp {
  public:
   explicit PackedMlp(const Mlp& network);
   // The network's output for one state; equal to Mlp's batch forward up to float rounding
-  // (the sums run in another order). Throws InvalidInput on a wrong input size.
+  // (the sums run in another order), NaN and infinities included. Throws InvalidInput on a
+  // wrong input size.
   Vector forward(const Vector& input) const;
 
   struct alignas(64) Block {
@@ -29,6 +30,7 @@ class PackedMlp {
     int blocks = 0;              // per column: rows rounded up to whole blocks
     std::vector<Block> weights;  // column after column, each zero-padded to `blocks` blocks
     std::vector<Block> bias;
+    bool skip_zero_inputs = true;  // false if a weight is not finite
   };
   std::vector<Layer> layers_;
   OutputActivation output_;

@@ -206,7 +206,8 @@ void tla_step(benchmark::State& state, Shape shape, bool two_threads) {
   state.counters["GMAC/s"] = benchmark::Counter(tla_step_macs(shape) * 1e-9, benchmark::Counter::kIsIterationInvariantRate);
 }
 
-// The physical limit: sgemm on exactly the products of a TLA step. For each layer of each
+// The physical limit: sgemm (OpenBLAS's, or oneDNN's through nn/gemm as the networks call it) on
+// exactly the products of a TLA step. For each layer of each
 // network: the forward product Y = W X, and for a backward pass the weight gradient dW = dY Xᵀ
 // and the input gradient dX = Wᵀ dY, each as often as one TLA step runs them:
 //   actor  4 forward, 1 backward;  critic 10 forward, 5 backward;  gate 1 forward, 1 backward

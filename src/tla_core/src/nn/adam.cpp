@@ -7,9 +7,9 @@ namespace {
 
 // One fused pass per tensor (PyTorch's Adam, element by element): reading param, grad and both
 // moments once each matters here, as the step is memory-bound.
-void adam_update(float* __restrict param, const float* __restrict grad, float* __restrict m, float* __restrict v,
-                 Eigen::Index size,
-                 const AdamConfig& c, float step_size, float bias_correction2_sqrt) {
+void adam_update(float* __restrict param, const float* __restrict grad, float* __restrict m,
+                 float* __restrict v, Eigen::Index size, const AdamConfig& c, float step_size,
+                 float bias_correction2_sqrt) {
   const float keep1 = 1.0f - c.beta1, keep2 = 1.0f - c.beta2;
   for (Eigen::Index i = 0; i < size; ++i) {
     const float g = grad[i];
@@ -33,10 +33,13 @@ void Adam::step(Mlp& network, const MlpGradients& grads) {
   const auto step_size = static_cast<float>(config_.learning_rate / bias_correction1);
   const auto bc2_sqrt = static_cast<float>(std::sqrt(bias_correction2));
   for (int l = 0; l < network.layer_count(); ++l) {
-    adam_update(network.weight(l).data(), grads.weight[l].data(), first_moment_.weight[l].data(),
-                second_moment_.weight[l].data(), network.weight(l).size(), config_, step_size, bc2_sqrt);
-    adam_update(network.bias(l).data(), grads.bias[l].data(), first_moment_.bias[l].data(),
-                second_moment_.bias[l].data(), network.bias(l).size(), config_, step_size, bc2_sqrt);
+    // Written at once: taking these references marks the network's packed copy out of date.
+    Matrix& weight = network.weight(l);
+    Vector& bias = network.bias(l);
+    adam_update(weight.data(), grads.weight[l].data(), first_moment_.weight[l].data(),
+                second_moment_.weight[l].data(), weight.size(), config_, step_size, bc2_sqrt);
+    adam_update(bias.data(), grads.bias[l].data(), first_moment_.bias[l].data(), second_moment_.bias[l].data(),
+                bias.size(), config_, step_size, bc2_sqrt);
   }
 }
 

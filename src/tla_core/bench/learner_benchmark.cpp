@@ -1,16 +1,17 @@
 // How fast the learner computes, against this machine's own GEMM throughput, for the Pendulum
 // (3 -> 1), Hopper (11 -> 3) and Ant (111 -> 8) shapes with the paper's 400-300 networks:
 //   actor inference for one state, one TD3 update, one gate update, one full TLA step (slow TD3
-//   + gate + fast TD3 on batches of 256) on one and on two threads, and sgemm on the same
-//   matrix shapes, by OpenBLAS and by oneDNN (what the networks use, through nn/gemm).
+//   + gate + fast TD3 on batches of 256) on one and on two threads, and the TLA step's matrix
+//   products alone on OpenBLAS, oneDNN's sgemm, oneDNN's matmul, and nn/gemm's pick by shape.
 // Prints, per shape, the MACs of a TLA step, the MAC/s it achieves and that as a fraction of the
-// faster GEMM's throughput, and the TLA step on two threads (the learner's default) against one. Then
-// PyTorch's time for the same TD3 update on the same shapes, timed in alternation with ours
-// (bench/torch_td3_reference.py, needs python3-torch), and the replay memory of a full learner.
+// fastest library's, and the TLA step on two threads (the learner's default) against one; each
+// product on each library; then PyTorch's time for the same TD3 update on the same shapes, timed
+// in alternation with ours (bench/torch_td3_reference.py, needs python3-torch), and the replay
+// memory of a full learner.
 //   rosrun tla_core learner_benchmark
-// TLA_SKIP_TORCH=1 skips the PyTorch reference, TLA_SKIP_MEMORY=1 the replay memory.
+// TLA_SKIP_PRODUCTS=1 skips the table by product, TLA_SKIP_TORCH=1 the PyTorch reference,
+// TLA_SKIP_MEMORY=1 the replay memory.
 #include <benchmark/benchmark.h>
-#include <cblas.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 
@@ -20,6 +21,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <map>
+#include <set>
+#include <tuple>
 #include <string>
 #include <vector>
 
@@ -73,25 +76,37 @@ std::vector<tla::TransitionBatch> random_batches(const Shape& shape, tla::Rng& r
 
 std::vector<int> sizes(int in, int out) { return {in, kHidden[0], kHidden[1], out}; }
 
-// Forward MACs of one pass over a batch (biases ignored).
-double forward_macs(const std::vector<int>& layer_sizes) {
-  double macs = 0.0;
-  for (std::size_t l = 0; l + 1 < layer_sizes.size(); ++l) macs += static_cast<double>(layer_sizes[l]) * layer_sizes[l + 1];
-  return macs * kBatch;
+// The passes one TLA step runs on each kind of network, on average (an actor and its critic's
+// input gradient are updated every 2nd step). A backward pass for the weights computes every
+// layer's weight gradient and every layer's input gradient but the first; one for the input
+// only (the actor's loss through the critic) every layer's input gradient and no weights.
+//   TD3 update: target actor + 2 target critics forward, 2 critics forward and backward for the
+//   weights; every 2nd update the actor forward, critic 1 forward and backward for its input,
+//   actor backward for the weights.
+//   Gate update: slow target actor + target critic 1 forward, gate forward and backward.
+struct NetworkPasses {
+  std::vector<int> sizes;
+  int forward;
+  int weight_backward;
+  int input_backward;
+};
+
+std::vector<NetworkPasses> tla_step_passes(const Shape& s) {
+  return {{sizes(s.state_dim, s.action_dim), 4, 1, 0},
+          {sizes(s.state_dim + s.action_dim, 1), 10, 4, 1},
+          {sizes(s.state_dim + s.action_dim, 2), 1, 1, 0}};
 }
 
-// The GEMM work of one TLA step, counted from the passes the updates run (a backward pass is
-// two GEMMs of the forward's size: weight gradient and input gradient).
-//   TD3 update: target actor + 2 target critics forward, 2 critics forward and backward, and
-//   every 2nd update the actor forward, critic forward and backward, actor backward.
-//   Gate update: slow target actor + target critic forward, gate forward and backward.
+// The GEMM work of those passes (biases ignored).
 double tla_step_macs(const Shape& s) {
-  const double actor = forward_macs(sizes(s.state_dim, s.action_dim));
-  const double critic = forward_macs(sizes(s.state_dim + s.action_dim, 1));
-  const double gate = forward_macs(sizes(s.state_dim + s.action_dim, 2));
-  const double td3 = actor + 2 * critic + 2 * 3 * critic + 0.5 * (3 * actor + 3 * critic);
-  const double gate_update = actor + critic + 3 * gate;
-  return 2 * td3 + gate_update;
+  double macs = 0.0;
+  for (const NetworkPasses& n : tla_step_passes(s)) {
+    for (std::size_t l = 0; l + 1 < n.sizes.size(); ++l) {
+      const int products = n.forward + n.weight_backward * (l == 0 ? 1 : 2) + n.input_backward;
+      macs += static_cast<double>(n.sizes[l]) * n.sizes[l + 1] * kBatch * products;
+    }
+  }
+  return macs;
 }
 
 // An actor with PyTorch's initial weights and one random state for it.
@@ -206,64 +221,48 @@ void tla_step(benchmark::State& state, Shape shape, bool two_threads) {
   state.counters["GMAC/s"] = benchmark::Counter(tla_step_macs(shape) * 1e-9, benchmark::Counter::kIsIterationInvariantRate);
 }
 
-// The physical limit: sgemm (OpenBLAS's, or oneDNN's through nn/gemm as the networks call it) on
-// exactly the products of a TLA step. For each layer of each
-// network: the forward product Y = W X, and for a backward pass the weight gradient dW = dY Xᵀ
-// and the input gradient dX = Wᵀ dY, each as often as one TLA step runs them:
-//   actor  4 forward, 1 backward;  critic 10 forward, 5 backward;  gate 1 forward, 1 backward
-// (the same passes tla_step_macs counts).
-enum class GemmLibrary { kOpenBlas, kOneDnn };
+// The physical limit: each library (OpenBLAS, oneDNN's sgemm, oneDNN's matmul) on exactly the
+// products of a TLA step (tla_step_passes), and nn/gemm as the networks call it, each product
+// on the library it picks by shape: the forward product Y = W X, the weight gradient dW = dY Xᵀ
+// and the input gradient dX = Wᵀ dY.
+struct GemmChoice {
+  bool by_shape;
+  tla::GemmLibrary library;
+};
 
-void gemm(benchmark::State& state, Shape shape, GemmLibrary library) {
+void gemm(benchmark::State& state, Shape shape, GemmChoice choice) {
   tla::Rng rng(7);
-  struct Network {
-    std::vector<int> sizes;
-    int forward;
-    int backward;
-  };
-  const std::vector<Network> networks = {{sizes(shape.state_dim, shape.action_dim), 4, 1},
-                                         {sizes(shape.state_dim + shape.action_dim, 1), 10, 5},
-                                         {sizes(shape.state_dim + shape.action_dim, 2), 1, 1}};
   struct Layer {
     tla::Matrix w, x, y, dy, dw, dx;
-    int forward, backward;
+    int forward, weight_gradient, input_gradient;
   };
   std::vector<Layer> layers;
-  double macs = 0.0;
-  for (const Network& n : networks) {
+  for (const NetworkPasses& n : tla_step_passes(shape)) {
     for (std::size_t l = 0; l + 1 < n.sizes.size(); ++l) {
       const int in = n.sizes[l], out = n.sizes[l + 1];
       layers.push_back({random_matrix(out, in, rng), random_matrix(in, kBatch, rng), tla::Matrix(out, kBatch),
                         random_matrix(out, kBatch, rng), tla::Matrix(out, in), tla::Matrix(in, kBatch), n.forward,
-                        n.backward});
-      macs += static_cast<double>(in) * out * kBatch * (n.forward + 2 * n.backward);
+                        n.weight_backward, n.weight_backward * (l == 0 ? 0 : 1) + n.input_backward});
     }
   }
+  const auto product = [&choice](const tla::Matrix& a, tla::Transpose op_a, const tla::Matrix& b,
+                                 tla::Transpose op_b, tla::Matrix& c) {
+    if (choice.by_shape) {
+      tla::gemm(a, op_a, b, op_b, c);
+    } else {
+      tla::gemm(a, op_a, b, op_b, c, choice.library);
+    }
+  };
+  using tla::Transpose;
   for (auto _ : state) {
     for (Layer& p : layers) {
-      const int out = static_cast<int>(p.w.rows()), in = static_cast<int>(p.w.cols());
-      for (int k = 0; k < p.forward; ++k) {
-        if (library == GemmLibrary::kOneDnn) {
-          tla::gemm(p.w, tla::Transpose::kNo, p.x, tla::Transpose::kNo, p.y);
-        } else {
-          cblas_sgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, out, kBatch, in, 1.0f, p.w.data(), out, p.x.data(),
-                      in, 0.0f, p.y.data(), out);
-        }
-      }
-      for (int k = 0; k < p.backward; ++k) {
-        if (library == GemmLibrary::kOneDnn) {
-          tla::gemm(p.dy, tla::Transpose::kNo, p.x, tla::Transpose::kYes, p.dw);
-          tla::gemm(p.w, tla::Transpose::kYes, p.dy, tla::Transpose::kNo, p.dx);
-        } else {
-          cblas_sgemm(CblasColMajor, CblasNoTrans, CblasTrans, out, in, kBatch, 1.0f, p.dy.data(), out, p.x.data(),
-                      in, 0.0f, p.dw.data(), out);
-          cblas_sgemm(CblasColMajor, CblasTrans, CblasNoTrans, in, kBatch, out, 1.0f, p.w.data(), out, p.dy.data(),
-                      out, 0.0f, p.dx.data(), in);
-        }
-      }
+      for (int k = 0; k < p.forward; ++k) product(p.w, Transpose::kNo, p.x, Transpose::kNo, p.y);
+      for (int k = 0; k < p.weight_gradient; ++k) product(p.dy, Transpose::kNo, p.x, Transpose::kYes, p.dw);
+      for (int k = 0; k < p.input_gradient; ++k) product(p.w, Transpose::kYes, p.dy, Transpose::kNo, p.dx);
     }
     benchmark::ClobberMemory();
   }
+  const double macs = tla_step_macs(shape);
   state.counters["GMAC/s"] = benchmark::Counter(macs * 1e-9, benchmark::Counter::kIsIterationInvariantRate);
   state.counters["GMAC"] = macs * 1e-9;
 }
@@ -283,21 +282,29 @@ class SummaryReporter : public benchmark::ConsoleReporter {
   // Median wall time per iteration of each benchmark that ran, e.g. "td3_update/Hopper".
   const std::map<std::string, double>& milliseconds() const { return milliseconds_; }
   void print() const {
-    std::printf("\n%-10s %9s %11s %15s %14s %9s %17s %9s\n", "shape", "TLA GMAC", "TLA GMAC/s", "OpenBLAS GMAC/s",
-                "oneDNN GMAC/s", "fraction", "2 threads GMAC/s", "speed-up");
+    std::printf("\n%-10s %9s %11s %9s %8s %8s %8s %9s %17s %9s\n", "shape", "TLA GMAC", "TLA GMAC/s", "OpenBLAS",
+                "sgemm", "matmul", "by shape", "fraction", "2 threads GMAC/s", "speed-up");
     for (const Shape& s : kShapes) {
-      const auto step = gmacs_.find(std::string("tla_step/") + s.name);
-      const auto openblas = gmacs_.find(std::string("sgemm_openblas/") + s.name);
-      const auto onednn = gmacs_.find(std::string("sgemm_onednn/") + s.name);
-      const auto two = gmacs_.find(std::string("tla_step_two_threads/") + s.name);
-      if (step == gmacs_.end() || openblas == gmacs_.end() || onednn == gmacs_.end()) continue;
-      const double peak = std::max(openblas->second, onednn->second);
-      std::printf("%-10s %9.3f %11.1f %15.1f %14.1f %8.1f%%", s.name, tla_step_macs(s) * 1e-9, step->second,
-                  openblas->second, onednn->second, 100.0 * step->second / peak);
+      const std::string suffix = std::string("/") + s.name;
+      const auto step = gmacs_.find("tla_step" + suffix);
+      const auto openblas = gmacs_.find("gemm_openblas" + suffix);
+      const auto sgemm = gmacs_.find("gemm_onednn_sgemm" + suffix);
+      const auto matmul = gmacs_.find("gemm_onednn_matmul" + suffix);
+      const auto by_shape = gmacs_.find("gemm_by_shape" + suffix);
+      const auto two = gmacs_.find("tla_step_two_threads" + suffix);
+      if (step == gmacs_.end() || openblas == gmacs_.end() || sgemm == gmacs_.end() || matmul == gmacs_.end() ||
+          by_shape == gmacs_.end()) {
+        continue;
+      }
+      const double fastest = std::max({openblas->second, sgemm->second, matmul->second});
+      std::printf("%-10s %9.3f %11.1f %9.1f %8.1f %8.1f %8.1f %8.1f%%", s.name, tla_step_macs(s) * 1e-9, step->second,
+                  openblas->second, sgemm->second, matmul->second, by_shape->second, 100.0 * step->second / fastest);
       if (two != gmacs_.end()) std::printf(" %17.1f %8.2fx", two->second, two->second / step->second);
       std::printf("\n");
     }
-    std::printf("fraction: the TLA step's GMAC/s over the faster GEMM's\n");
+    std::printf(
+        "GMAC/s on the TLA step's products: OpenBLAS, oneDNN's sgemm and matmul each on all of them, and\n"
+        "by shape, each on the library nn/gemm picks. fraction: the TLA step's over the fastest single library's\n");
     for (const Shape& s : kShapes) {
       const auto packed = milliseconds_.find(std::string("actor_inference/") + s.name);
       const auto gemv = milliseconds_.find(std::string("actor_inference_gemv/") + s.name);
@@ -421,6 +428,59 @@ void compare_with_torch(const std::map<std::string, double>& ran) {
   std::printf("(medians over the rounds; the ratio is the median of each round's ratio)\n");
 }
 
+// Each distinct product of a TLA step on each library, in alternation (the VM's speed drifts),
+// the best of 15 bursts of about 2 ms: the evidence for nn/gemm's choice by shape.
+void report_products_by_library() {
+  constexpr tla::GemmLibrary kLibraries[] = {tla::GemmLibrary::kOpenBlas, tla::GemmLibrary::kOneDnnSgemm,
+                                             tla::GemmLibrary::kOneDnnMatmul};
+  using tla::Transpose;
+  struct Product {
+    const char* kind;
+    Transpose op_a, op_b;
+    tla::Matrix a, b;
+  };
+  std::printf("\nEach product of a TLA step on each library, us (best of 15 bursts in alternation), * = nn/gemm's pick:\n"
+              "%-9s %-9s %-15s %10s %10s %10s\n", "shape", "product", "m x k x n", "OpenBLAS", "sgemm", "matmul");
+  tla::Rng rng(9);
+  for (const Shape& shape : kShapes) {
+    std::set<std::tuple<int, int, int>> seen;
+    for (const NetworkPasses& n : tla_step_passes(shape)) {
+      for (std::size_t l = 0; l + 1 < n.sizes.size(); ++l) {
+        const int in = n.sizes[l], out = n.sizes[l + 1];
+        std::vector<Product> products = {
+            {"forward", Transpose::kNo, Transpose::kNo, random_matrix(out, in, rng), random_matrix(in, kBatch, rng)},
+            {"dW", Transpose::kNo, Transpose::kYes, random_matrix(out, kBatch, rng), random_matrix(in, kBatch, rng)},
+            {"dX", Transpose::kYes, Transpose::kNo, random_matrix(out, in, rng), random_matrix(out, kBatch, rng)}};
+        for (int kind = 0; kind < 3; ++kind) {
+          if (!seen.insert({kind, in, out}).second) continue;
+          const Product& p = products[kind];
+          const Eigen::Index m = p.op_a == Transpose::kNo ? p.a.rows() : p.a.cols();
+          const Eigen::Index k = p.op_a == Transpose::kNo ? p.a.cols() : p.a.rows();
+          const Eigen::Index cols = p.op_b == Transpose::kNo ? p.b.cols() : p.b.rows();
+          const double macs = static_cast<double>(m) * k * cols;
+          const int burst = std::max(2, static_cast<int>(6e7 / macs));
+          double best[3] = {1e30, 1e30, 1e30};
+          tla::Matrix c;
+          for (int round = 0; round < 15; ++round) {
+            for (int i = 0; i < 3; ++i) {
+              const auto start = std::chrono::steady_clock::now();
+              for (int r = 0; r < burst; ++r) tla::gemm(p.a, p.op_a, p.b, p.op_b, c, kLibraries[i]);
+              const std::chrono::duration<double, std::micro> took = std::chrono::steady_clock::now() - start;
+              best[i] = std::min(best[i], took.count() / burst);
+            }
+          }
+          const tla::GemmLibrary pick = tla::gemm_library(p.a, p.op_a, p.b, p.op_b);
+          const std::string dims = std::to_string(m) + "x" + std::to_string(k) + "x" + std::to_string(cols);
+          std::printf("%-9s %-9s %-15s", shape.name, p.kind, dims.c_str());
+          for (int i = 0; i < 3; ++i) std::printf(" %9.1f%s", best[i], kLibraries[i] == pick ? "*" : " ");
+          std::printf("\n");
+        }
+      }
+    }
+  }
+  std::fflush(stdout);
+}
+
 double peak_resident_mib() {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
@@ -475,13 +535,16 @@ int main(int argc, char** argv) {
     add("gate_update" + suffix, gate_update, shape);
     add("tla_step" + suffix, tla_step, shape, false);
     add("tla_step_two_threads" + suffix, tla_step, shape, true);
-    add("sgemm_openblas" + suffix, gemm, shape, GemmLibrary::kOpenBlas);
-    add("sgemm_onednn" + suffix, gemm, shape, GemmLibrary::kOneDnn);
+    add("gemm_openblas" + suffix, gemm, shape, GemmChoice{false, tla::GemmLibrary::kOpenBlas});
+    add("gemm_onednn_sgemm" + suffix, gemm, shape, GemmChoice{false, tla::GemmLibrary::kOneDnnSgemm});
+    add("gemm_onednn_matmul" + suffix, gemm, shape, GemmChoice{false, tla::GemmLibrary::kOneDnnMatmul});
+    add("gemm_by_shape" + suffix, gemm, shape, GemmChoice{true, tla::GemmLibrary::kOneDnnSgemm});
   }
   benchmark::Initialize(&argc, argv);
   SummaryReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
   reporter.print();
+  if (std::getenv("TLA_SKIP_PRODUCTS") == nullptr) report_products_by_library();
   if (std::getenv("TLA_SKIP_TORCH") == nullptr) compare_with_torch(reporter.milliseconds());
   if (std::getenv("TLA_SKIP_MEMORY") == nullptr) report_replay_memory();
   return 0;

@@ -1,10 +1,13 @@
 #include "tla_core/nn/gemm.h"
 
+#include <cblas.h>
 #include <omp.h>
 
-#include <oneapi/dnnl/dnnl.h>
+#include <oneapi/dnnl/dnnl.hpp>
 
+#include <map>
 #include <string>
+#include <tuple>
 
 #include "tla_core/common/error.h"
 
@@ -24,9 +27,93 @@ void use_one_openmp_thread() {
 Eigen::Index rows(const Matrix& m, Transpose op) { return op == Transpose::kNo ? m.rows() : m.cols(); }
 Eigen::Index cols(const Matrix& m, Transpose op) { return op == Transpose::kNo ? m.cols() : m.rows(); }
 
-}  // namespace
+// A product in the libraries' row-major terms: c[m x n] = op(a)[m x k] · op(b)[k x n]. Our
+// column-major c = op(a) · op(b) is the row-major cᵀ = op(b)ᵀ · op(a)ᵀ on the same buffers.
+struct RowMajorProduct {
+  bool transpose_a, transpose_b;
+  dnnl::memory::dim m, n, k;
+  const float* a;
+  const float* b;
+  float* c;
+  dnnl::memory::dim lda() const { return transpose_a ? m : k; }
+  dnnl::memory::dim ldb() const { return transpose_b ? k : n; }
+};
 
-void gemm(const Matrix& a, Transpose op_a, const Matrix& b, Transpose op_b, Matrix& c) {
+// A product this narrow is an output layer's (forward, weight gradient) or a small input's
+// (input gradient); OpenBLAS's kernels run those 1.2-5x faster than oneDNN's.
+constexpr dnnl::memory::dim kNarrow = 8;
+
+GemmLibrary library_for(const RowMajorProduct& p) {
+  if (p.n <= kNarrow) return GemmLibrary::kOpenBlas;
+  // The input gradient, dX = dY · W: oneDNN's matmul (its brgemm kernels) runs it 1.3x faster
+  // than its own sgemm. For the forward and the weight-gradient products sgemm is as fast.
+  if (!p.transpose_a && p.transpose_b) return GemmLibrary::kOneDnnMatmul;
+  return GemmLibrary::kOneDnnSgemm;
+}
+
+// oneDNN matmul primitives, one per shape and per thread (a primitive takes ~0.1 ms to make;
+// a network's passes use a few dozen shapes, over and over).
+class MatmulCache {
+ public:
+  void run(const RowMajorProduct& p) {
+    const Key key{p.transpose_a, p.transpose_b, p.m, p.n, p.k};
+    auto it = entries_.find(key);
+    if (it == entries_.end()) it = entries_.emplace(key, make(p)).first;
+    Entry& e = it->second;
+    e.a.set_data_handle(const_cast<float*>(p.a));
+    e.b.set_data_handle(const_cast<float*>(p.b));
+    e.c.set_data_handle(p.c);
+    e.matmul.execute(stream_, {{DNNL_ARG_SRC, e.a}, {DNNL_ARG_WEIGHTS, e.b}, {DNNL_ARG_DST, e.c}});
+  }
+
+ private:
+  using Key = std::tuple<bool, bool, dnnl::memory::dim, dnnl::memory::dim, dnnl::memory::dim>;
+  struct Entry {
+    dnnl::matmul matmul;
+    dnnl::memory a, b, c;
+  };
+
+  Entry make(const RowMajorProduct& p) const {
+    using dnnl::memory;
+    const memory::desc a({p.m, p.k}, memory::data_type::f32,
+                         p.transpose_a ? memory::dims{1, p.m} : memory::dims{p.k, 1});
+    const memory::desc b({p.k, p.n}, memory::data_type::f32,
+                         p.transpose_b ? memory::dims{1, p.k} : memory::dims{p.n, 1});
+    const memory::desc c({p.m, p.n}, memory::data_type::f32, memory::dims{p.n, 1});
+    const dnnl::matmul::primitive_desc description(dnnl::matmul::desc(a, b, c), engine_);
+    return {dnnl::matmul(description), memory(a, engine_, DNNL_MEMORY_NONE), memory(b, engine_, DNNL_MEMORY_NONE),
+            memory(c, engine_, DNNL_MEMORY_NONE)};
+  }
+
+  dnnl::engine engine_{dnnl::engine::kind::cpu, 0};
+  dnnl::stream stream_{engine_};
+  std::map<Key, Entry> entries_;
+};
+
+void run(const RowMajorProduct& p, GemmLibrary library) {
+  switch (library) {
+    case GemmLibrary::kOpenBlas:
+      cblas_sgemm(CblasRowMajor, p.transpose_a ? CblasTrans : CblasNoTrans, p.transpose_b ? CblasTrans : CblasNoTrans,
+                  static_cast<int>(p.m), static_cast<int>(p.n), static_cast<int>(p.k), 1.0f, p.a,
+                  static_cast<int>(p.lda()), p.b, static_cast<int>(p.ldb()), 0.0f, p.c, static_cast<int>(p.n));
+      return;
+    case GemmLibrary::kOneDnnMatmul: {
+      thread_local MatmulCache cache;
+      cache.run(p);
+      return;
+    }
+    case GemmLibrary::kOneDnnSgemm: {
+      const dnnl_status_t status = dnnl_sgemm(p.transpose_a ? 'T' : 'N', p.transpose_b ? 'T' : 'N', p.m, p.n, p.k, 1.0f,
+                                              p.a, p.lda(), p.b, p.ldb(), 0.0f, p.c, p.n);
+      if (status != dnnl_success) {
+        throw InvalidInput("gemm: oneDNN sgemm failed with status " + std::to_string(static_cast<int>(status)));
+      }
+      return;
+    }
+  }
+}
+
+RowMajorProduct row_major(const Matrix& a, Transpose op_a, const Matrix& b, Transpose op_b, Matrix& c) {
   // c is resized and written while a and b are read.
   if (&c == &a || &c == &b) throw InvalidInput("gemm: expected an output that is neither input");
   const Eigen::Index m = rows(a, op_a), k = cols(a, op_a), n = cols(b, op_b);
@@ -35,23 +122,34 @@ void gemm(const Matrix& a, Transpose op_a, const Matrix& b, Transpose op_b, Matr
                        std::to_string(rows(b, op_b)));
   }
   c.resize(m, n);
+  return {op_b == Transpose::kYes, op_a == Transpose::kYes, n, m, k, b.data(), a.data(), c.data()};
+}
+
+}  // namespace
+
+void gemm(const Matrix& a, Transpose op_a, const Matrix& b, Transpose op_b, Matrix& c, GemmLibrary library) {
+  const RowMajorProduct p = row_major(a, op_a, b, op_b, c);
   if (c.size() == 0) return;
-  if (k == 0) {
+  if (p.k == 0) {
     c.setZero();
     return;
   }
   use_one_openmp_thread();
-  // oneDNN's sgemm is row-major: a column-major m x n product is the row-major n x m product
-  // op(b)ᵀ · op(a)ᵀ, whose operands are the same buffers read row-major.
-  const char trans_a = op_a == Transpose::kNo ? 'N' : 'T';
-  const char trans_b = op_b == Transpose::kNo ? 'N' : 'T';
-  const dnnl_status_t status =
-      dnnl_sgemm(trans_b, trans_a, n, m, k, 1.0f, b.data(), b.rows(), a.data(), a.rows(), 0.0f, c.data(), c.rows());
-  if (status != dnnl_success) {
-    throw InvalidInput("gemm: oneDNN sgemm failed with status " + std::to_string(static_cast<int>(status)) +
-                       " on a " + std::to_string(m) + "x" + std::to_string(k) + " by " + std::to_string(k) + "x" +
-                       std::to_string(n) + " product");
+  try {
+    run(p, library);
+  } catch (const dnnl::error& e) {
+    throw InvalidInput("gemm: oneDNN failed (" + std::string(e.what()) + ") on a " + std::to_string(p.n) + "x" +
+                       std::to_string(p.k) + " by " + std::to_string(p.k) + "x" + std::to_string(p.m) + " product");
   }
+}
+
+void gemm(const Matrix& a, Transpose op_a, const Matrix& b, Transpose op_b, Matrix& c) {
+  gemm(a, op_a, b, op_b, c, gemm_library(a, op_a, b, op_b));
+}
+
+GemmLibrary gemm_library(const Matrix& a, Transpose op_a, const Matrix& b, Transpose op_b) {
+  return library_for({op_b == Transpose::kYes, op_a == Transpose::kYes, cols(b, op_b), rows(a, op_a), cols(a, op_a),
+                      nullptr, nullptr, nullptr});
 }
 
 }  // namespace tla

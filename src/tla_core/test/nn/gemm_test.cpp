@@ -39,6 +39,60 @@ TEST(Gemm, AllFourTranspositionsMatchTheProduct) {
   }
 }
 
+constexpr GemmLibrary kLibraries[] = {GemmLibrary::kOneDnnSgemm, GemmLibrary::kOneDnnMatmul, GemmLibrary::kOpenBlas};
+
+// Wide and narrow (a dimension under the choice's threshold of 8), so every library runs on
+// every layout, as the choice by shape may send it.
+TEST(Gemm, EveryLibraryMatchesTheProductInEveryTransposition) {
+  for (const Eigen::Index m : {Eigen::Index{37}, Eigen::Index{3}}) {
+    const Eigen::Index k = 53, n = 29;
+    for (const GemmLibrary library : kLibraries) {
+      for (const Transpose op_a : {Transpose::kNo, Transpose::kYes}) {
+        for (const Transpose op_b : {Transpose::kNo, Transpose::kYes}) {
+          const Matrix a = op_a == Transpose::kNo ? random(m, k, 1) : random(k, m, 1);
+          const Matrix b = op_b == Transpose::kNo ? random(k, n, 2) : random(n, k, 2);
+          Matrix c;
+          gemm(a, op_a, b, op_b, c, library);
+          ASSERT_EQ(c.rows(), m);
+          ASSERT_EQ(c.cols(), n);
+          EXPECT_LT((c - reference(a, op_a, b, op_b)).cwiseAbs().maxCoeff(), 1e-4f)
+              << "library " << static_cast<int>(library) << " m " << m << " op_a " << (op_a == Transpose::kYes)
+              << " op_b " << (op_b == Transpose::kYes);
+        }
+      }
+    }
+  }
+}
+
+// The choice measured in docs/benchmarks.md, for a 400-300 layer on a batch of 256: OpenBLAS for
+// an output layer's products and a small input's gradient, oneDNN's matmul for the input
+// gradient, its sgemm for the rest.
+TEST(Gemm, LibraryIsChosenByShape) {
+  const Matrix w = random(300, 400, 3), x = random(400, 256, 4), dy = random(300, 256, 5);
+  EXPECT_EQ(gemm_library(w, Transpose::kNo, x, Transpose::kNo), GemmLibrary::kOneDnnSgemm);    // forward
+  EXPECT_EQ(gemm_library(dy, Transpose::kNo, x, Transpose::kYes), GemmLibrary::kOneDnnSgemm);  // dW
+  EXPECT_EQ(gemm_library(w, Transpose::kYes, dy, Transpose::kNo), GemmLibrary::kOneDnnMatmul);  // dX
+  const Matrix out = random(2, 300, 6), dout = random(2, 256, 7), h = random(300, 256, 8);
+  EXPECT_EQ(gemm_library(out, Transpose::kNo, h, Transpose::kNo), GemmLibrary::kOpenBlas);     // forward
+  EXPECT_EQ(gemm_library(dout, Transpose::kNo, h, Transpose::kYes), GemmLibrary::kOpenBlas);   // dW
+  const Matrix first = random(400, 4, 9), dfirst = random(400, 256, 10);
+  EXPECT_EQ(gemm_library(first, Transpose::kYes, dfirst, Transpose::kNo), GemmLibrary::kOpenBlas);  // dX
+}
+
+// oneDNN's matmul keeps a primitive per shape and points it at each call's buffers: a second
+// product of the same shape must read its own operands, not the first call's.
+TEST(Gemm, MatmulOfARepeatedShapeReadsItsOwnOperands) {
+  const Matrix w1 = random(300, 400, 11), w2 = random(300, 400, 12), dy1 = random(300, 256, 13),
+               dy2 = random(300, 256, 14);
+  Matrix first, second, again;
+  gemm(w1, Transpose::kYes, dy1, Transpose::kNo, first, GemmLibrary::kOneDnnMatmul);
+  gemm(w2, Transpose::kYes, dy2, Transpose::kNo, second, GemmLibrary::kOneDnnMatmul);
+  EXPECT_LT((first - reference(w1, Transpose::kYes, dy1, Transpose::kNo)).cwiseAbs().maxCoeff(), 1e-3f);
+  EXPECT_LT((second - reference(w2, Transpose::kYes, dy2, Transpose::kNo)).cwiseAbs().maxCoeff(), 1e-3f);
+  gemm(w1, Transpose::kYes, dy1, Transpose::kNo, again, GemmLibrary::kOneDnnMatmul);
+  EXPECT_EQ(first, again);
+}
+
 TEST(Gemm, NetworkShapesMatchTheProduct) {
   // A 400-300 layer's forward product on a batch of 256, and a single-output layer's.
   const Matrix w = random(300, 400, 3), x = random(400, 256, 4), v = random(1, 300, 5);
@@ -82,18 +136,22 @@ TEST(Gemm, AnOutputThatIsAnInputIsRejected) {
   EXPECT_EQ(a, before);  // untouched
 }
 
-// Sync mode's bit-for-bit guarantee needs the same bits whichever thread computes a product.
-TEST(Gemm, SameBitsOnAnotherThread) {
-  const Matrix a = random(300, 400, 10), b = random(400, 256, 11);
+void expect_same_bits_on_another_thread(const Matrix& a, Transpose op_a, const Matrix& b, Transpose op_b) {
   Matrix here, there;
-  gemm(a, Transpose::kYes, a, Transpose::kNo, here);  // 400 x 400
-  std::thread other([&] { gemm(a, Transpose::kYes, a, Transpose::kNo, there); });
+  gemm(a, op_a, b, op_b, here);
+  std::thread other([&] { gemm(a, op_a, b, op_b, there); });
   other.join();
   EXPECT_EQ(here, there);
-  gemm(a, Transpose::kNo, b, Transpose::kNo, here);
-  std::thread again([&] { gemm(a, Transpose::kNo, b, Transpose::kNo, there); });
-  again.join();
-  EXPECT_EQ(here, there);
+}
+
+// Sync mode's bit-for-bit guarantee needs the same bits whichever thread computes a product.
+TEST(Gemm, SameBitsOnAnotherThread) {
+  const Matrix a = random(300, 400, 10), b = random(400, 256, 11), dy = random(300, 256, 15),
+               v = random(1, 300, 16), h = random(300, 256, 17);
+  expect_same_bits_on_another_thread(a, Transpose::kYes, a, Transpose::kNo);  // 400 x 400
+  expect_same_bits_on_another_thread(a, Transpose::kNo, b, Transpose::kNo);   // forward: sgemm
+  expect_same_bits_on_another_thread(a, Transpose::kYes, dy, Transpose::kNo);  // input gradient: matmul
+  expect_same_bits_on_another_thread(v, Transpose::kNo, h, Transpose::kNo);   // output layer: OpenBLAS
 }
 
 }  // namespace

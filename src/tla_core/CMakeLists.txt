@@ -16,7 +16,7 @@ find_package(mujoco REQUIRED)
 find_package(box2d REQUIRED)
 find_package(Threads REQUIRED)
 find_package(OpenSSL REQUIRED)
-# oneDNN's sgemm for the networks' products; its threads are OpenMP's, which gemm.cpp limits
+# oneDNN (sgemm and matmul) for most of the networks' products; its threads are OpenMP's, which gemm.cpp limits
 # (the library only: no source is compiled with -fopenmp).
 find_library(DNNL_LIBRARY NAMES dnnl REQUIRED)
 find_path(DNNL_INCLUDE_DIR oneapi/dnnl/dnnl.h REQUIRED)
@@ -74,7 +74,7 @@ add_library(tla_core
   src/run/components.cpp
   src/run/trainer.cpp)
 target_include_directories(tla_core PUBLIC include PRIVATE ${DNNL_INCLUDE_DIR})
-# The networks' products go through nn/gemm (oneDNN); Eigen's remaining products go to OpenBLAS
+# The networks' products go through nn/gemm (oneDNN or OpenBLAS by shape); Eigen's remaining products go to OpenBLAS
 # (4x plain Eigen on this machine). Every translation unit must agree on EIGEN_USE_BLAS, hence PUBLIC.
 target_compile_definitions(tla_core PUBLIC EIGEN_USE_BLAS)
 # GCC 12 reports a false -Wmaybe-uninitialized inside its AVX-512 intrinsics when inlining Eigen.

@@ -429,7 +429,8 @@ void compare_with_torch(const std::map<std::string, double>& ran) {
 }
 
 // Each distinct product of a TLA step on each library, in alternation (the VM's speed drifts),
-// the best of 15 bursts of about 2 ms: the evidence for nn/gemm's choice by shape.
+// the best of 15 bursts of at least 60 million multiply-accumulates (1-7 ms): the evidence for
+// nn/gemm's choice by shape.
 void report_products_by_library() {
   constexpr tla::GemmLibrary kLibraries[] = {tla::GemmLibrary::kOpenBlas, tla::GemmLibrary::kOneDnnSgemm,
                                              tla::GemmLibrary::kOneDnnMatmul};
@@ -452,7 +453,8 @@ void report_products_by_library() {
             {"dW", Transpose::kNo, Transpose::kYes, random_matrix(out, kBatch, rng), random_matrix(in, kBatch, rng)},
             {"dX", Transpose::kYes, Transpose::kNo, random_matrix(out, in, rng), random_matrix(out, kBatch, rng)}};
         for (int kind = 0; kind < 3; ++kind) {
-          if (!seen.insert({kind, in, out}).second) continue;
+          const bool computed = kind != 2 || l > 0 || n.input_backward > 0;  // a first layer's dX only for the actor's loss
+          if (!computed || !seen.insert({kind, in, out}).second) continue;
           const Product& p = products[kind];
           const Eigen::Index m = p.op_a == Transpose::kNo ? p.a.rows() : p.a.cols();
           const Eigen::Index k = p.op_a == Transpose::kNo ? p.a.cols() : p.a.rows();
@@ -518,7 +520,13 @@ void report_replay_memory() {
 
 template <typename Fn, typename... Args>
 void add(const std::string& name, Fn fn, const Args&... args) {
-  benchmark::RegisterBenchmark(name.c_str(), fn, args...)->Repetitions(3)->ReportAggregatesOnly(true)->Unit(benchmark::kMicrosecond);
+  // Wall time, also for the rates: the two-thread step's main thread sleeps while the helper works,
+  // so its CPU time would overstate the step's speed.
+  benchmark::RegisterBenchmark(name.c_str(), fn, args...)
+      ->Repetitions(3)
+      ->ReportAggregatesOnly(true)
+      ->UseRealTime()
+      ->Unit(benchmark::kMicrosecond);
 }
 
 }  // namespace

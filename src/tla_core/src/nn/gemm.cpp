@@ -39,20 +39,21 @@ struct RowMajorProduct {
   dnnl::memory::dim ldb() const { return transpose_b ? k : n; }
 };
 
-// A product this narrow is an output layer's (forward, weight gradient) or a small input's
-// (input gradient); OpenBLAS's kernels run those 1.2-5x faster than oneDNN's.
+// An output of this few rows (columns in the row-major terms) is an output layer's forward
+// product or weight gradient, or a small input's gradient: OpenBLAS runs most of those 1.2-5x
+// faster than oneDNN, and the rest within 15 % (a 1-output layer's weight gradient).
 constexpr dnnl::memory::dim kNarrow = 8;
 
 GemmLibrary library_for(const RowMajorProduct& p) {
   if (p.n <= kNarrow) return GemmLibrary::kOpenBlas;
   // The input gradient, dX = dY · W: oneDNN's matmul (its brgemm kernels) runs it 1.3x faster
-  // than its own sgemm. For the forward and the weight-gradient products sgemm is as fast.
+  // than its own sgemm. On the forward and weight-gradient products sgemm is the faster.
   if (!p.transpose_a && p.transpose_b) return GemmLibrary::kOneDnnMatmul;
   return GemmLibrary::kOneDnnSgemm;
 }
 
-// oneDNN matmul primitives, one per shape and per thread (a primitive takes ~0.1 ms to make;
-// a network's passes use a few dozen shapes, over and over).
+// oneDNN matmul primitives, one per shape and per thread, made on first use: a network's
+// passes repeat a few dozen shapes.
 class MatmulCache {
  public:
   void run(const RowMajorProduct& p) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <thread>
+#include <utility>
 
 #include "tla_core/common/error.h"
 
@@ -43,9 +44,10 @@ constexpr GemmLibrary kLibraries[] = {GemmLibrary::kOneDnnSgemm, GemmLibrary::kO
 
 // Wide and narrow (a dimension under the choice's threshold of 8), so every library runs on
 // every layout, as the choice by shape may send it.
+// Inner dimensions of 1 and 2 too: an output layer's input gradient.
 TEST(Gemm, EveryLibraryMatchesTheProductInEveryTransposition) {
-  for (const Eigen::Index m : {Eigen::Index{37}, Eigen::Index{3}}) {
-    const Eigen::Index k = 53, n = 29;
+  for (const auto& [m, k] : {std::pair<Eigen::Index, Eigen::Index>{37, 53}, {3, 53}, {37, 1}, {37, 2}}) {
+    const Eigen::Index n = 29;
     for (const GemmLibrary library : kLibraries) {
       for (const Transpose op_a : {Transpose::kNo, Transpose::kYes}) {
         for (const Transpose op_b : {Transpose::kNo, Transpose::kYes}) {
@@ -56,7 +58,7 @@ TEST(Gemm, EveryLibraryMatchesTheProductInEveryTransposition) {
           ASSERT_EQ(c.rows(), m);
           ASSERT_EQ(c.cols(), n);
           EXPECT_LT((c - reference(a, op_a, b, op_b)).cwiseAbs().maxCoeff(), 1e-4f)
-              << "library " << static_cast<int>(library) << " m " << m << " op_a " << (op_a == Transpose::kYes)
+              << "library " << static_cast<int>(library) << " m " << m << " k " << k << " op_a " << (op_a == Transpose::kYes)
               << " op_b " << (op_b == Transpose::kYes);
         }
       }
@@ -77,6 +79,40 @@ TEST(Gemm, LibraryIsChosenByShape) {
   EXPECT_EQ(gemm_library(dout, Transpose::kNo, h, Transpose::kYes), GemmLibrary::kOpenBlas);   // dW
   const Matrix first = random(400, 4, 9), dfirst = random(400, 256, 10);
   EXPECT_EQ(gemm_library(first, Transpose::kYes, dfirst, Transpose::kNo), GemmLibrary::kOpenBlas);  // dX
+  // The threshold: an output of 8 rows (Ant's actor) is narrow, one of 9 is not.
+  EXPECT_EQ(gemm_library(random(8, 300, 11), Transpose::kNo, h, Transpose::kNo), GemmLibrary::kOpenBlas);
+  EXPECT_EQ(gemm_library(random(9, 300, 12), Transpose::kNo, h, Transpose::kNo), GemmLibrary::kOneDnnSgemm);
+}
+
+// gemm without a library runs the one gemm_library names: the same bits as asking for it. The
+// shapes are ones on which the libraries round differently (with inner dimensions up to about
+// 300 the three often agree to the bit), so the wrong library would show.
+TEST(Gemm, RunsOnTheLibraryItPicks) {
+  const Matrix w = random(300, 400, 13), x = random(400, 256, 14), tall = random(1000, 300, 15),
+               dy = random(1000, 256, 16), v = random(2, 300, 17), h = random(300, 256, 18);
+  struct Case {
+    const Matrix& a;
+    Transpose op_a;
+    const Matrix& b;
+    Transpose op_b;
+    GemmLibrary expected;
+  };
+  const Case cases[] = {{w, Transpose::kNo, x, Transpose::kNo, GemmLibrary::kOneDnnSgemm},
+                        {tall, Transpose::kYes, dy, Transpose::kNo, GemmLibrary::kOneDnnMatmul},
+                        {v, Transpose::kNo, h, Transpose::kNo, GemmLibrary::kOpenBlas}};
+  for (const Case& c : cases) {
+    ASSERT_EQ(gemm_library(c.a, c.op_a, c.b, c.op_b), c.expected);
+    Matrix picked, asked;
+    gemm(c.a, c.op_a, c.b, c.op_b, picked);
+    gemm(c.a, c.op_a, c.b, c.op_b, asked, c.expected);
+    EXPECT_EQ(picked, asked) << "library " << static_cast<int>(c.expected);
+    for (const GemmLibrary other : kLibraries) {
+      if (other == c.expected) continue;
+      Matrix elsewhere;
+      gemm(c.a, c.op_a, c.b, c.op_b, elsewhere, other);
+      EXPECT_NE(picked, elsewhere) << "libraries " << static_cast<int>(c.expected) << " and " << static_cast<int>(other);
+    }
+  }
 }
 
 // oneDNN's matmul keeps a primitive per shape and points it at each call's buffers: a second
@@ -149,6 +185,7 @@ TEST(Gemm, SameBitsOnAnotherThread) {
   const Matrix a = random(300, 400, 10), b = random(400, 256, 11), dy = random(300, 256, 15),
                v = random(1, 300, 16), h = random(300, 256, 17);
   expect_same_bits_on_another_thread(a, Transpose::kYes, a, Transpose::kNo);  // 400 x 400
+  // One product on each library (RunsOnTheLibraryItPicks checks the picks).
   expect_same_bits_on_another_thread(a, Transpose::kNo, b, Transpose::kNo);   // forward: sgemm
   expect_same_bits_on_another_thread(a, Transpose::kYes, dy, Transpose::kNo);  // input gradient: matmul
   expect_same_bits_on_another_thread(v, Transpose::kNo, h, Transpose::kNo);   // output layer: OpenBLAS

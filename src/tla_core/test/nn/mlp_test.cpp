@@ -23,12 +23,12 @@ double loss(const Mlp& net, const Matrix& x, const Matrix& c) {
   return static_cast<double>((net.forward(x).array() * c.array()).sum());
 }
 
-void check_gradients(OutputActivation output) {
+void check_gradients(const std::vector<int>& sizes, OutputActivation output) {
   Rng rng(5);
-  Mlp net({4, 6, 5, 3}, output, 2.0f);
+  Mlp net(sizes, output, 2.0f);
   net.init_uniform(rng);
-  Matrix x = Matrix::Random(4, 7);
-  Matrix c = Matrix::Random(3, 7);
+  Matrix x = Matrix::Random(sizes.front(), 7);
+  Matrix c = Matrix::Random(sizes.back(), 7);
   Mlp::Trace trace;
   net.forward(x, trace);
   MlpGradients grads = net.zero_gradients();
@@ -80,8 +80,18 @@ void check_gradients(OutputActivation output) {
 
 }  // namespace
 
-TEST(Mlp, LinearOutputGradientsMatchFiniteDifferences) { check_gradients(OutputActivation::kLinear); }
-TEST(Mlp, TanhOutputGradientsMatchFiniteDifferences) { check_gradients(OutputActivation::kTanh); }
+// Small layers, whose products all run on OpenBLAS (nn/gemm picks by shape), and layers wide
+// enough for oneDNN's sgemm and matmul.
+const std::vector<int> kNarrowLayers = {4, 6, 5, 3}, kWideLayers = {4, 16, 12, 1};
+
+TEST(Mlp, LinearOutputGradientsMatchFiniteDifferences) {
+  check_gradients(kNarrowLayers, OutputActivation::kLinear);
+  check_gradients(kWideLayers, OutputActivation::kLinear);
+}
+TEST(Mlp, TanhOutputGradientsMatchFiniteDifferences) {
+  check_gradients(kNarrowLayers, OutputActivation::kTanh);
+  check_gradients(kWideLayers, OutputActivation::kTanh);
+}
 
 TEST(Mlp, ForwardComputesReluLayersAndScaledTanh) {
   Mlp net({2, 2, 1}, OutputActivation::kTanh, 3.0f);

@@ -21,6 +21,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <set>
 #include <tuple>
 #include <string>
@@ -225,12 +226,8 @@ void tla_step(benchmark::State& state, Shape shape, bool two_threads) {
 // products of a TLA step (tla_step_passes), and nn/gemm as the networks call it, each product
 // on the library it picks by shape: the forward product Y = W X, the weight gradient dW = dY Xᵀ
 // and the input gradient dX = Wᵀ dY.
-struct GemmChoice {
-  bool by_shape;
-  tla::GemmLibrary library;
-};
-
-void gemm(benchmark::State& state, Shape shape, GemmChoice choice) {
+// No library: each product on the one nn/gemm picks.
+void gemm(benchmark::State& state, Shape shape, std::optional<tla::GemmLibrary> library) {
   tla::Rng rng(7);
   struct Layer {
     tla::Matrix w, x, y, dy, dw, dx;
@@ -245,12 +242,12 @@ void gemm(benchmark::State& state, Shape shape, GemmChoice choice) {
                         n.weight_backward, n.weight_backward * (l == 0 ? 0 : 1) + n.input_backward});
     }
   }
-  const auto product = [&choice](const tla::Matrix& a, tla::Transpose op_a, const tla::Matrix& b,
-                                 tla::Transpose op_b, tla::Matrix& c) {
-    if (choice.by_shape) {
-      tla::gemm(a, op_a, b, op_b, c);
+  const auto product = [&library](const tla::Matrix& a, tla::Transpose op_a, const tla::Matrix& b,
+                                  tla::Transpose op_b, tla::Matrix& c) {
+    if (library) {
+      tla::gemm(a, op_a, b, op_b, c, *library);
     } else {
-      tla::gemm(a, op_a, b, op_b, c, choice.library);
+      tla::gemm(a, op_a, b, op_b, c);
     }
   };
   using tla::Transpose;
@@ -543,10 +540,11 @@ int main(int argc, char** argv) {
     add("gate_update" + suffix, gate_update, shape);
     add("tla_step" + suffix, tla_step, shape, false);
     add("tla_step_two_threads" + suffix, tla_step, shape, true);
-    add("gemm_openblas" + suffix, gemm, shape, GemmChoice{false, tla::GemmLibrary::kOpenBlas});
-    add("gemm_onednn_sgemm" + suffix, gemm, shape, GemmChoice{false, tla::GemmLibrary::kOneDnnSgemm});
-    add("gemm_onednn_matmul" + suffix, gemm, shape, GemmChoice{false, tla::GemmLibrary::kOneDnnMatmul});
-    add("gemm_by_shape" + suffix, gemm, shape, GemmChoice{true, tla::GemmLibrary::kOneDnnSgemm});
+    using Library = std::optional<tla::GemmLibrary>;
+    add("gemm_openblas" + suffix, gemm, shape, Library(tla::GemmLibrary::kOpenBlas));
+    add("gemm_onednn_sgemm" + suffix, gemm, shape, Library(tla::GemmLibrary::kOneDnnSgemm));
+    add("gemm_onednn_matmul" + suffix, gemm, shape, Library(tla::GemmLibrary::kOneDnnMatmul));
+    add("gemm_by_shape" + suffix, gemm, shape, Library());
   }
   benchmark::Initialize(&argc, argv);
   SummaryReporter reporter;

@@ -114,22 +114,26 @@ void run(const RowMajorProduct& p, GemmLibrary library) {
   }
 }
 
-RowMajorProduct row_major(const Matrix& a, Transpose op_a, const Matrix& b, Transpose op_b, Matrix& c) {
+// The same buffers in the libraries' terms; c is the output's data (null for the choice alone).
+RowMajorProduct describe(const Matrix& a, Transpose op_a, const Matrix& b, Transpose op_b, float* c) {
+  return {op_b == Transpose::kYes, op_a == Transpose::kYes, cols(b, op_b), rows(a, op_a), cols(a, op_a),
+          b.data(), a.data(), c};
+}
+
+// Checks the operands and sizes c for the product.
+RowMajorProduct prepare(const Matrix& a, Transpose op_a, const Matrix& b, Transpose op_b, Matrix& c) {
   // c is resized and written while a and b are read.
   if (&c == &a || &c == &b) throw InvalidInput("gemm: expected an output that is neither input");
-  const Eigen::Index m = rows(a, op_a), k = cols(a, op_a), n = cols(b, op_b);
+  const Eigen::Index k = cols(a, op_a);
   if (rows(b, op_b) != k) {
     throw InvalidInput("gemm: expected op(b) with " + std::to_string(k) + " rows, got " +
                        std::to_string(rows(b, op_b)));
   }
-  c.resize(m, n);
-  return {op_b == Transpose::kYes, op_a == Transpose::kYes, n, m, k, b.data(), a.data(), c.data()};
+  c.resize(rows(a, op_a), cols(b, op_b));
+  return describe(a, op_a, b, op_b, c.data());
 }
 
-}  // namespace
-
-void gemm(const Matrix& a, Transpose op_a, const Matrix& b, Transpose op_b, Matrix& c, GemmLibrary library) {
-  const RowMajorProduct p = row_major(a, op_a, b, op_b, c);
+void multiply(const RowMajorProduct& p, Matrix& c, GemmLibrary library) {
   if (c.size() == 0) return;
   if (p.k == 0) {
     c.setZero();
@@ -144,13 +148,19 @@ void gemm(const Matrix& a, Transpose op_a, const Matrix& b, Transpose op_b, Matr
   }
 }
 
+}  // namespace
+
 void gemm(const Matrix& a, Transpose op_a, const Matrix& b, Transpose op_b, Matrix& c) {
-  gemm(a, op_a, b, op_b, c, gemm_library(a, op_a, b, op_b));
+  const RowMajorProduct p = prepare(a, op_a, b, op_b, c);
+  multiply(p, c, library_for(p));
+}
+
+void gemm(const Matrix& a, Transpose op_a, const Matrix& b, Transpose op_b, Matrix& c, GemmLibrary library) {
+  multiply(prepare(a, op_a, b, op_b, c), c, library);
 }
 
 GemmLibrary gemm_library(const Matrix& a, Transpose op_a, const Matrix& b, Transpose op_b) {
-  return library_for({op_b == Transpose::kYes, op_a == Transpose::kYes, cols(b, op_b), rows(a, op_a), cols(a, op_a),
-                      nullptr, nullptr, nullptr});
+  return library_for(describe(a, op_a, b, op_b, nullptr));
 }
 
 }  // namespace tla

@@ -5,30 +5,27 @@
 //   products alone on OpenBLAS, oneDNN's sgemm, oneDNN's matmul, and nn/gemm's pick by shape.
 // Prints, per shape, the MACs of a TLA step, the MAC/s it achieves and that as a fraction of the
 // fastest library's, and the TLA step on two threads (the learner's default) against one; each
-// product on each library; then PyTorch's time for the same TD3 update on the same shapes, timed
-// in alternation with ours (bench/torch_td3_reference.py, needs python3-torch), and the replay
-// memory of a full learner.
+// product on each library; then PyTorch's time for the same TD3 update and TLA step on the same
+// shapes, timed in alternation with ours on one thread and on two (bench/torch_comparison.cpp),
+// and the replay memory of a full learner.
 //   rosrun tla_core learner_benchmark
 // TLA_SKIP_PRODUCTS=1 skips the table by product, TLA_SKIP_TORCH=1 the PyTorch reference,
 // TLA_SKIP_MEMORY=1 the replay memory.
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
-#include <sys/wait.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <filesystem>
 #include <map>
 #include <optional>
 #include <set>
-#include <tuple>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "tla_core/agents/gate_q.h"
-#include "tla_core/agents/td3.h"
 #include "tla_core/common/flush_denormals.h"
 #include "tla_core/common/rng.h"
 #include "tla_core/common/process.h"
@@ -36,46 +33,18 @@
 #include "tla_core/nn/gemm.h"
 #include "tla_core/nn/mlp.h"
 #include "tla_core/run/train_config.h"
-#include "tla_core/tla/agent_updates.h"
 #include "tla_core/tla/learner.h"
+
+#include "learner_workload.h"
+#include "torch_comparison.h"
 
 namespace {
 
-struct Shape {
-  const char* name;
-  int state_dim;
-  int action_dim;
-};
-const Shape kShapes[] = {{"Pendulum", 3, 1}, {"Hopper", 11, 3}, {"Ant", 111, 8}};
-constexpr int kBatch = 256;
-const std::vector<int> kHidden = {400, 300};
-
-tla::Matrix random_matrix(int rows, int cols, tla::Rng& rng) {
-  tla::Matrix m(rows, cols);
-  for (Eigen::Index i = 0; i < m.size(); ++i) m.data()[i] = static_cast<float>(rng.uniform(-1.0, 1.0));
-  return m;
-}
-
-tla::TransitionBatch random_batch(const Shape& shape, tla::Rng& rng) {
-  tla::TransitionBatch b;
-  b.state = random_matrix(shape.state_dim, kBatch, rng);
-  b.action = random_matrix(shape.action_dim, kBatch, rng);
-  b.next_state = random_matrix(shape.state_dim, kBatch, rng);
-  b.reward = random_matrix(1, kBatch, rng);
-  b.not_done = tla::Matrix::Ones(1, kBatch);
-  for (int i = 0; i < kBatch; ++i) b.choice.push_back(static_cast<int>(rng.uniform_int(2)));
-  return b;
-}
-
-// Updates cycle through several batches: one batch repeated would be fitted ever more closely
-// and drive gradients into denormal floats, which time the CPU's slow path instead of the learner.
-std::vector<tla::TransitionBatch> random_batches(const Shape& shape, tla::Rng& rng) {
-  std::vector<tla::TransitionBatch> batches;
-  for (int i = 0; i < 16; ++i) batches.push_back(random_batch(shape, rng));
-  return batches;
-}
-
-std::vector<int> sizes(int in, int out) { return {in, kHidden[0], kHidden[1], out}; }
+using bench::kBatch;
+using bench::kShapes;
+using bench::random_matrix;
+using bench::Shape;
+using bench::sizes;
 
 // The passes one TLA step runs on each kind of network, on average (an actor and its critic's
 // input gradient are updated every 2nd step). A backward pass for the weights computes every
@@ -168,58 +137,25 @@ void adam_step_denormal(benchmark::State& state, bool flush) {
   }
 }
 
-tla::Td3 make_td3(const Shape& shape, std::uint64_t seed) {
-  tla::Td3Config config;
-  config.hidden = kHidden;
-  return tla::Td3(shape.state_dim, shape.action_dim, 1.0f, config, tla::Rng(seed, "init"), tla::Rng(seed, "noise"));
-}
-
-void td3_update(benchmark::State& state, Shape shape) {
-  tla::Rng rng(2);
-  tla::Td3 td3 = make_td3(shape, 1);
-  const auto batches = random_batches(shape, rng);
-  std::size_t i = 0;
-  for (auto _ : state) td3.update(batches[i++ % batches.size()]);
+// One TD3 update or one TLA step (slow TD3 + gate + fast TD3), on one core or spread over both
+// (the learner's default, parallel_updates).
+void learner_update(benchmark::State& state, Shape shape, bench::LearnerUpdate update, bool two_threads) {
+  bench::LearnerWorkload workload(shape, update, two_threads);
+  workload.warm_up();
+  for (auto _ : state) workload.step();
+  if (update == bench::LearnerUpdate::kTlaStep) {
+    state.counters["GMAC/s"] =
+        benchmark::Counter(tla_step_macs(shape) * 1e-9, benchmark::Counter::kIsIterationInvariantRate);
+  }
 }
 
 void gate_update(benchmark::State& state, Shape shape) {
   tla::Rng rng(3);
-  const tla::Td3 slow = make_td3(shape, 1);
-  tla::GateConfig config;
-  config.hidden = kHidden;
-  tla::GateQ gate(shape.state_dim, shape.action_dim, config, tla::Rng(4));
-  const auto batches = random_batches(shape, rng);
+  const tla::Td3 slow = bench::make_td3(shape, 1);
+  tla::GateQ gate(shape.state_dim, shape.action_dim, bench::gate_config(), tla::Rng(4));
+  const auto batches = bench::random_batches(shape, rng);
   std::size_t i = 0;
   for (auto _ : state) gate.update(batches[i++ % batches.size()], slow);
-}
-
-// One TLA step on the learner's two schedules: the three updates one after the other on one
-// core, or spread over both cores (the learner's default, parallel_updates).
-void tla_step(benchmark::State& state, Shape shape, bool two_threads) {
-  tla::Rng rng(5);
-  tla::Td3 slow = make_td3(shape, 1);
-  tla::Td3 fast = make_td3(shape, 2);
-  tla::GateConfig config;
-  config.hidden = kHidden;
-  tla::GateQ gate(shape.state_dim, shape.action_dim, config, tla::Rng(6));
-  const auto batches = random_batches(shape, rng);
-  tla::WorkerThread helper;
-  std::size_t i = 0;
-  for (auto _ : state) {
-    const tla::TransitionBatch& batch = batches[i++ % batches.size()];
-    tla::AgentUpdates updates;
-    updates.slow = {&slow, &batch};
-    updates.fast = {&fast, &batch};
-    updates.gate = &gate;
-    updates.gate_batch = &batch;
-    updates.gate_bootstrap = &slow;
-    if (two_threads) {
-      tla::run_on_two_threads(updates, helper);
-    } else {
-      tla::run_in_sequence(updates);
-    }
-  }
-  state.counters["GMAC/s"] = benchmark::Counter(tla_step_macs(shape) * 1e-9, benchmark::Counter::kIsIterationInvariantRate);
 }
 
 // The physical limit: each library (OpenBLAS, oneDNN's sgemm, oneDNN's matmul) on exactly the
@@ -323,107 +259,6 @@ class SummaryReporter : public benchmark::ConsoleReporter {
   std::map<std::string, double> gmacs_;
   std::map<std::string, double> milliseconds_;
 };
-
-// Our TD3 update timed the way the PyTorch script times its own: the mean over `iterations`
-// updates (even, so half carry the actor step) after `warmup` untimed ones.
-double our_td3_update_ms(const Shape& shape, int warmup, int iterations) {
-  tla::Rng rng(2);
-  tla::Td3 td3 = make_td3(shape, 1);
-  const auto batches = random_batches(shape, rng);
-  std::size_t i = 0;
-  for (int k = 0; k < warmup; ++k) td3.update(batches[i++ % batches.size()]);
-  const auto start = std::chrono::steady_clock::now();
-  for (int k = 0; k < iterations; ++k) td3.update(batches[i++ % batches.size()]);
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() / iterations;
-}
-
-// The script's time for one shape (one timed run), or a negative value if it failed; `header`
-// receives its description line.
-double torch_td3_update_ms(const std::string& script, const Shape& shape, int warmup, int iterations,
-                           std::string& header) {
-  const std::string command = "python3 '" + script + "' --repetitions 1 --warmup " + std::to_string(warmup) +
-                              " --iterations " + std::to_string(iterations) + " --shapes " + shape.name;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return -1.0;
-  double result = -1.0;
-  char line[512];
-  while (std::fgets(line, sizeof line, pipe) != nullptr) {
-    char name[32];
-    double ms = 0.0;
-    if (std::sscanf(line, "torch_td3_update shape=%31s ms=%lf", name, &ms) == 2) {
-      result = ms;
-    } else if (std::string(line).rfind("torch_td3_reference ", 0) == 0) {
-      header = std::string(line).substr(std::string("torch_td3_reference ").size());
-      if (!header.empty() && header.back() == '\n') header.pop_back();
-    }
-  }
-  const int status = pclose(pipe);
-  if (status == -1 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) return -1.0;
-  return result;
-}
-
-double median(std::vector<double> values) {
-  std::sort(values.begin(), values.end());
-  const std::size_t n = values.size();
-  return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-}
-
-// PyTorch's time for the same TD3 update (bench/torch_td3_reference.py: same shapes, batches of
-// 256, float32, one BLAS thread, as the script inherits this environment), so the learner's
-// speed is read against a common implementation rather than only against sgemm. The VM's speed
-// drifts by up to 2x within an hour, so the two are timed in alternation, ours then PyTorch's,
-// shape by shape for several rounds, and the ratio is the median of the rounds' ratios.
-// `ran` (benchmark name -> ms) only selects the shapes.
-void compare_with_torch(const std::map<std::string, double>& ran) {
-  // Only the shapes whose update ran here (--benchmark_filter may have left some out).
-  std::vector<Shape> shapes;
-  for (const Shape& s : kShapes) {
-    if (ran.count(std::string("td3_update/") + s.name) != 0) shapes.push_back(s);
-  }
-  if (shapes.empty()) return;
-  const std::string script = TLA_TORCH_REFERENCE;
-  if (!std::filesystem::exists(script)) {
-    std::printf("\nPyTorch reference skipped: %s not found\n", script.c_str());
-    return;
-  }
-  // Looked up without importing it (an import takes seconds), so a missing torch gives one line
-  // here instead of the script's failure.
-  const int found = std::system(
-      "python3 -c 'import importlib.util, sys; sys.exit(importlib.util.find_spec(\"torch\") is None)' "
-      ">/dev/null 2>&1");
-  if (found != 0) {
-    std::printf("\nPyTorch reference skipped: the python3 on PATH cannot import torch; install python3-torch "
-                "(scripts/install.sh) and put /usr/bin first on PATH\n");
-    return;
-  }
-  constexpr int kRounds = 5, kWarmup = 40, kIterations = 120;
-  std::printf("\nPyTorch reference (%s), %d rounds of ours then PyTorch's per shape, a few minutes:\n",
-              script.c_str(), kRounds);
-  std::fflush(stdout);  // the script's errors reach stderr while this output is still buffered
-  std::string header;
-  std::map<std::string, std::vector<double>> ours, theirs, ratios;
-  for (int round = 0; round < kRounds; ++round) {
-    for (const Shape& s : shapes) {
-      const double mine = our_td3_update_ms(s, kWarmup, kIterations);
-      const double torch = torch_td3_update_ms(script, s, kWarmup, kIterations, header);
-      if (torch <= 0.0) {
-        std::printf("PyTorch reference failed for %s; no comparison\n", s.name);
-        return;
-      }
-      ours[s.name].push_back(mine);
-      theirs[s.name].push_back(torch);
-      ratios[s.name].push_back(torch / mine);
-    }
-  }
-  std::printf("%s\n%-10s %16s %16s %14s %18s\n", header.c_str(), "shape", "TD3 update ms", "PyTorch ms",
-              "pytorch/ours", "rounds' range");
-  for (const Shape& s : shapes) {
-    const std::vector<double>& r = ratios[s.name];
-    std::printf("%-10s %16.3f %16.3f %14.2f %11.2f-%.2f\n", s.name, median(ours[s.name]), median(theirs[s.name]),
-                median(r), *std::min_element(r.begin(), r.end()), *std::max_element(r.begin(), r.end()));
-  }
-  std::printf("(medians over the rounds; the ratio is the median of each round's ratio)\n");
-}
 
 // Each distinct product of a TLA step on each library, in alternation (the VM's speed drifts),
 // the best of 15 bursts of at least 60 million multiply-accumulates (1-7 ms): the evidence for
@@ -536,10 +371,12 @@ int main(int argc, char** argv) {
     const std::string suffix = std::string("/") + shape.name;
     add("actor_inference" + suffix, actor_inference, shape);
     add("actor_inference_gemv" + suffix, actor_inference_gemv, shape);
-    add("td3_update" + suffix, td3_update, shape);
+    using bench::LearnerUpdate;
+    add("td3_update" + suffix, learner_update, shape, LearnerUpdate::kTd3, false);
+    add("td3_update_two_threads" + suffix, learner_update, shape, LearnerUpdate::kTd3, true);
     add("gate_update" + suffix, gate_update, shape);
-    add("tla_step" + suffix, tla_step, shape, false);
-    add("tla_step_two_threads" + suffix, tla_step, shape, true);
+    add("tla_step" + suffix, learner_update, shape, LearnerUpdate::kTlaStep, false);
+    add("tla_step_two_threads" + suffix, learner_update, shape, LearnerUpdate::kTlaStep, true);
     using Library = std::optional<tla::GemmLibrary>;
     add("gemm_openblas" + suffix, gemm, shape, Library(tla::GemmLibrary::kOpenBlas));
     add("gemm_onednn_sgemm" + suffix, gemm, shape, Library(tla::GemmLibrary::kOneDnnSgemm));
@@ -551,7 +388,14 @@ int main(int argc, char** argv) {
   benchmark::RunSpecifiedBenchmarks(&reporter);
   reporter.print();
   if (std::getenv("TLA_SKIP_PRODUCTS") == nullptr) report_products_by_library();
-  if (std::getenv("TLA_SKIP_TORCH") == nullptr) compare_with_torch(reporter.milliseconds());
+  if (std::getenv("TLA_SKIP_TORCH") == nullptr) {
+    // The shapes whose TD3 update ran here (--benchmark_filter may have left some out).
+    std::vector<Shape> shapes;
+    for (const Shape& shape : kShapes) {
+      if (reporter.milliseconds().count(std::string("td3_update/") + shape.name) != 0) shapes.push_back(shape);
+    }
+    bench::compare_with_torch(shapes);
+  }
   if (std::getenv("TLA_SKIP_MEMORY") == nullptr) report_replay_memory();
   return 0;
 }

@@ -122,4 +122,9 @@ if(CATKIN_ENABLE_TESTING)
       target_compile_definitions(${test_name}_test PRIVATE TLA_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../tla_ros/config")
     endif()
   endforeach()
+  # bench/torch_reference.py against our TD3 and gate updates (needs python3-torch).
+  catkin_add_gtest(bench_torch_reference_test test/bench/torch_reference_test.cpp)
+  target_link_libraries(bench_torch_reference_test tla_core gtest_main)
+  target_compile_definitions(bench_torch_reference_test PRIVATE
+    TLA_TORCH_REFERENCE="${CMAKE_CURRENT_SOURCE_DIR}/bench/torch_reference.py")
 endif()

@@ -42,8 +42,8 @@ class LearnerWorkload {
  public:
   LearnerWorkload(const Shape& shape, LearnerUpdate update, bool two_threads);
   // Untimed steps, as a learner's first: a new helper thread makes its matmul primitives (one JIT
-  // compilation per shape) on its first step. Timed, that start-up cost 20 % of the two-thread
-  // TLA step (Ant), since Google Benchmark starts a benchmark several times.
+  // compilation per shape) on its first step, and Google Benchmark starts a benchmark several
+  // times. Timed with that start-up, the Ant two-thread TLA step measured 20.7 ms, 16.9-18.6 without.
   void warm_up();
   void step();
   // Mean wall time of one step over `steps` consecutive ones, in ms.

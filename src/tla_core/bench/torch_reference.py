@@ -22,10 +22,15 @@ Prints one header line and one line per update and shape, for learner_benchmark 
   torch_update update=td3 shape=Hopper ms=19.412
 The figure is the median over the repetitions of the mean wall time of one update.
 
+--check FILE runs instead the TD3 and gate updates a JSON file describes (initial weights,
+batches, the weights our code ended on; test/bench/torch_reference_test.cpp writes it) and
+prints "torch_check ok" if PyTorch ends on the same weights, else what differs, and exits 1.
+
   python3 src/tla_core/bench/torch_reference.py [--updates td3,tla] [--shapes Hopper,Ant] [--threads 2]
 """
 import argparse
 import copy
+import json
 import os
 import re
 import statistics
@@ -68,6 +73,8 @@ def parse_args():
     parser.add_argument("--seed", type=int, default=1, help="seed of the weights, batches and noise")
     parser.add_argument("--verbose", action="store_true",
                         help="also print the BLAS PyTorch was built with and the one it loaded")
+    parser.add_argument("--check", metavar="FILE",
+                        help="instead of timing, check that PyTorch's updates end on the weights in FILE")
     args = parser.parse_args()
     args.updates = subset(parser, "--updates", args.updates, UPDATES)
     args.shapes = subset(parser, "--shapes", args.shapes, SHAPES)
@@ -95,12 +102,12 @@ def subset(parser, flag, value, known):
     return names
 
 
-def mlp(torch, inputs, outputs):
+def mlp(torch, inputs, outputs, hidden):
     # nn.Linear's default initialisation is U(-1/sqrt(in), 1/sqrt(in)) for weights and biases,
     # the one Mlp::init_uniform draws.
     nn = torch.nn
-    return nn.Sequential(nn.Linear(inputs, HIDDEN[0]), nn.ReLU(), nn.Linear(HIDDEN[0], HIDDEN[1]), nn.ReLU(),
-                         nn.Linear(HIDDEN[1], outputs))
+    return nn.Sequential(nn.Linear(inputs, hidden[0]), nn.ReLU(), nn.Linear(hidden[0], hidden[1]), nn.ReLU(),
+                         nn.Linear(hidden[1], outputs))
 
 
 def frozen_copy(net):
@@ -117,11 +124,12 @@ def act(torch, net, state):
 class Td3:
     """The actor, the twin critics, their targets (copies) and one Adam per trained network, as Td3 holds."""
 
-    def __init__(self, torch, state_dim, action_dim):
+    def __init__(self, torch, state_dim, action_dim, hidden=HIDDEN, policy_noise=POLICY_NOISE):
         self.torch = torch
-        self.actor = mlp(torch, state_dim, action_dim)
-        self.critic1 = mlp(torch, state_dim + action_dim, 1)
-        self.critic2 = mlp(torch, state_dim + action_dim, 1)
+        self.policy_noise = policy_noise
+        self.actor = mlp(torch, state_dim, action_dim, hidden)
+        self.critic1 = mlp(torch, state_dim + action_dim, 1, hidden)
+        self.critic2 = mlp(torch, state_dim + action_dim, 1, hidden)
         self.actor_target, self.critic1_target, self.critic2_target = (
             frozen_copy(n) for n in (self.actor, self.critic1, self.critic2))
         # Adam's defaults (betas, eps 1e-8) are AdamConfig's.
@@ -142,7 +150,7 @@ class Td3:
         with torch.no_grad():
             # y = r + not_done * discount * min(Q1', Q2')(s', clip(pi'(s') + clip(noise)))
             next_action = act(torch, self.actor_target, next_state)
-            noise = (torch.randn_like(next_action) * (POLICY_NOISE * MAX_ACTION)).clamp_(
+            noise = (torch.randn_like(next_action) * (self.policy_noise * MAX_ACTION)).clamp_(
                 -NOISE_CLIP * MAX_ACTION, NOISE_CLIP * MAX_ACTION)
             next_action = (next_action + noise).clamp_(-MAX_ACTION, MAX_ACTION)
             joint = torch.cat((next_state, next_action), dim=1)
@@ -175,9 +183,9 @@ class Td3:
 class Gate:
     """GateQ with its defaults: a Q network over the 2 choices, bootstrapped on the slow TD3's targets."""
 
-    def __init__(self, torch, state_dim, action_dim):
+    def __init__(self, torch, state_dim, action_dim, hidden=HIDDEN):
         self.torch = torch
-        self.network = mlp(torch, state_dim + action_dim, 2)
+        self.network = mlp(torch, state_dim + action_dim, 2, hidden)
         self.optimizer = torch.optim.Adam(self.network.parameters(), lr=LEARNING_RATE)
 
     def update(self, batch, choice, bootstrap):
@@ -244,6 +252,49 @@ def time_update(torch, update_name, shape_name, args):
     return statistics.median(run_ms)
 
 
+def linear_layers(net):
+    return [m for m in net if hasattr(m, "weight")]
+
+
+def check(torch, path):
+    """Runs the updates of the file on its initial weights; 0 if the weights end as ours did."""
+    with open(path) as f:
+        data = json.load(f)
+    state_dim, action_dim, hidden = data["state_dim"], data["action_dim"], tuple(data["hidden"])
+    td3 = Td3(torch, state_dim, action_dim, hidden=hidden, policy_noise=0.0)
+    gate = Gate(torch, state_dim, action_dim, hidden=hidden)
+    networks = {"actor": td3.actor, "critic1": td3.critic1, "critic2": td3.critic2, "actor_target": td3.actor_target,
+                "critic1_target": td3.critic1_target, "critic2_target": td3.critic2_target, "gate": gate.network}
+    with torch.no_grad():
+        for name, net in networks.items():
+            for layer, saved in zip(linear_layers(net), data["initial"][name]):
+                layer.weight.copy_(torch.tensor(saved["weight"]))
+                layer.bias.copy_(torch.tensor(saved["bias"][0]))
+    for saved in data["batches"]:
+        batch = tuple(torch.tensor(saved[k]) for k in ("state", "action", "next_state", "reward", "not_done"))
+        td3.update(*batch)
+        gate.update(batch, torch.tensor(saved["choice"]).unsqueeze(1), td3)
+    # The two sides round differently, which leaves differences of about one float32 step of a
+    # weight (3e-8 measured). A different update moves weights by a fraction of Adam's step
+    # (the learning rate): a Polyak rate of 0.006 instead of 0.005 moved them by 1.8e-6.
+    tolerance = 5e-7
+    failures = []
+    worst = 0.0
+    for name, net in networks.items():
+        for index, (layer, saved) in enumerate(zip(linear_layers(net), data["final"][name])):
+            for field, ours in (("weight", torch.tensor(saved["weight"])), ("bias", torch.tensor(saved["bias"][0]))):
+                difference = (getattr(layer, field).detach() - ours).abs().max().item()
+                worst = max(worst, difference)
+                if difference > tolerance:
+                    failures.append("%s layer %d %s: max difference %.3g (tolerance %.3g)"
+                                    % (name, index, field, difference, tolerance))
+    for failure in failures:
+        print("torch_check differs: " + failure)
+    print("torch_check %s: %d networks after %d TD3 and gate updates, largest difference %.3g"
+          % ("failed" if failures else "ok", len(networks), len(data["batches"]), worst))
+    return 1 if failures else 0
+
+
 def print_blas(torch):
     built = re.findall(r"\b(?:BLAS|LAPACK)_INFO=[^,\s]+", torch.__config__.show())
     print("torch_blas " + (" ".join(built) if built else "(not in torch.__config__.show())"))
@@ -267,6 +318,8 @@ def main():
     torch.set_num_threads(1)
     torch.set_num_interop_threads(1)
     torch.set_default_dtype(torch.float32)
+    if args.check:
+        return check(torch, args.check)
     print("torch_reference torch=%s threads=%d repetitions=%d iterations=%d warmup=%d"
           % (torch.__version__, args.threads, args.repetitions, args.iterations, args.warmup), flush=True)
     if args.verbose:

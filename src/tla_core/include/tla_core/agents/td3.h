@@ -50,6 +50,7 @@ class Td3 {
   const Mlp& actor_target() const { return actor_target_; }
   const Mlp& critic1() const { return critic1_; }
   const Mlp& critic1_target() const { return critic1_target_; }
+  const Mlp& critic2() const { return critic2_; }
   const Mlp& critic2_target() const { return critic2_target_; }
   Mlp& mutable_actor() { return actor_; }
   long iterations() const { return iterations_; }

@@ -122,8 +122,10 @@ if(CATKIN_ENABLE_TESTING)
       target_compile_definitions(${test_name}_test PRIVATE TLA_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../tla_ros/config")
     endif()
   endforeach()
-  # bench/torch_reference.py against our TD3 and gate updates (needs python3-torch).
-  catkin_add_gtest(bench_torch_reference_test test/bench/torch_reference_test.cpp)
+  # bench/torch_reference.py against our TD3 and gate updates. It needs python3-torch, which the
+  # project's test command installs, so a missing torch fails the test rather than skipping it.
+  catkin_add_gtest(bench_torch_reference_test test/bench/torch_reference_test.cpp bench/learner_workload.cpp)
+  target_include_directories(bench_torch_reference_test PRIVATE bench)
   target_link_libraries(bench_torch_reference_test tla_core gtest_main)
   target_compile_definitions(bench_torch_reference_test PRIVATE
     TLA_TORCH_REFERENCE="${CMAKE_CURRENT_SOURCE_DIR}/bench/torch_reference.py")

@@ -44,7 +44,8 @@ using bench::kBatch;
 using bench::kShapes;
 using bench::random_matrix;
 using bench::Shape;
-using bench::sizes;
+
+std::vector<int> sizes(int in, int out) { return {in, bench::kHidden[0], bench::kHidden[1], out}; }
 
 // The passes one TLA step runs on each kind of network, on average (an actor and its critic's
 // input gradient are updated every 2nd step). A backward pass for the weights computes every
@@ -141,7 +142,7 @@ void adam_step_denormal(benchmark::State& state, bool flush) {
 // (the learner's default, parallel_updates).
 void learner_update(benchmark::State& state, Shape shape, bench::LearnerUpdate update, bool two_threads) {
   bench::LearnerWorkload workload(shape, update, two_threads);
-  workload.warm_up();
+  workload.warm_up(4);
   for (auto _ : state) workload.step();
   if (update == bench::LearnerUpdate::kTlaStep) {
     state.counters["GMAC/s"] =
@@ -155,6 +156,7 @@ void gate_update(benchmark::State& state, Shape shape) {
   tla::GateQ gate(shape.state_dim, shape.action_dim, bench::gate_config(), tla::Rng(4));
   const auto batches = bench::random_batches(shape, rng);
   std::size_t i = 0;
+  const tla::FlushDenormals flush;  // as the learner runs it
   for (auto _ : state) gate.update(batches[i++ % batches.size()], slow);
 }
 

@@ -8,7 +8,6 @@ namespace bench {
 namespace {
 
 constexpr int kBatchCount = 16;
-constexpr int kWarmupSteps = 4;
 
 tla::TransitionBatch random_batch(const Shape& shape, tla::Rng& rng) {
   tla::TransitionBatch b;
@@ -22,8 +21,6 @@ tla::TransitionBatch random_batch(const Shape& shape, tla::Rng& rng) {
 }
 
 }  // namespace
-
-std::vector<int> sizes(int in, int out) { return {in, kHidden[0], kHidden[1], out}; }
 
 tla::Matrix random_matrix(int rows, int cols, tla::Rng& rng) {
   tla::Matrix m(rows, cols);
@@ -62,8 +59,8 @@ LearnerWorkload::LearnerWorkload(const Shape& shape, LearnerUpdate update, bool 
       gate_(shape.state_dim, shape.action_dim, gate_config(), tla::Rng(6)),
       helper_(two_threads ? std::make_unique<tla::WorkerThread>() : nullptr) {}
 
-void LearnerWorkload::warm_up() {
-  for (int k = 0; k < kWarmupSteps; ++k) step();
+void LearnerWorkload::warm_up(int steps) {
+  for (int k = 0; k < steps; ++k) step();
 }
 
 void LearnerWorkload::step() {

@@ -22,8 +22,6 @@ inline constexpr Shape kShapes[] = {{"Pendulum", 3, 1}, {"Hopper", 11, 3}, {"Ant
 inline constexpr int kBatch = 256;
 inline const std::vector<int> kHidden = {400, 300};
 
-// Layer sizes of a 400-300 network.
-std::vector<int> sizes(int in, int out);
 // Uniform(-1, 1) entries.
 tla::Matrix random_matrix(int rows, int cols, tla::Rng& rng);
 // Batches of kBatch random transitions with random gate choices. Updates cycle through several:
@@ -41,10 +39,10 @@ const char* to_string(LearnerUpdate update);
 class LearnerWorkload {
  public:
   LearnerWorkload(const Shape& shape, LearnerUpdate update, bool two_threads);
-  // Untimed steps, as a learner's first: a new helper thread makes its matmul primitives (one JIT
-  // compilation per shape) on its first step, and Google Benchmark starts a benchmark several
-  // times. Timed with that start-up, the Ant two-thread TLA step measured 20.7 ms, 16.9-18.6 without.
-  void warm_up();
+  // Untimed steps, as a learner's first: a new helper thread makes its oneDNN matmul primitives
+  // (one JIT compilation per shape, kept per thread) on its first step, and Google Benchmark
+  // starts a benchmark several times, each time with a new workload.
+  void warm_up(int steps);
   void step();
   // Mean wall time of one step over `steps` consecutive ones, in ms.
   double mean_step_ms(int steps);

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <map>
+#include <sstream>
 #include <string>
 #include <tuple>
 
@@ -41,8 +42,12 @@ std::map<LearnerUpdate, double> torch_ms(const std::string& script, const Shape&
         if (std::string(update) == script_name(u)) result[u] = ms;
       }
     } else if (std::string(line).rfind("torch_reference ", 0) == 0) {
-      header = std::string(line).substr(std::string("torch_reference ").size());
-      if (!header.empty() && header.back() == '\n') header.pop_back();
+      // Without its thread count: the table below has a column for it.
+      std::istringstream fields(std::string(line).substr(std::string("torch_reference ").size()));
+      header.clear();
+      for (std::string field; fields >> field;) {
+        if (field.rfind("threads=", 0) != 0) header += (header.empty() ? "" : " ") + field;
+      }
     }
   }
   const int status = pclose(pipe);
@@ -101,7 +106,7 @@ void compare_with_torch(const std::vector<Shape>& shapes) {
       for (const LearnerUpdate update : kUpdates) {
         for (const int threads : kThreadCounts) {
           LearnerWorkload workload(s, update, threads == 2);
-          for (int k = 0; k < kWarmup; ++k) workload.step();
+          workload.warm_up(kWarmup);
           ours[{s.name, update, threads}].push_back(workload.mean_step_ms(kIterations));
         }
       }

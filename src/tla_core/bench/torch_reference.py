@@ -14,17 +14,19 @@ Like learner_benchmark, the time is the mean over a run of consecutive updates (
 so half of them carry the actor step), on float32 batches of 256.
 
 --threads sets OpenBLAS's threads, which compute PyTorch's matrix products. PyTorch's own
-OpenMP loops stay on one thread: with both on two threads an update took twice as long here as
-on one, with OpenBLAS alone on two it took 25 % less.
+OpenMP loops stay on one thread: with both on two threads a TD3 update took about 1.8 times as
+long here as on one, with OpenBLAS alone on two it took 25 % less. Denormals are flushed to zero,
+as our learner flushes them.
 
-Prints one header line and one line per update and shape, for learner_benchmark to parse:
+Prints one header line and one line per update and shape, for bench/torch_comparison.cpp to parse:
   torch_reference torch=1.13.0 threads=1 repetitions=5 iterations=60 warmup=20
   torch_update update=td3 shape=Hopper ms=19.412
 The figure is the median over the repetitions of the mean wall time of one update.
 
---check FILE runs instead the TD3 and gate updates a JSON file describes (initial weights,
-batches, the weights our code ended on; test/bench/torch_reference_test.cpp writes it) and
-prints "torch_check ok" if PyTorch ends on the same weights, else what differs, and exits 1.
+--check FILE runs instead the TD3 and gate updates a JSON file describes (initial weights, each
+update's batch and our losses, the weights our code ended on; test/bench/torch_reference_test.cpp
+writes it) and prints "torch_check ok" if PyTorch's losses and final weights are ours, else what
+differs, and exits 1.
 
   python3 src/tla_core/bench/torch_reference.py [--updates td3,tla] [--shapes Hopper,Ant] [--threads 2]
 """
@@ -34,15 +36,16 @@ import json
 import os
 import re
 import statistics
+import struct
 import sys
 import time
 
-# name -> (state_dim, action_dim), as kShapes in learner_benchmark.cpp.
+# name -> (state_dim, action_dim), as kShapes in learner_workload.h.
 SHAPES = {"Pendulum": (3, 1), "Hopper": (11, 3), "Ant": (111, 8)}
 UPDATES = ("td3", "tla")
 HIDDEN = (400, 300)
 BATCH = 256
-BATCH_COUNT = 16  # learner_benchmark cycles through 16 batches too
+BATCH_COUNT = 16  # learner_workload cycles through 16 batches too
 MAX_ACTION = 1.0  # as learner_benchmark's TD3
 LEARNING_RATE = 3e-4
 DISCOUNT = 0.99  # TD3's and the gate's
@@ -124,9 +127,10 @@ def act(torch, net, state):
 class Td3:
     """The actor, the twin critics, their targets (copies) and one Adam per trained network, as Td3 holds."""
 
-    def __init__(self, torch, state_dim, action_dim, hidden=HIDDEN, policy_noise=POLICY_NOISE):
+    def __init__(self, torch, state_dim, action_dim, hidden=HIDDEN, policy_noise=POLICY_NOISE, polyak=POLYAK):
         self.torch = torch
         self.policy_noise = policy_noise
+        self.polyak = polyak
         self.actor = mlp(torch, state_dim, action_dim, hidden)
         self.critic1 = mlp(torch, state_dim + action_dim, 1, hidden)
         self.critic2 = mlp(torch, state_dim + action_dim, 1, hidden)
@@ -143,6 +147,7 @@ class Td3:
         self.iterations = 0
 
     def update(self, state, action, next_state, reward, not_done):
+        """The critics' loss, and the actor's on an update with the actor step (else None)."""
         torch = self.torch
         functional = torch.nn.functional
         critic1_optimizer, critic2_optimizer, actor_optimizer = self.optimizers
@@ -166,7 +171,7 @@ class Td3:
         critic2_optimizer.step()
 
         if self.iterations % POLICY_FREQUENCY != 0:
-            return
+            return critic_loss.detach(), None
         actor_loss = -self.critic1(torch.cat((state, act(torch, self.actor, state)), dim=1)).mean()
         actor_optimizer.zero_grad(set_to_none=True)
         # Gradients for the actor's parameters only: Td3 passes the critic's input gradient back
@@ -177,7 +182,8 @@ class Td3:
         with torch.no_grad():
             # lerp: target + tau (source - target) = tau source + (1 - tau) target, one pass as Td3.
             for t, s in self.polyak_pairs:
-                t.lerp_(s, POLYAK)
+                t.lerp_(s, self.polyak)
+        return critic_loss.detach(), actor_loss.detach()
 
 
 class Gate:
@@ -201,6 +207,7 @@ class Gate:
         self.optimizer.zero_grad(set_to_none=True)
         loss.backward()
         self.optimizer.step()
+        return loss.detach()
 
 
 def make_update(torch, name, state_dim, action_dim):
@@ -257,31 +264,59 @@ def linear_layers(net):
 
 
 def check(torch, path):
-    """Runs the updates of the file on its initial weights; 0 if the weights end as ours did."""
+    """Runs the updates of the file on its initial weights; 0 if the losses and weights are ours."""
     with open(path) as f:
         data = json.load(f)
+    failures = []
+    # The constants this script times with are our defaults (floats as float32, as ours hold them).
+    constants = {"learning_rate": LEARNING_RATE, "discount": DISCOUNT, "polyak": POLYAK, "policy_noise": POLICY_NOISE,
+                 "noise_clip": NOISE_CLIP, "policy_frequency": POLICY_FREQUENCY, "gate_learning_rate": LEARNING_RATE,
+                 "gate_discount": DISCOUNT}
+    def float32(value):
+        return struct.unpack("f", struct.pack("f", value))[0]
+
+    for name, ours in data["defaults"].items():
+        if float32(constants[name]) != float32(ours):
+            failures.append("constant %s: %r here, %r in ours" % (name, constants[name], ours))
     state_dim, action_dim, hidden = data["state_dim"], data["action_dim"], tuple(data["hidden"])
-    td3 = Td3(torch, state_dim, action_dim, hidden=hidden, policy_noise=0.0)
+    td3 = Td3(torch, state_dim, action_dim, hidden=hidden, policy_noise=0.0, polyak=data["polyak"])
     gate = Gate(torch, state_dim, action_dim, hidden=hidden)
     networks = {"actor": td3.actor, "critic1": td3.critic1, "critic2": td3.critic2, "actor_target": td3.actor_target,
                 "critic1_target": td3.critic1_target, "critic2_target": td3.critic2_target, "gate": gate.network}
     with torch.no_grad():
         for name, net in networks.items():
-            for layer, saved in zip(linear_layers(net), data["initial"][name]):
+            for layer, saved in zip(linear_layers(net), data["initial"][name], strict=True):
                 layer.weight.copy_(torch.tensor(saved["weight"]))
                 layer.bias.copy_(torch.tensor(saved["bias"][0]))
-    for saved in data["batches"]:
+    worst_loss = 0.0
+    for index, update in enumerate(data["updates"]):
+        saved = update["batch"]
         batch = tuple(torch.tensor(saved[k]) for k in ("state", "action", "next_state", "reward", "not_done"))
-        td3.update(*batch)
-        gate.update(batch, torch.tensor(saved["choice"]).unsqueeze(1), td3)
+        critic_loss, actor_loss = td3.update(*batch)
+        gate_loss = gate.update(batch, torch.tensor(saved["choice"]).unsqueeze(1), td3)
+        ours = update["losses"]
+        if (actor_loss is None) != (ours["actor"] is None):
+            failures.append("update %d: actor step %s here, %s in ours"
+                            % (index, "absent" if actor_loss is None else "present",
+                               "absent" if ours["actor"] is None else "present"))
+            actor_loss = None
+        for name, value in (("critic", critic_loss), ("actor", actor_loss), ("gate", gate_loss)):
+            if value is None:
+                continue
+            # Relative: float32 sums over a batch agree to about 1e-7; a scaled loss or targets
+            # read a step early differ by far more.
+            relative = abs(value.item() - ours[name]) / max(abs(ours[name]), 1e-6)
+            worst_loss = max(worst_loss, relative)
+            if relative > 1e-5:
+                failures.append("update %d: %s loss %.9g, ours %.9g (relative difference %.3g, tolerance 1e-05)"
+                                % (index, name, value.item(), ours[name], relative))
     # The two sides round differently, which leaves differences of about one float32 step of a
     # weight (3e-8 measured). A different update moves weights by a fraction of Adam's step
-    # (the learning rate): a Polyak rate of 0.006 instead of 0.005 moved them by 1.8e-6.
+    # (the learning rate) or more: biases left out of the Polyak averaging moved them by 9e-6.
     tolerance = 5e-7
-    failures = []
     worst = 0.0
     for name, net in networks.items():
-        for index, (layer, saved) in enumerate(zip(linear_layers(net), data["final"][name])):
+        for index, (layer, saved) in enumerate(zip(linear_layers(net), data["final"][name], strict=True)):
             for field, ours in (("weight", torch.tensor(saved["weight"])), ("bias", torch.tensor(saved["bias"][0]))):
                 difference = (getattr(layer, field).detach() - ours).abs().max().item()
                 worst = max(worst, difference)
@@ -290,8 +325,9 @@ def check(torch, path):
                                     % (name, index, field, difference, tolerance))
     for failure in failures:
         print("torch_check differs: " + failure)
-    print("torch_check %s: %d networks after %d TD3 and gate updates, largest difference %.3g"
-          % ("failed" if failures else "ok", len(networks), len(data["batches"]), worst))
+    print("torch_check %s: %d TD3 and gate updates, largest relative difference of a loss %.3g, "
+          "of a weight in the %d networks after them %.3g"
+          % ("failed" if failures else "ok", len(data["updates"]), worst_loss, len(networks), worst))
     return 1 if failures else 0
 
 
@@ -318,6 +354,7 @@ def main():
     torch.set_num_threads(1)
     torch.set_num_interop_threads(1)
     torch.set_default_dtype(torch.float32)
+    torch.set_flush_denormal(True)
     if args.check:
         return check(torch, args.check)
     print("torch_reference torch=%s threads=%d repetitions=%d iterations=%d warmup=%d"

@@ -1,15 +1,21 @@
 // bench/torch_reference.py computes the same TD3 update and gate update as ours: from our initial
-// weights and our batches, its networks after a few updates match ours. The target policy noise
-// is off (it is drawn from each side's own generator), so the check covers everything but the
-// noise: the targets, both critics' losses, the delayed actor step, Adam and the Polyak averaging.
+// weights and our batches, its losses at every update and its networks after the last one match
+// ours, and the constants it times with are our defaults. The losses catch what Adam's normalised
+// steps would hide in the weights: a loss scaled by a constant, or the gate reading the slow
+// targets before they moved instead of after, which a Polyak rate of 0.25 (instead of 0.005)
+// makes visible. The target policy noise is off: each side draws it from its own generator.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
 #include <vector>
+
+#include "learner_workload.h"
 
 #include "tla_core/agents/gate_q.h"
 #include "tla_core/agents/td3.h"
@@ -22,18 +28,18 @@ constexpr int kStateDim = 5, kActionDim = 2, kBatch = 64;
 // Wide enough that the products run on oneDNN as well as on OpenBLAS (nn/gemm picks by shape).
 const std::vector<int> kHidden = {40, 24};
 
-Matrix uniform(int rows, int cols, Rng& rng) {
-  Matrix m(rows, cols);
-  for (Eigen::Index i = 0; i < m.size(); ++i) m.data()[i] = static_cast<float>(rng.uniform(-1.0, 1.0));
-  return m;
-}
+// The script's exit status when python3 cannot import torch.
+constexpr int kNoTorch = 3;
 
+using bench::random_matrix;
+
+// Some transitions end an episode, so the not_done mask is checked too.
 TransitionBatch random_batch(Rng& rng) {
   TransitionBatch b;
-  b.state = uniform(kStateDim, kBatch, rng);
-  b.action = uniform(kActionDim, kBatch, rng);
-  b.next_state = uniform(kStateDim, kBatch, rng);
-  b.reward = uniform(1, kBatch, rng);
+  b.state = random_matrix(kStateDim, kBatch, rng);
+  b.action = random_matrix(kActionDim, kBatch, rng);
+  b.next_state = random_matrix(kStateDim, kBatch, rng);
+  b.reward = random_matrix(1, kBatch, rng);
   b.not_done = Matrix::Ones(1, kBatch);
   for (int i = 0; i < kBatch; i += 7) b.not_done(0, i) = 0.0f;
   for (int i = 0; i < kBatch; ++i) b.choice.push_back(static_cast<int>(rng.uniform_int(2)));
@@ -83,6 +89,22 @@ void write_batch(std::ostream& out, const TransitionBatch& b) {
   out << "]}";
 }
 
+// Our losses of one update, as the script reports its own: the critics' (mse(Q1, y) + mse(Q2, y)),
+// the actor's (-mean Q1(s, pi(s)), only on an update with the actor step) and the gate's.
+void write_losses(std::ostream& out, const Td3& td3, bool actor_step, const GateQ& gate) {
+  char text[160];
+  std::snprintf(text, sizeof text, "{\"critic\":%.9g,\"actor\":", td3.last_losses().critic);
+  out << text;
+  if (actor_step) {
+    std::snprintf(text, sizeof text, "%.9g", td3.last_losses().actor);
+    out << text;
+  } else {
+    out << "null";
+  }
+  std::snprintf(text, sizeof text, ",\"gate\":%.9g}", gate.last_loss());
+  out << text;
+}
+
 void write_networks(std::ostream& out, const Td3& td3, const GateQ& gate) {
   out << "{\"actor\":";
   write_network(out, td3.actor());
@@ -101,13 +123,25 @@ void write_networks(std::ostream& out, const Td3& td3, const GateQ& gate) {
   out << '}';
 }
 
+// Runs the script's check on the file; its output, and its exit status (-1 if it did not exit).
+std::pair<std::string, int> run_check(const std::filesystem::path& file) {
+  const std::string command = std::string("python3 '") + TLA_TORCH_REFERENCE + "' --check '" + file.string() + "' 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return {"popen failed", -1};
+  std::string output;
+  char line[512];
+  while (std::fgets(line, sizeof line, pipe) != nullptr) output += line;
+  const int status = pclose(pipe);
+  return {output, status != -1 && WIFEXITED(status) ? WEXITSTATUS(status) : -1};
+}
+
 TEST(TorchReference, ComputesOurTd3AndGateUpdates) {
-  if (std::system("python3 -c 'import torch' >/dev/null 2>&1") != 0) {
-    FAIL() << "python3 cannot import torch: install python3-torch (scripts/install.sh)";
-  }
+  const Td3Config defaults;
+  const GateConfig gate_defaults;
   Td3Config td3_config;
   td3_config.hidden = kHidden;
   td3_config.policy_noise = 0.0f;
+  td3_config.polyak = 0.25f;
   Td3 td3(kStateDim, kActionDim, 1.0f, td3_config, Rng(11), Rng(12));
   GateConfig gate_config;
   gate_config.hidden = kHidden;
@@ -121,30 +155,37 @@ TEST(TorchReference, ComputesOurTd3AndGateUpdates) {
   {
     std::ofstream out(file);
     out << "{\"state_dim\":" << kStateDim << ",\"action_dim\":" << kActionDim << ",\"hidden\":[" << kHidden[0] << ','
-        << kHidden[1] << "],\"initial\":";
+        << kHidden[1] << "],\"polyak\":" << td3_config.polyak << ",\"defaults\":{";
+    char text[256];
+    std::snprintf(text, sizeof text,
+                  "\"learning_rate\":%.9g,\"discount\":%.9g,\"polyak\":%.9g,\"policy_noise\":%.9g,"
+                  "\"noise_clip\":%.9g,\"policy_frequency\":%d,\"gate_learning_rate\":%.9g,\"gate_discount\":%.9g},"
+                  "\"initial\":",
+                  defaults.learning_rate, defaults.discount, defaults.polyak, defaults.policy_noise, defaults.noise_clip,
+                  defaults.policy_frequency, gate_defaults.learning_rate, gate_defaults.discount);
+    out << text;
     write_networks(out, td3, gate);
-    out << ",\"batches\":[";
+    out << ",\"updates\":[";
     // Four TD3 updates, so that two carry the actor step and the target update, each followed
     // by a gate update on the same batch, bootstrapped on the targets as they are then.
     for (std::size_t i = 0; i < batches.size(); ++i) {
       td3.update(batches[i]);
       gate.update(batches[i], td3);
-      out << (i ? "," : "");
+      out << (i ? "," : "") << "{\"batch\":";
       write_batch(out, batches[i]);
+      out << ",\"losses\":";
+      write_losses(out, td3, td3.iterations() % td3_config.policy_frequency == 0, gate);
+      out << '}';
     }
     out << "],\"final\":";
     write_networks(out, td3, gate);
     out << "}\n";
   }
-  const std::string command = std::string("python3 '") + TLA_TORCH_REFERENCE + "' --check '" + file.string() + "' 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  ASSERT_NE(pipe, nullptr);
-  std::string output;
-  char line[512];
-  while (std::fgets(line, sizeof line, pipe) != nullptr) output += line;
-  const int status = pclose(pipe);
+  const auto [output, status] = run_check(file);
   std::filesystem::remove(file);
-  std::printf("%s", output.c_str());
+  // The project's test command installs python3-torch, so a missing torch fails here too.
+  ASSERT_NE(status, kNoTorch) << "python3 cannot import torch: install python3-torch (scripts/install.sh)\n" << output;
+  std::printf("%s", output.c_str());  // the largest differences, for the log
   EXPECT_EQ(status, 0) << output;
   EXPECT_NE(output.find("torch_check ok"), std::string::npos) << output;
 }

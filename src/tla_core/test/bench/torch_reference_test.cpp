@@ -106,20 +106,19 @@ void write_losses(std::ostream& out, const Td3& td3, bool actor_step, const Gate
 }
 
 void write_networks(std::ostream& out, const Td3& td3, const GateQ& gate) {
-  out << "{\"actor\":";
-  write_network(out, td3.actor());
-  out << ",\"critic1\":";
-  write_network(out, td3.critic1());
-  out << ",\"critic2\":";
-  write_network(out, td3.critic2());
-  out << ",\"actor_target\":";
-  write_network(out, td3.actor_target());
-  out << ",\"critic1_target\":";
-  write_network(out, td3.critic1_target());
-  out << ",\"critic2_target\":";
-  write_network(out, td3.critic2_target());
-  out << ",\"gate\":";
-  write_network(out, gate.network());
+  const std::pair<const char*, const Mlp*> networks[] = {
+      {"actor", &td3.actor()},
+      {"critic1", &td3.critic1()},
+      {"critic2", &td3.critic2()},
+      {"actor_target", &td3.actor_target()},
+      {"critic1_target", &td3.critic1_target()},
+      {"critic2_target", &td3.critic2_target()},
+      {"gate", &gate.network()}};
+  out << '{';
+  for (const auto& [name, net] : networks) {
+    out << (name == networks[0].first ? "\"" : ",\"") << name << "\":";
+    write_network(out, *net);
+  }
   out << '}';
 }
 

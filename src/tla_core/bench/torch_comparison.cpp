@@ -95,7 +95,7 @@ void compare_with_torch(const std::vector<Shape>& shapes) {
     return;
   }
   std::printf("\nPyTorch reference (%s): %d rounds per shape of ours, then PyTorch's, each on 1 and 2 threads; "
-              "about 5 minutes\n",
+              "about 7 minutes\n",
               script.c_str(), kRounds);
   std::fflush(stdout);  // the script's errors reach stderr while this output is still buffered
   using Key = std::tuple<std::string, LearnerUpdate, int>;  // shape, update, threads

@@ -263,71 +263,96 @@ def linear_layers(net):
     return [m for m in net if hasattr(m, "weight")]
 
 
+def float32(value):
+    return struct.unpack("f", struct.pack("f", value))[0]
+
+
+def constant_failures(defaults):
+    """Where the constants this script times with are not our defaults (compared as float32, as ours hold them)."""
+    constants = {"learning_rate": LEARNING_RATE, "discount": DISCOUNT, "polyak": POLYAK, "policy_noise": POLICY_NOISE,
+                 "noise_clip": NOISE_CLIP, "policy_frequency": POLICY_FREQUENCY, "gate_learning_rate": LEARNING_RATE,
+                 "gate_discount": DISCOUNT}
+    return ["constant %s: %r here, %r in ours" % (name, constants[name], ours)
+            for name, ours in defaults.items() if float32(constants[name]) != float32(ours)]
+
+
+def load_networks(torch, networks, saved):
+    with torch.no_grad():
+        for name, net in networks.items():
+            for layer, layer_saved in zip(linear_layers(net), saved[name], strict=True):
+                layer.weight.copy_(torch.tensor(layer_saved["weight"]))
+                layer.bias.copy_(torch.tensor(layer_saved["bias"][0]))
+
+
+def loss_failures(ours, critic_loss, actor_loss, gate_loss, index):
+    """Where one update's losses are not ours; and the largest relative difference."""
+    if (actor_loss is None) != (ours["actor"] is None):
+        return (["update %d: actor step %s here, %s in ours"
+                 % (index, "absent" if actor_loss is None else "present",
+                    "absent" if ours["actor"] is None else "present")], 0.0)
+    failures = []
+    worst = 0.0
+    for name, value in (("critic", critic_loss), ("actor", actor_loss), ("gate", gate_loss)):
+        if value is None:
+            continue
+        # Relative: float32 sums over a batch agree to about 1e-7; a scaled loss or targets read
+        # a step early differ by far more.
+        relative = abs(value.item() - ours[name]) / max(abs(ours[name]), 1e-6)
+        worst = max(worst, relative)
+        if relative > 1e-5:
+            failures.append("update %d: %s loss %.9g, ours %.9g (relative difference %.3g, tolerance 1e-05)"
+                            % (index, name, value.item(), ours[name], relative))
+    return failures, worst
+
+
+def weight_failures(torch, networks, saved):
+    """Where the networks' weights are not ours; and the largest difference."""
+    # The two sides round differently, which leaves differences of about one float32 step of a
+    # weight (3e-8 measured). A different update moves weights by a fraction of Adam's step
+    # (the learning rate) or more: biases left out of the Polyak averaging moved them by 9e-6.
+    tolerance = 5e-7
+    failures = []
+    worst = 0.0
+    for name, net in networks.items():
+        for index, (layer, layer_saved) in enumerate(zip(linear_layers(net), saved[name], strict=True)):
+            # A bias is saved as a one-row matrix.
+            for field, ours in (("weight", torch.tensor(layer_saved["weight"])),
+                                ("bias", torch.tensor(layer_saved["bias"][0]))):
+                difference = (getattr(layer, field).detach() - ours).abs().max().item()
+                worst = max(worst, difference)
+                if difference > tolerance:
+                    failures.append("%s layer %d %s: max difference %.3g (tolerance %.3g)"
+                                    % (name, index, field, difference, tolerance))
+    return failures, worst
+
+
 def check(torch, path):
     """Runs the updates of the file on its initial weights; 0 if the losses and weights are ours."""
     with open(path) as f:
         data = json.load(f)
-    failures = []
-    # The constants this script times with are our defaults (floats as float32, as ours hold them).
-    constants = {"learning_rate": LEARNING_RATE, "discount": DISCOUNT, "polyak": POLYAK, "policy_noise": POLICY_NOISE,
-                 "noise_clip": NOISE_CLIP, "policy_frequency": POLICY_FREQUENCY, "gate_learning_rate": LEARNING_RATE,
-                 "gate_discount": DISCOUNT}
-    def float32(value):
-        return struct.unpack("f", struct.pack("f", value))[0]
-
-    for name, ours in data["defaults"].items():
-        if float32(constants[name]) != float32(ours):
-            failures.append("constant %s: %r here, %r in ours" % (name, constants[name], ours))
+    failures = constant_failures(data["defaults"])
     state_dim, action_dim, hidden = data["state_dim"], data["action_dim"], tuple(data["hidden"])
     td3 = Td3(torch, state_dim, action_dim, hidden=hidden, policy_noise=0.0, polyak=data["polyak"])
     gate = Gate(torch, state_dim, action_dim, hidden=hidden)
     networks = {"actor": td3.actor, "critic1": td3.critic1, "critic2": td3.critic2, "actor_target": td3.actor_target,
                 "critic1_target": td3.critic1_target, "critic2_target": td3.critic2_target, "gate": gate.network}
-    with torch.no_grad():
-        for name, net in networks.items():
-            for layer, saved in zip(linear_layers(net), data["initial"][name], strict=True):
-                layer.weight.copy_(torch.tensor(saved["weight"]))
-                layer.bias.copy_(torch.tensor(saved["bias"][0]))
+    load_networks(torch, networks, data["initial"])
     worst_loss = 0.0
     for index, update in enumerate(data["updates"]):
         saved = update["batch"]
         batch = tuple(torch.tensor(saved[k]) for k in ("state", "action", "next_state", "reward", "not_done"))
         critic_loss, actor_loss = td3.update(*batch)
         gate_loss = gate.update(batch, torch.tensor(saved["choice"]).unsqueeze(1), td3)
-        ours = update["losses"]
-        if (actor_loss is None) != (ours["actor"] is None):
-            failures.append("update %d: actor step %s here, %s in ours"
-                            % (index, "absent" if actor_loss is None else "present",
-                               "absent" if ours["actor"] is None else "present"))
-            actor_loss = None
-        for name, value in (("critic", critic_loss), ("actor", actor_loss), ("gate", gate_loss)):
-            if value is None:
-                continue
-            # Relative: float32 sums over a batch agree to about 1e-7; a scaled loss or targets
-            # read a step early differ by far more.
-            relative = abs(value.item() - ours[name]) / max(abs(ours[name]), 1e-6)
-            worst_loss = max(worst_loss, relative)
-            if relative > 1e-5:
-                failures.append("update %d: %s loss %.9g, ours %.9g (relative difference %.3g, tolerance 1e-05)"
-                                % (index, name, value.item(), ours[name], relative))
-    # The two sides round differently, which leaves differences of about one float32 step of a
-    # weight (3e-8 measured). A different update moves weights by a fraction of Adam's step
-    # (the learning rate) or more: biases left out of the Polyak averaging moved them by 9e-6.
-    tolerance = 5e-7
-    worst = 0.0
-    for name, net in networks.items():
-        for index, (layer, saved) in enumerate(zip(linear_layers(net), data["final"][name], strict=True)):
-            for field, ours in (("weight", torch.tensor(saved["weight"])), ("bias", torch.tensor(saved["bias"][0]))):
-                difference = (getattr(layer, field).detach() - ours).abs().max().item()
-                worst = max(worst, difference)
-                if difference > tolerance:
-                    failures.append("%s layer %d %s: max difference %.3g (tolerance %.3g)"
-                                    % (name, index, field, difference, tolerance))
+        update_failures, worst = loss_failures(update["losses"], critic_loss, actor_loss, gate_loss, index)
+        failures += update_failures
+        worst_loss = max(worst_loss, worst)
+    final_failures, worst_weight = weight_failures(torch, networks, data["final"])
+    failures += final_failures
     for failure in failures:
         print("torch_check differs: " + failure)
     print("torch_check %s: %d TD3 and gate updates, largest relative difference of a loss %.3g, "
           "of a weight in the %d networks after them %.3g"
-          % ("failed" if failures else "ok", len(data["updates"]), worst_loss, len(networks), worst))
+          % ("failed" if failures else "ok", len(data["updates"]), worst_loss, len(networks), worst_weight))
     return 1 if failures else 0
 
 

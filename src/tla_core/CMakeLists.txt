@@ -52,6 +52,7 @@ add_library(tla_core
   src/common/process.cpp
   src/common/worker_thread.cpp
   src/common/flush_denormals.cpp
+  src/common/finite.cpp
   src/replay/replay_buffer.cpp
   src/agents/td3.cpp
   src/agents/gate_q.cpp
@@ -111,7 +112,7 @@ install(TARGETS tla_core tla_train pendulum_optimum env_benchmark learner_benchm
 install(DIRECTORY include/tla_core DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  set(TLA_CORE_TESTS common/rng common/gym_random_state common/handoff common/worker_thread common/flush_denormals envs/env envs/pendulum envs/mountain_car envs/decision_budget envs/gridworld envs/inverted_pendulum envs/inverted_double_pendulum envs/hopper envs/walker2d envs/half_cheetah envs/ant envs/lunar_lander nn/gemm nn/mlp nn/packed_mlp nn/adam replay/replay_buffer agents/td3 agents/gate_q
+  set(TLA_CORE_TESTS common/rng common/gym_random_state common/handoff common/worker_thread common/flush_denormals common/finite envs/env envs/pendulum envs/mountain_car envs/decision_budget envs/gridworld envs/inverted_pendulum envs/inverted_double_pendulum envs/hopper envs/walker2d envs/half_cheetah envs/ant envs/lunar_lander nn/gemm nn/mlp nn/packed_mlp nn/adam replay/replay_buffer agents/td3 agents/gate_q
       agents/actor_policy agents/q_table agents/tabular_policy tla/algorithm tla/switch tla/transition_builder tla/repetition_builder tla/learner tla/tabular_learner metrics/episode_metrics metrics/evaluation
       run/sim_driver run/train_config run/trainer analysis/pendulum_optimum)
   foreach(test_path ${TLA_CORE_TESTS})

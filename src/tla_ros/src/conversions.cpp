@@ -171,13 +171,26 @@ tla_msgs::PolicyWeights to_msg(const tla::Mlp& network, const std::string& agent
   return msg;
 }
 
-void load_weights(const tla_msgs::PolicyWeights& msg, tla::Mlp& network) {
+namespace {
+
+void check_layer_sizes(const tla_msgs::PolicyWeights& msg, const tla::Mlp& network) {
   const std::vector<int> sizes(msg.layer_sizes.begin(), msg.layer_sizes.end());
   if (sizes != network.layer_sizes()) {
     std::string expected;
     for (const int s : network.layer_sizes()) expected += (expected.empty() ? "" : "x") + std::to_string(s);
     throw tla::InvalidInput("layer_sizes: expected " + expected + " for agent '" + msg.agent + "'");
   }
+}
+
+}  // namespace
+
+void check_weights(const tla_msgs::PolicyWeights& msg, const tla::Mlp& network) {
+  check_layer_sizes(msg, network);
+  network.check_parameters(msg.parameters.data(), msg.parameters.size());
+}
+
+void load_weights(const tla_msgs::PolicyWeights& msg, tla::Mlp& network) {
+  check_layer_sizes(msg, network);
   network.set_parameters(msg.parameters.data(), msg.parameters.size());
 }
 

@@ -10,15 +10,24 @@ WeightsCache::WeightsCache(ros::NodeHandle& nh, const std::string& topic, tla::M
   subscriber_ = nh.subscribe(topic, 10, &WeightsCache::on_weights, this, ros::TransportHints().tcpNoDelay());
 }
 
+const tla::Mlp& WeightsCache::network() {
+  if (pending_) {
+    load_weights(*pending_, network_);  // checked on arrival: the same shape, all finite
+    pending_.reset();
+  }
+  return network_;
+}
+
 void WeightsCache::on_weights(const tla_msgs::PolicyWeights::ConstPtr& msg) {
   if (received_ && msg->version < version_) return;  // older than what we hold
   try {
-    load_weights(*msg, network_);
+    check_weights(*msg, network_);
   } catch (const std::exception& e) {
     ROS_ERROR("rejected weights for '%s' version %lu: %s; keeping version %lu", msg->agent.c_str(),
               static_cast<unsigned long>(msg->version), e.what(), static_cast<unsigned long>(version_));
     return;
   }
+  pending_ = msg;
   received_ = true;
   version_ = msg->version;
   if (on_update_) on_update_();

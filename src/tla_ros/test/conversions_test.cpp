@@ -74,6 +74,34 @@ TEST(Conversions, WeightsRoundTripExactlyAndShapesAreChecked) {
   EXPECT_THROW(load_weights(msg, other), tla::InvalidInput);
 }
 
+TEST(Conversions, WeightsAreCheckedWithoutLoading) {
+  tla::Rng rng(1);
+  tla::Mlp net({3, 5, 1}, tla::OutputActivation::kTanh, 2.0f);
+  net.init_uniform(rng);
+  tla::Mlp target({3, 5, 1}, tla::OutputActivation::kTanh, 2.0f);
+  const std::vector<float> before = target.parameters();
+  tla_msgs::PolicyWeights msg = to_msg(net, "fast", 3);
+  check_weights(msg, target);
+  EXPECT_EQ(target.parameters(), before);  // checked, not loaded
+
+  const auto rejection = [&](const tla_msgs::PolicyWeights& bad) {
+    try {
+      check_weights(bad, target);
+    } catch (const tla::InvalidInput& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  tla_msgs::PolicyWeights nan = msg;
+  nan.parameters[17] = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_EQ(rejection(nan), "parameters[17]: expected a finite number");
+  tla_msgs::PolicyWeights short_of_one = msg;
+  short_of_one.parameters.pop_back();
+  EXPECT_EQ(rejection(short_of_one), "parameters: expected 26 floats, got 25");
+  tla_msgs::PolicyWeights wider = to_msg(tla::Mlp({3, 6, 1}, tla::OutputActivation::kTanh, 2.0f), "fast", 3);
+  EXPECT_EQ(rejection(wider), "layer_sizes: expected 3x5x1 for agent 'fast'");
+}
+
 TEST(Conversions, TransitionRoundTrip) {
   tla::StepRecord r;
   r.episode = 3;

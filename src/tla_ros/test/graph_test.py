@@ -59,7 +59,10 @@ class GraphTest(unittest.TestCase):
         totals = [t[0] for t in self.transitions]
         self.assertEqual(totals, list(range(steps)))
 
-        # Versions increase and end at one per update.
+        # Versions increase and end at one per update. The first is the initial one, which the
+        # learner publishes once, at its start, most likely before this test subscribed: the
+        # topic hands a new subscriber the latest weights, as a latched one does.
+        self.assertEqual(self.versions[0], 0)
         self.assertEqual(self.versions, sorted(self.versions))
         self.assertEqual(self.versions[-1], steps - start)
 

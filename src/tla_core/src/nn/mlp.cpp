@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "tla_core/common/error.h"
+#include "tla_core/common/finite.h"
 #include "tla_core/nn/gemm.h"
 #include "tla_core/nn/packed_mlp.h"
 
@@ -138,16 +139,18 @@ std::vector<float> Mlp::parameters() const {
   return flat;
 }
 
-void Mlp::set_parameters(const float* data, std::size_t size) {
+void Mlp::check_parameters(const float* data, std::size_t size) const {
   if (size != parameter_count()) {
     throw InvalidInput("parameters: expected " + std::to_string(parameter_count()) +
                        " floats, got " + std::to_string(size));
   }
-  for (std::size_t i = 0; i < size; ++i) {
-    if (!std::isfinite(data[i])) {
-      throw InvalidInput("parameters[" + std::to_string(i) + "]: expected a finite number");
-    }
+  if (!all_finite(data, size)) {
+    throw InvalidInput("parameters[" + std::to_string(first_non_finite(data, size)) + "]: expected a finite number");
   }
+}
+
+void Mlp::set_parameters(const float* data, std::size_t size) {
+  check_parameters(data, size);
   ++revision_;
   for (int l = 0; l < layer_count(); ++l) {
     std::copy(data, data + weights_[l].size(), weights_[l].data());

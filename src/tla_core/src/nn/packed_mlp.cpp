@@ -5,6 +5,7 @@
 #include <string>
 
 #include "tla_core/common/error.h"
+#include "tla_core/common/finite.h"
 
 namespace tla {
 namespace {
@@ -69,14 +70,17 @@ PackedMlp::PackedMlp(const Mlp& network)
     layer.rows = static_cast<int>(w.rows());
     layer.cols = static_cast<int>(w.cols());
     layer.blocks = (layer.rows + 15) / 16;
-    layer.weights.assign(static_cast<std::size_t>(layer.blocks) * layer.cols, Block{});
+    layer.weights.resize(static_cast<std::size_t>(layer.blocks) * layer.cols);
     layer.bias.assign(layer.blocks, Block{});
+    // A weight column is contiguous here and there: one copy per column, then its padding.
+    const std::size_t padding = static_cast<std::size_t>(layer.blocks) * 16 - layer.rows;
     for (int j = 0; j < layer.cols; ++j) {
-      Block* column = &layer.weights[static_cast<std::size_t>(j) * layer.blocks];
-      for (int i = 0; i < layer.rows; ++i) column[i / 16].lanes[i % 16] = w(i, j);
+      float* column = layer.weights[static_cast<std::size_t>(j) * layer.blocks].lanes;
+      std::copy_n(w.col(j).data(), layer.rows, column);
+      std::fill_n(column + layer.rows, padding, 0.0f);
     }
-    for (int i = 0; i < layer.rows; ++i) layer.bias[i / 16].lanes[i % 16] = network.bias(l)[i];
-    layer.skip_zero_inputs = w.allFinite();
+    std::copy_n(network.bias(l).data(), layer.rows, layer.bias.front().lanes);
+    layer.skip_zero_inputs = all_finite(w.data(), static_cast<std::size_t>(w.size()));
     widest_ = std::max({widest_, layer.blocks, (layer.cols + 15) / 16});
     most_inputs_ = std::max(most_inputs_, layer.cols);
     layers_.push_back(std::move(layer));

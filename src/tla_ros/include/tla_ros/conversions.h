@@ -37,6 +37,9 @@ tla_msgs::EpisodeStats to_msg(const tla::EpisodeSummary& summary);
 tla::EpisodeSummary from_msg(const tla_msgs::EpisodeStats& msg);
 
 tla_msgs::PolicyWeights to_msg(const tla::Mlp& network, const std::string& agent, std::uint64_t version);
+// Throws InvalidInput unless the message would load into the network: the same layer sizes, as
+// many parameters, all finite.
+void check_weights(const tla_msgs::PolicyWeights& msg, const tla::Mlp& network);
 // Loads the message into a network of the same shape; throws InvalidInput on a mismatch.
 void load_weights(const tla_msgs::PolicyWeights& msg, tla::Mlp& network);
 

@@ -17,13 +17,17 @@ class WeightsCache {
   // Subscribes to <topic>; on_update runs after each accepted message.
   WeightsCache(ros::NodeHandle& nh, const std::string& topic, tla::Mlp shape, std::function<void()> on_update);
   bool ready_for(std::uint64_t version) const { return received_ && version_ >= version; }
-  const tla::Mlp& network() const { return network_; }
+  // The latest accepted weights. They are copied into the network here, on the first call after
+  // they arrive, not on arrival: the learner sends every network after every update, and the
+  // slow policy and the gate act once per window, the fast policy only while the gate is open.
+  const tla::Mlp& network();
   std::uint64_t version() const { return version_; }
 
  private:
   void on_weights(const tla_msgs::PolicyWeights::ConstPtr& msg);
 
   tla::Mlp network_;
+  tla_msgs::PolicyWeights::ConstPtr pending_;  // accepted (checked), not yet in network_
   bool received_ = false;
   std::uint64_t version_ = 0;
   std::function<void()> on_update_;

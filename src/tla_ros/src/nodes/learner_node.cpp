@@ -1,6 +1,6 @@
 // learner: consumes /tla/transition, trains the slow TD3, the gate and the fast TD3, and
-// publishes versioned weights on /tla/weights/{slow,fast,gate} (latched) and its progress on
-// /tla/learner/status. It collects the evaluations from /tla/episode into the run directory
+// publishes versioned weights on /tla/weights/{slow,fast,gate} (latched: a new subscriber gets
+// the latest) and its progress on /tla/learner/status. It collects the evaluations from /tla/episode into the run directory
 // (progress.csv, checkpoints, final weights) and ends the run after the final evaluation.
 // With evaluate_only it loads a run directory's weights instead of learning.
 #include <tla_msgs/EpisodeStats.h>
@@ -16,6 +16,7 @@
 #include "tla_core/run/components.h"
 #include "tla_core/tla/learner.h"
 #include "tla_ros/conversions.h"
+#include "tla_ros/latest_publisher.h"
 #include "tla_core/common/error.h"
 #include "tla_ros/node_config.h"
 
@@ -32,9 +33,9 @@ class LearnerNode {
     private_nh.param<std::string>("weights_dir", weights_dir_, "");  // private: evaluate.launch sets it on the node
     if (config_.run_dir.empty()) throw tla::InvalidInput("run_dir: expected a directory for the run's results");
     run_dir_ = std::make_unique<tla::RunDirectory>(config_.run_dir);
-    slow_pub_ = nh.advertise<tla_msgs::PolicyWeights>("weights/slow", 1, true);
-    fast_pub_ = nh.advertise<tla_msgs::PolicyWeights>("weights/fast", 1, true);
-    gate_pub_ = nh.advertise<tla_msgs::PolicyWeights>("weights/gate", 1, true);
+    slow_pub_.advertise(nh, "weights/slow", 1);
+    fast_pub_.advertise(nh, "weights/fast", 1);
+    gate_pub_.advertise(nh, "weights/gate", 1);
     status_pub_ = nh.advertise<tla_msgs::LearnerStatus>("learner/status", 10);
     if (weights_dir_.empty()) {
       run_dir_->write_config(config_.train.to_yaml());
@@ -58,9 +59,9 @@ class LearnerNode {
 
  private:
   void publish_weights(const tla::Mlp& slow, const tla::Mlp& fast, const tla::Mlp& gate, std::uint64_t version) {
-    publish_shared(slow_pub_, to_msg(slow, "slow", version));
-    publish_shared(fast_pub_, to_msg(fast, "fast", version));
-    publish_shared(gate_pub_, to_msg(gate, "gate", version));
+    slow_pub_.publish(to_msg(slow, "slow", version));
+    fast_pub_.publish(to_msg(fast, "fast", version));
+    gate_pub_.publish(to_msg(gate, "gate", version));
   }
 
   void on_transition(const tla_msgs::Transition::ConstPtr& msg) {
@@ -178,7 +179,8 @@ class LearnerNode {
   std::unique_ptr<tla::RunDirectory> run_dir_;
   std::string weights_dir_;
   std::uint64_t last_transition_version_ = 0;
-  ros::Publisher slow_pub_, fast_pub_, gate_pub_, status_pub_;
+  LatestPublisher<tla_msgs::PolicyWeights> slow_pub_, fast_pub_, gate_pub_;  // latched
+  ros::Publisher status_pub_;
   ros::Subscriber transition_sub_, episode_sub_;
   ReadyAnnouncement ready_;
   ros::WallTimer status_timer_;

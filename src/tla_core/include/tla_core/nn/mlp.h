@@ -57,8 +57,10 @@ class Mlp {
   void soft_update_from(const Mlp& source, float tau);
 
   std::vector<float> parameters() const;
-  // Throws InvalidInput if the size does not match parameter_count().
+  // Throws InvalidInput if the size does not match parameter_count() or a value is not finite.
   void set_parameters(const float* data, std::size_t size);
+  // set_parameters' checks alone.
+  void check_parameters(const float* data, std::size_t size) const;
   std::size_t parameter_count() const;
 
   const std::vector<int>& layer_sizes() const { return layer_sizes_; }

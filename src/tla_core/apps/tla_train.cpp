@@ -89,8 +89,9 @@ int main(int argc, char** argv) {
                 << tla::format_table({config.env + " seed " + std::to_string(config.seed)}, {result.evaluations.back()});
     }
     std::cout << "wall time " << result.wall_seconds << " s, "
-              << 1000.0 * result.wall_seconds / static_cast<double>(std::max<std::uint64_t>(config.steps, 1))
-              << " ms per training step; results in " << run_dir << std::endl;
+              << tla::format_step_time(result.learner.transitions, result.learner.updates,
+                                       result.learner.update_seconds, result.wall_seconds)
+              << "; results in " << run_dir << std::endl;
   } catch (const tla::InvalidInput& e) {
     std::cerr << "tla_train: " << e.what() << std::endl;
     return 2;

@@ -81,6 +81,7 @@ TrainResult Trainer::run(const Log& log) {
   EvaluationCollector evaluations(config_.eval_episodes, config_.return_range());
   Observation to_act;
   auto last_report = started;
+  LearnerStats reported;  // the learner's at the last progress line
 
   const auto handle = [&](std::vector<SimEvent> events) {
     for (auto& event : events) {
@@ -107,15 +108,21 @@ TrainResult Trainer::run(const Log& log) {
   handle(sim_->start());
   while (!sim_->finished()) {
     handle(sim_->on_action(act(to_act)));
-    if (seconds_since(last_report) >= 10.0) {
+    const double since_report = seconds_since(last_report);
+    if (since_report >= 10.0) {
       last_report = Clock::now();
       const double elapsed = seconds_since(started);
       const double rate = static_cast<double>(sim_->total_steps()) / elapsed;
       const double eta = rate > 0 ? static_cast<double>(config_.steps - sim_->total_steps()) / rate : 0.0;
-      char line[256];
-      std::snprintf(line, sizeof(line), "step %llu/%llu  %.1f steps/s  last eval %.2f  ETA %.0f s",
+      const LearnerStats& stats = learner_->stats();
+      const std::string recent =
+          format_step_time(stats.transitions - reported.transitions, stats.updates - reported.updates,
+                           stats.update_seconds - reported.update_seconds, since_report);
+      reported = stats;
+      char line[384];
+      std::snprintf(line, sizeof(line), "step %llu/%llu  %.1f steps/s  last eval %.2f  ETA %.0f s  (%s)",
                     static_cast<unsigned long long>(sim_->total_steps()), static_cast<unsigned long long>(config_.steps),
-                    rate, evaluations.history().empty() ? 0.0 : evaluations.result().return_mean, eta);
+                    rate, evaluations.history().empty() ? 0.0 : evaluations.result().return_mean, eta, recent.c_str());
       log(line);
     }
   }

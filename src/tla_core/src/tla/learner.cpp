@@ -1,6 +1,9 @@
 #include "tla_core/tla/learner.h"
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "tla_core/common/error.h"
@@ -18,6 +21,19 @@ void check_vector(const Vector& v, int expected, const char* field) {
       throw InvalidInput(std::string(field) + "[" + std::to_string(i) + "]: expected a finite number");
     }
   }
+}
+
+std::string format_step_time(std::uint64_t steps, std::uint64_t updates, double update_seconds, double wall_seconds) {
+  const double per_step = 1000.0 * wall_seconds / static_cast<double>(std::max<std::uint64_t>(steps, 1));
+  char text[160];
+  if (updates == 0) {
+    std::snprintf(text, sizeof(text), "%.2f ms per step", per_step);
+  } else {
+    std::snprintf(text, sizeof(text), "%.2f ms per step: updates %.2f ms each, the rest %.2f ms per step", per_step,
+                  1000.0 * update_seconds / static_cast<double>(updates),
+                  1000.0 * (wall_seconds - update_seconds) / static_cast<double>(std::max<std::uint64_t>(steps, 1)));
+  }
+  return text;
 }
 
 void copy_parameters(const Mlp& source, Mlp& target, const char* agent) {
@@ -120,7 +136,9 @@ void TlaLearner::observe(const StepRecord& record) {
   ++stats_.transitions;
 
   if (record.total_step < config_.start_steps) return;
+  const auto started = std::chrono::steady_clock::now();
   update();
+  stats_.update_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   ++stats_.updates;
   stats_.slow = slow_.last_losses();
   stats_.fast = fast_.last_losses();

@@ -42,8 +42,10 @@ TEST(TlaLearner, UpdatesFromStartStepsOnAndVersionsCount) {
   for (int t = 0; t < 3; ++t) learner.observe(record(t, t));
   EXPECT_EQ(learner.version(), 0u);
   EXPECT_EQ(learner.gate_network().parameters(), before);
+  EXPECT_EQ(learner.stats().update_seconds, 0.0);  // no update yet, no time in updates
   for (int t = 3; t < 8; ++t) learner.observe(record(t, t));
   EXPECT_EQ(learner.version(), 5u);
+  EXPECT_GT(learner.stats().update_seconds, 0.0);
   EXPECT_EQ(learner.version(), Learner::expected_version(8, 3));
   EXPECT_NE(learner.gate_network().parameters(), before);
   EXPECT_EQ(learner.fast_buffer().size(), 8u);
@@ -79,6 +81,14 @@ TEST(TlaLearner, RejectsABadBatchSize) {
   LearnerConfig c = small_config();
   c.batch_size = -1;
   EXPECT_THROW(TlaLearner(3, 1, 2.0f, c, 0), InvalidInput);
+}
+
+TEST(FormatStepTime, SplitsTheStepIntoUpdatesAndTheRest) {
+  // 1,000 steps in 21.25 s, 800 of them with an update, 16 s in the updates.
+  EXPECT_EQ(format_step_time(1000, 800, 16.0, 21.25),
+            "21.25 ms per step: updates 20.00 ms each, the rest 5.25 ms per step");
+  EXPECT_EQ(format_step_time(500, 0, 0.0, 1.0), "2.00 ms per step");  // before start_steps
+  EXPECT_EQ(format_step_time(0, 0, 0.0, 0.0), "0.00 ms per step");
 }
 
 }  // namespace tla

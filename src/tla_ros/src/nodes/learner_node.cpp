@@ -110,9 +110,9 @@ class LearnerNode {
     const std::string table = tla::format_table({label}, {eval});
     ROS_INFO("learner: final evaluation (%d episodes):\n%s", eval.episodes, table.c_str());
     if (weights_dir_.empty()) {
-      ROS_INFO("learner: %lu training steps in %.1f s (%.2f ms per step); results in %s",
-               static_cast<unsigned long>(learner_->stats().transitions), wall,
-               1000.0 * wall / static_cast<double>(std::max<std::uint64_t>(learner_->stats().transitions, 1)),
+      const tla::LearnerStats& stats = learner_->stats();
+      ROS_INFO("learner: %lu training steps in %.1f s (%s); results in %s", static_cast<unsigned long>(stats.transitions),
+               wall, tla::format_step_time(stats.transitions, stats.updates, stats.update_seconds, wall).c_str(),
                config_.run_dir.c_str());
     }
     run_dir_->write_text(weights_dir_.empty() ? "final_evaluation.txt" : "evaluation.txt", table);
@@ -162,14 +162,18 @@ class LearnerNode {
     status.slow_version = status.fast_version = status.gate_version = learner_->version();
     status.policy_lag = static_cast<std::int64_t>(learner_->version()) - static_cast<std::int64_t>(last_transition_version_);
     publish_shared(status_pub_, status);
-    if (weights_dir_.empty() && wall - last_log_ >= 10.0) {
-      last_log_ = wall;
+    if (weights_dir_.empty() && wall - last_log_.wall >= 10.0) {
       const double steps_per_s = static_cast<double>(stats.transitions) / std::max(wall, 1e-9);
       const double remaining = static_cast<double>(config_.train.steps) - static_cast<double>(stats.transitions);
-      ROS_INFO("learner: step %lu/%lu  %.1f steps/s  last eval %s  ETA %.0f s", static_cast<unsigned long>(stats.transitions),
-               static_cast<unsigned long>(config_.train.steps), steps_per_s,
-               evaluations_.history().empty() ? "-" : std::to_string(evaluations_.result().return_mean).c_str(),
-               steps_per_s > 0 ? remaining / steps_per_s : 0.0);
+      // Since the last line: the learner's share of the time, and the graph's.
+      const std::string recent =
+          tla::format_step_time(stats.transitions - last_log_.stats.transitions, stats.updates - last_log_.stats.updates,
+                                stats.update_seconds - last_log_.stats.update_seconds, wall - last_log_.wall);
+      ROS_INFO("learner: step %lu/%lu  %.1f steps/s  last eval %s  ETA %.0f s  (%s)",
+               static_cast<unsigned long>(stats.transitions), static_cast<unsigned long>(config_.train.steps),
+               steps_per_s, evaluations_.history().empty() ? "-" : std::to_string(evaluations_.result().return_mean).c_str(),
+               steps_per_s > 0 ? remaining / steps_per_s : 0.0, recent.c_str());
+      last_log_ = {wall, stats};
     }
   }
 
@@ -190,7 +194,10 @@ class LearnerNode {
   ros::WallTime started_;
   double last_updates_ = 0.0;
   double last_wall_ = 0.0;
-  double last_log_ = 0.0;
+  struct LogPoint {
+    double wall = 0.0;
+    tla::LearnerStats stats;
+  } last_log_;  // the last progress line's
 };
 
 }  // namespace tla_ros

@@ -41,7 +41,15 @@ struct LearnerStats {
   Td3Losses slow;
   Td3Losses fast;
   float gate_loss = 0.0f;
+  // Wall time spent in the gradient updates, summed (the TLA learner's; the tabular agents
+  // leave it 0): with a run's wall time it tells the learning from everything around it.
+  double update_seconds = 0.0;
 };
+
+// Where a span of a run went, for the logs: "21.25 ms per step: updates 20.18 ms each, the rest
+// 1.07 ms per step" (steps and updates counted over the span, update_seconds and wall_seconds
+// its time in updates and in all).
+std::string format_step_time(std::uint64_t steps, std::uint64_t updates, double update_seconds, double wall_seconds);
 
 // Transitions held for each agent (replay buffer sizes, or transitions seen by a tabular agent).
 struct StoredTransitions {

@@ -12,7 +12,8 @@ WeightsCache::WeightsCache(ros::NodeHandle& nh, const std::string& topic, tla::M
 
 const tla::Mlp& WeightsCache::network() {
   if (pending_) {
-    load_weights(*pending_, network_);  // checked on arrival: the same shape, all finite
+    // Checked on arrival already; load_weights checks again (20 us), only for weights in use.
+    load_weights(*pending_, network_);
     pending_.reset();
   }
   return network_;

@@ -145,7 +145,8 @@ void Mlp::check_parameters(const float* data, std::size_t size) const {
                        " floats, got " + std::to_string(size));
   }
   if (!all_finite(data, size)) {
-    throw InvalidInput("parameters[" + std::to_string(first_non_finite(data, size)) + "]: expected a finite number");
+    throw InvalidInput("parameters[" + std::to_string(first_non_finite(data, size)) +
+                       "]: expected a finite number");
   }
 }
 

@@ -70,16 +70,14 @@ PackedMlp::PackedMlp(const Mlp& network)
     layer.rows = static_cast<int>(w.rows());
     layer.cols = static_cast<int>(w.cols());
     layer.blocks = (layer.rows + 15) / 16;
-    layer.weights.resize(static_cast<std::size_t>(layer.blocks) * layer.cols);
+    // Zeroed, padding included; a weight column is contiguous here and in w: one copy each.
+    layer.weights.assign(static_cast<std::size_t>(layer.blocks) * layer.cols, Block{});
     layer.bias.assign(layer.blocks, Block{});
-    // A weight column is contiguous here and there: one copy per column, then its padding.
-    const std::size_t padding = static_cast<std::size_t>(layer.blocks) * 16 - layer.rows;
+    float* const columns = reinterpret_cast<float*>(layer.weights.data());
     for (int j = 0; j < layer.cols; ++j) {
-      float* column = layer.weights[static_cast<std::size_t>(j) * layer.blocks].lanes;
-      std::copy_n(w.col(j).data(), layer.rows, column);
-      std::fill_n(column + layer.rows, padding, 0.0f);
+      std::copy_n(w.col(j).data(), layer.rows, columns + static_cast<std::size_t>(j) * layer.blocks * 16);
     }
-    std::copy_n(network.bias(l).data(), layer.rows, layer.bias.front().lanes);
+    std::copy_n(network.bias(l).data(), layer.rows, reinterpret_cast<float*>(layer.bias.data()));
     layer.skip_zero_inputs = all_finite(w.data(), static_cast<std::size_t>(w.size()));
     widest_ = std::max({widest_, layer.blocks, (layer.cols + 15) / 16});
     most_inputs_ = std::max(most_inputs_, layer.cols);

@@ -1,5 +1,6 @@
 #include "tla_core/tla/tabular_learner.h"
 
+#include <chrono>
 #include <cmath>
 
 #include "tla_core/agents/q_table.h"
@@ -44,6 +45,7 @@ void TabularLearner::observe(const StepRecord& record) {
   const BuiltTransitions built = builder_.add(record);
   ++stats_.transitions;
   if (record.total_step < config_.start_steps) return;
+  const auto started = std::chrono::steady_clock::now();
 
   const float alpha = config_.learning_rate;
   const float discount = config_.discount;
@@ -69,6 +71,7 @@ void TabularLearner::observe(const StepRecord& record) {
     stats_.fast.critic = q_update(fast_, states_->state_index(t.state), action_of(t), bootstrap(fast_, t), alpha);
     ++stored_.fast;
   }
+  stats_.update_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   ++stats_.updates;
 }
 

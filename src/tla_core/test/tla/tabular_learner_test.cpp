@@ -63,6 +63,7 @@ TEST(TabularLearner, QLearningStepsByHand) {
   EXPECT_EQ(learner.version(), 3u);
   EXPECT_EQ(learner.stored().fast, 3u);
   EXPECT_EQ(learner.stored().slow, 0u);
+  EXPECT_GT(learner.stats().update_seconds, 0.0);  // the logs' split counts these updates too
 }
 
 TEST(TabularLearner, RejectsStatesOffTheGridAndActionsThatAreNotIndices) {

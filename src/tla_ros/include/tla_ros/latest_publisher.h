@@ -1,8 +1,14 @@
-// A publisher that hands every new subscriber the latest message, as a latched one does. roscpp's
-// own latch serialises each message it publishes, to keep a copy for later subscribers, even when
-// every subscriber shares the process and takes the message by pointer: for the learner's three
-// networks, 1.5 MB copied after every update. This one keeps the pointer and serialises only for
-// a subscriber that connects.
+// A publisher that hands each subscriber the latest message when it connects, as a latched one
+// does. roscpp's own latch serialises each message it publishes, to keep a copy for later
+// subscribers, even when every subscriber shares the process and takes the message by pointer:
+// for the learner's three networks, 1.5 MB copied after every update. This one keeps the pointer
+// and serialises only for a subscriber that connects.
+//
+// Limits against a real latch: roscpp makes one connection per topic and process, so a second
+// subscriber in a process already subscribed gets nothing until the next message (in the graph
+// each weights topic has one subscriber per process). A subscriber in another process that joins
+// mid-run may get the latest message after a newer one still queued for it; the policies drop
+// older versions.
 #pragma once
 
 #include <ros/ros.h>
@@ -11,6 +17,7 @@
 #include <boost/shared_ptr.hpp>
 #include <cstdint>
 #include <string>
+#include <utility>
 
 namespace tla_ros {
 
@@ -21,6 +28,8 @@ class LatestPublisher {
   // The connect callback refers to this object: it stays where it is.
   LatestPublisher(const LatestPublisher&) = delete;
   LatestPublisher& operator=(const LatestPublisher&) = delete;
+  // Waits for a connect callback that is running, before the message it reads goes.
+  ~LatestPublisher() { publisher_.shutdown(); }
 
   // The connect callbacks run on nh's callback queue, as do the node's other callbacks, which
   // publish: the latest message needs no lock.
@@ -36,8 +45,8 @@ class LatestPublisher {
   }
 
  private:
+  boost::shared_ptr<Msg> latest_;  // declared first, so it outlives the publisher
   ros::Publisher publisher_;
-  boost::shared_ptr<Msg> latest_;
 };
 
 }  // namespace tla_ros

@@ -1,7 +1,8 @@
 // learner: consumes /tla/transition, trains the slow TD3, the gate and the fast TD3, and
 // publishes versioned weights on /tla/weights/{slow,fast,gate} (latched: a new subscriber gets
-// the latest) and its progress on /tla/learner/status. It collects the evaluations from /tla/episode into the run directory
-// (progress.csv, checkpoints, final weights) and ends the run after the final evaluation.
+// the latest) and its progress on /tla/learner/status. It collects the evaluations from
+// /tla/episode into the run directory (progress.csv, checkpoints, final weights) and ends the run
+// after the final evaluation.
 // With evaluate_only it loads a run directory's weights instead of learning.
 #include <tla_msgs/EpisodeStats.h>
 #include <tla_msgs/LearnerStatus.h>
@@ -51,7 +52,7 @@ class LearnerNode {
     }
     episode_sub_ = nh.subscribe("episode", 1000, &LearnerNode::on_episode, this);
     status_timer_ = nh.createWallTimer(ros::WallDuration(1.0), &LearnerNode::on_status_timer, this);
-    started_ = ros::WallTime::now();
+    started_ = ros::SteadyTime::now();
     ready_ = ReadyAnnouncement(nh, private_nh);
     ROS_INFO("learner: %s, batch %d, start learning after %lu steps, run dir %s", config_.train.env.c_str(),
              config_.train.batch_size, static_cast<unsigned long>(config_.train.start_steps), config_.run_dir.c_str());
@@ -85,7 +86,7 @@ class LearnerNode {
     if (weights_dir_.empty()) run_dir_->append_episode(episode);
     if (!evaluations_.add(episode)) return;
     const tla::EvaluationResult& eval = evaluations_.result();
-    const double wall = (ros::WallTime::now() - started_).toSec();
+    const double wall = (ros::SteadyTime::now() - started_).toSec();
     ROS_INFO("learner: evaluation at %lu steps: return %.2f (std %.2f), decisions %.1f, fast steps %.1f",
              static_cast<unsigned long>(eval.total_steps), eval.return_mean, eval.return_std, eval.decisions,
              eval.fast_steps);
@@ -106,14 +107,14 @@ class LearnerNode {
   }
 
   void finish(const std::string& label, const tla::EvaluationResult& eval) {
-    const double wall = (ros::WallTime::now() - started_).toSec();
+    const double wall = (ros::SteadyTime::now() - started_).toSec();
     const std::string table = tla::format_table({label}, {eval});
     ROS_INFO("learner: final evaluation (%d episodes):\n%s", eval.episodes, table.c_str());
     if (weights_dir_.empty()) {
       const tla::LearnerStats& stats = learner_->stats();
-      ROS_INFO("learner: %lu training steps in %.1f s (%s); results in %s", static_cast<unsigned long>(stats.transitions),
-               wall, tla::format_step_time(stats.transitions, stats.updates, stats.update_seconds, wall).c_str(),
-               config_.run_dir.c_str());
+      const std::string split = tla::format_step_time(stats.transitions, stats.updates, stats.update_seconds, wall);
+      ROS_INFO("learner: %lu training steps in %.1f s (%s); results in %s",
+               static_cast<unsigned long>(stats.transitions), wall, split.c_str(), config_.run_dir.c_str());
     }
     run_dir_->write_text(weights_dir_.empty() ? "final_evaluation.txt" : "evaluation.txt", table);
     // End the run a moment later, not inside this callback: the other nodes (the recorder closing
@@ -141,7 +142,7 @@ class LearnerNode {
 
   void on_status_timer(const ros::WallTimerEvent&) {
     const tla::LearnerStats& stats = learner_->stats();
-    const double wall = (ros::WallTime::now() - started_).toSec();
+    const double wall = (ros::SteadyTime::now() - started_).toSec();
     const double rate = (static_cast<double>(stats.updates) - last_updates_) / std::max(1e-9, wall - last_wall_);
     last_updates_ = static_cast<double>(stats.updates);
     last_wall_ = wall;
@@ -166,13 +167,15 @@ class LearnerNode {
       const double steps_per_s = static_cast<double>(stats.transitions) / std::max(wall, 1e-9);
       const double remaining = static_cast<double>(config_.train.steps) - static_cast<double>(stats.transitions);
       // Since the last line: the learner's share of the time, and the graph's.
+      const tla::LearnerStats& last = last_log_.stats;
       const std::string recent =
-          tla::format_step_time(stats.transitions - last_log_.stats.transitions, stats.updates - last_log_.stats.updates,
-                                stats.update_seconds - last_log_.stats.update_seconds, wall - last_log_.wall);
+          tla::format_step_time(stats.transitions - last.transitions, stats.updates - last.updates,
+                                stats.update_seconds - last.update_seconds, wall - last_log_.wall);
+      const std::string last_eval =
+          evaluations_.history().empty() ? "-" : std::to_string(evaluations_.result().return_mean);
       ROS_INFO("learner: step %lu/%lu  %.1f steps/s  last eval %s  ETA %.0f s  (%s)",
                static_cast<unsigned long>(stats.transitions), static_cast<unsigned long>(config_.train.steps),
-               steps_per_s, evaluations_.history().empty() ? "-" : std::to_string(evaluations_.result().return_mean).c_str(),
-               steps_per_s > 0 ? remaining / steps_per_s : 0.0, recent.c_str());
+               steps_per_s, last_eval.c_str(), steps_per_s > 0 ? remaining / steps_per_s : 0.0, recent.c_str());
       last_log_ = {wall, stats};
     }
   }
@@ -183,7 +186,7 @@ class LearnerNode {
   std::unique_ptr<tla::RunDirectory> run_dir_;
   std::string weights_dir_;
   std::uint64_t last_transition_version_ = 0;
-  LatestPublisher<tla_msgs::PolicyWeights> slow_pub_, fast_pub_, gate_pub_;  // latched
+  LatestPublisher<tla_msgs::PolicyWeights> slow_pub_, fast_pub_, gate_pub_;  // the latest to each new subscriber
   ros::Publisher status_pub_;
   ros::Subscriber transition_sub_, episode_sub_;
   ReadyAnnouncement ready_;
@@ -191,7 +194,7 @@ class LearnerNode {
   ros::WallTimer shutdown_timer_;
   ros::NodeHandle nh_;
   bool in_manager_ = false;  // loaded as a nodelet (the process is the manager's)
-  ros::WallTime started_;
+  ros::SteadyTime started_;  // the clock of LearnerStats.update_seconds
   double last_updates_ = 0.0;
   double last_wall_ = 0.0;
   struct LogPoint {

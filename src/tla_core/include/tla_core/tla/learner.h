@@ -41,8 +41,8 @@ struct LearnerStats {
   Td3Losses slow;
   Td3Losses fast;
   float gate_loss = 0.0f;
-  // Wall time spent in the gradient updates, summed (the TLA learner's; the tabular agents
-  // leave it 0): with a run's wall time it tells the learning from everything around it.
+  // Wall time spent in the updates, summed: with a run's wall time it tells the learning from
+  // everything around it.
   double update_seconds = 0.0;
 };
 

@@ -89,8 +89,7 @@ int main(int argc, char** argv) {
                 << tla::format_table({config.env + " seed " + std::to_string(config.seed)}, {result.evaluations.back()});
     }
     std::cout << "wall time " << result.wall_seconds << " s, "
-              << tla::format_step_time(result.learner.transitions, result.learner.updates,
-                                       result.learner.update_seconds, result.wall_seconds)
+              << tla::format_step_time(result.learner, result.wall_seconds)
               << "; results in " << run_dir << std::endl;
   } catch (const tla::InvalidInput& e) {
     std::cerr << "tla_train: " << e.what() << std::endl;

@@ -115,9 +115,7 @@ TrainResult Trainer::run(const Log& log) {
       const double rate = static_cast<double>(sim_->total_steps()) / elapsed;
       const double eta = rate > 0 ? static_cast<double>(config_.steps - sim_->total_steps()) / rate : 0.0;
       const LearnerStats& stats = learner_->stats();
-      const std::string recent =
-          format_step_time(stats.transitions - reported.transitions, stats.updates - reported.updates,
-                           stats.update_seconds - reported.update_seconds, since_report);
+      const std::string recent = format_step_time(stats, since_report, reported);
       reported = stats;
       char line[384];
       std::snprintf(line, sizeof(line), "step %llu/%llu  %.1f steps/s  last eval %.2f  ETA %.0f s  (%s)",

@@ -23,7 +23,10 @@ void check_vector(const Vector& v, int expected, const char* field) {
   }
 }
 
-std::string format_step_time(std::uint64_t steps, std::uint64_t updates, double update_seconds, double wall_seconds) {
+std::string format_step_time(const LearnerStats& now, double wall_seconds, const LearnerStats& since) {
+  const std::uint64_t steps = now.transitions - since.transitions;
+  const std::uint64_t updates = now.updates - since.updates;
+  const double update_seconds = now.update_seconds - since.update_seconds;
   const double per_step = 1000.0 * wall_seconds / static_cast<double>(std::max<std::uint64_t>(steps, 1));
   char text[160];
   if (updates == 0) {

@@ -84,11 +84,21 @@ TEST(TlaLearner, RejectsABadBatchSize) {
 }
 
 TEST(FormatStepTime, SplitsTheStepIntoUpdatesAndTheRest) {
+  const auto stats = [](std::uint64_t transitions, std::uint64_t updates, double update_seconds) {
+    LearnerStats s;
+    s.transitions = transitions;
+    s.updates = updates;
+    s.update_seconds = update_seconds;
+    return s;
+  };
   // 1,000 steps in 21.25 s, 800 of them with an update, 16 s in the updates.
-  EXPECT_EQ(format_step_time(1000, 800, 16.0, 21.25),
+  EXPECT_EQ(format_step_time(stats(1000, 800, 16.0), 21.25),
             "21.25 ms per step: updates 20.00 ms each, the rest 5.25 ms per step");
-  EXPECT_EQ(format_step_time(500, 0, 0.0, 1.0), "2.00 ms per step");  // before start_steps
-  EXPECT_EQ(format_step_time(0, 0, 0.0, 0.0), "0.00 ms per step");
+  // The same span, counted from a later start.
+  EXPECT_EQ(format_step_time(stats(1500, 1200, 24.0), 21.25, stats(500, 400, 8.0)),
+            "21.25 ms per step: updates 20.00 ms each, the rest 5.25 ms per step");
+  EXPECT_EQ(format_step_time(stats(500, 0, 0.0), 1.0), "2.00 ms per step");  // before start_steps
+  EXPECT_EQ(format_step_time(stats(0, 0, 0.0), 0.0), "0.00 ms per step");
 }
 
 }  // namespace tla

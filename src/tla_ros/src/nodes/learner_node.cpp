@@ -112,7 +112,7 @@ class LearnerNode {
     ROS_INFO("learner: final evaluation (%d episodes):\n%s", eval.episodes, table.c_str());
     if (weights_dir_.empty()) {
       const tla::LearnerStats& stats = learner_->stats();
-      const std::string split = tla::format_step_time(stats.transitions, stats.updates, stats.update_seconds, wall);
+      const std::string split = tla::format_step_time(stats, wall);
       ROS_INFO("learner: %lu training steps in %.1f s (%s); results in %s",
                static_cast<unsigned long>(stats.transitions), wall, split.c_str(), config_.run_dir.c_str());
     }
@@ -167,10 +167,7 @@ class LearnerNode {
       const double steps_per_s = static_cast<double>(stats.transitions) / std::max(wall, 1e-9);
       const double remaining = static_cast<double>(config_.train.steps) - static_cast<double>(stats.transitions);
       // Since the last line: the learner's share of the time, and the graph's.
-      const tla::LearnerStats& last = last_log_.stats;
-      const std::string recent =
-          tla::format_step_time(stats.transitions - last.transitions, stats.updates - last.updates,
-                                stats.update_seconds - last.update_seconds, wall - last_log_.wall);
+      const std::string recent = tla::format_step_time(stats, wall - last_log_.wall, last_log_.stats);
       const std::string last_eval =
           evaluations_.history().empty() ? "-" : std::to_string(evaluations_.result().return_mean);
       ROS_INFO("learner: step %lu/%lu  %.1f steps/s  last eval %s  ETA %.0f s  (%s)",

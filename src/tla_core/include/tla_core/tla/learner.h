@@ -47,9 +47,9 @@ struct LearnerStats {
 };
 
 // Where a span of a run went, for the logs: "21.25 ms per step: updates 20.18 ms each, the rest
-// 1.07 ms per step" (steps and updates counted over the span, update_seconds and wall_seconds
-// its time in updates and in all).
-std::string format_step_time(std::uint64_t steps, std::uint64_t updates, double update_seconds, double wall_seconds);
+// 1.07 ms per step". The span runs from the learner's stats `since` (default: the run's start)
+// to `now`, over wall_seconds.
+std::string format_step_time(const LearnerStats& now, double wall_seconds, const LearnerStats& since = {});
 
 // Transitions held for each agent (replay buffer sizes, or transitions seen by a tabular agent).
 struct StoredTransitions {

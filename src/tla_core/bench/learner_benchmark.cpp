@@ -4,10 +4,10 @@
 //   + gate + fast TD3 on batches of 256) on one and on two threads, and the TLA step's matrix
 //   products alone on OpenBLAS, oneDNN's sgemm, oneDNN's matmul, and nn/gemm's pick by shape.
 // Prints, per shape, the MACs of a TLA step, the MAC/s it achieves and that as a fraction of the
-// fastest library's, and the TLA step on two threads (the learner's default) against one; each
-// product on each library; then PyTorch's time for the same TD3 update and TLA step on the same
-// shapes, timed in alternation with ours on one thread and on two (bench/torch_comparison.cpp),
-// and the replay memory of a full learner.
+// fastest library's and of one core's FMA limit (registers only), and the TLA step on two
+// threads (the learner's default) against one; each product on each library; then PyTorch's
+// time for the same TD3 update and TLA step on the same shapes, timed in alternation with ours
+// on one thread and on two (bench/torch_comparison.cpp), and the replay memory of a full learner.
 //   rosrun tla_core learner_benchmark
 // TLA_SKIP_PRODUCTS=1 skips the table by product, TLA_SKIP_TORCH=1 the PyTorch reference,
 // TLA_SKIP_MEMORY=1 the replay memory.
@@ -140,6 +140,36 @@ void adam_step_denormal(benchmark::State& state, bool flush) {
 
 // One TD3 update or one TLA step (slow TD3 + gate + fast TD3), on one core or spread over both
 // (the learner's default, parallel_updates).
+// One core's arithmetic limit: multiply-accumulates on registers only, twelve independent chains
+// of 16-float vectors (enough to keep both FMA units busy through their latency), no memory. A
+// product streams its operands through the caches as well, so no GEMM reaches this; the gap
+// between the two shows how much the caches cost at the time of the run (on this VM it swings
+// with the hour: docs/benchmarks.md).
+using Floats16 = float __attribute__((vector_size(64)));
+
+// Each chain starts from its own value: chains the compiler could prove equal it would merge.
+// noipa: a call the compiler knew to be pure it would hoist out of the timing loop.
+__attribute__((noipa)) Floats16 fma_chains(long rounds, float start) {
+  const Floats16 zero{};
+  Floats16 a0 = zero + start, a1 = zero + 2 * start, a2 = zero + 3 * start, a3 = zero + 4 * start;
+  Floats16 a4 = zero + 5 * start, a5 = zero + 6 * start, a6 = zero + 7 * start, a7 = zero + 8 * start;
+  Floats16 a8 = zero + 9 * start, a9 = zero + 10 * start, a10 = zero + 11 * start, a11 = zero + 12 * start;
+  const Floats16 scale = zero + 0.9999f, shift = zero + 0.0001f;
+  for (long r = 0; r < rounds; ++r) {
+    a0 = a0 * scale + shift, a1 = a1 * scale + shift, a2 = a2 * scale + shift, a3 = a3 * scale + shift;
+    a4 = a4 * scale + shift, a5 = a5 * scale + shift, a6 = a6 * scale + shift, a7 = a7 * scale + shift;
+    a8 = a8 * scale + shift, a9 = a9 * scale + shift, a10 = a10 * scale + shift, a11 = a11 * scale + shift;
+  }
+  return ((a0 + a1) + (a2 + a3)) + ((a4 + a5) + (a6 + a7)) + ((a8 + a9) + (a10 + a11));
+}
+
+void fma_limit(benchmark::State& state) {
+  constexpr long kRounds = 1000000;
+  for (auto _ : state) benchmark::DoNotOptimize(fma_chains(kRounds, 0.001f));
+  const double macs = 12.0 * 16.0 * kRounds;
+  state.counters["GMAC/s"] = benchmark::Counter(macs * 1e-9, benchmark::Counter::kIsIterationInvariantRate);
+}
+
 void learner_update(benchmark::State& state, Shape shape, bench::LearnerUpdate update, bool two_threads) {
   bench::LearnerWorkload workload(shape, update, two_threads);
   workload.warm_up(4);
@@ -252,6 +282,18 @@ class SummaryReporter : public benchmark::ConsoleReporter {
     if (flushed != milliseconds_.end() && not_flushed != milliseconds_.end()) {
       std::printf("Adam step on denormal moments: %.3f ms with denormals flushed, %.3f ms without: %.1fx\n",
                   flushed->second, not_flushed->second, not_flushed->second / flushed->second);
+    }
+    const auto fma = gmacs_.find("fma_limit");
+    if (fma != gmacs_.end()) {
+      std::printf("One core's FMA limit (registers only, no memory): %.1f GMAC/s. Against it, per shape:", fma->second);
+      for (const Shape& s : kShapes) {
+        const auto step = gmacs_.find(std::string("tla_step/") + s.name);
+        const auto sgemm = gmacs_.find(std::string("gemm_onednn_sgemm/") + s.name);
+        if (step == gmacs_.end() || sgemm == gmacs_.end()) continue;
+        std::printf(" %s step %.0f %%, sgemm %.0f %%;", s.name, 100.0 * step->second / fma->second,
+                    100.0 * sgemm->second / fma->second);
+      }
+      std::printf("\n");
     }
     const char* core = std::getenv("OPENBLAS_CORETYPE");
     std::printf("OPENBLAS_CORETYPE=%s, one BLAS thread\n", core ? core : "(unset)");
@@ -369,6 +411,7 @@ int main(int argc, char** argv) {
   tla::configure_process();
   add("adam_step_denormal/flushed", adam_step_denormal, true);
   add("adam_step_denormal/not_flushed", adam_step_denormal, false);
+  add("fma_limit", fma_limit);
   for (const Shape& shape : kShapes) {
     const std::string suffix = std::string("/") + shape.name;
     add("actor_inference" + suffix, actor_inference, shape);

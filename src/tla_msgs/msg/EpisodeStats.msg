@@ -4,9 +4,9 @@ bool evaluation
 uint64 total_steps      # training steps taken when the episode ended
 float64 episode_return
 uint32 length
-uint32 decisions
-uint32 slow_steps
-uint32 fast_steps
+uint32 decisions        # steps at which a policy chose an action (the rest repeated one)
+uint32 slow_steps       # windows started: TLA's slow policy and gate acted (also when the gate opened); TempoRL's repetitions
+uint32 fast_steps       # steps whose action the fast policy chose
 float64 action_repetition  # percent of steps whose action equals the previous one (per dim, averaged)
 float64 jerk               # mean abs action change per step (per dim, averaged)
 uint64 macs

@@ -138,8 +138,6 @@ void adam_step_denormal(benchmark::State& state, bool flush) {
   }
 }
 
-// One TD3 update or one TLA step (slow TD3 + gate + fast TD3), on one core or spread over both
-// (the learner's default, parallel_updates).
 // One core's arithmetic limit: multiply-accumulates on registers only, twelve independent chains
 // of 16-float vectors (enough to keep both FMA units busy through their latency), no memory. A
 // product streams its operands through the caches as well, so no GEMM reaches this; the gap
@@ -170,6 +168,8 @@ void fma_limit(benchmark::State& state) {
   state.counters["GMAC/s"] = benchmark::Counter(macs * 1e-9, benchmark::Counter::kIsIterationInvariantRate);
 }
 
+// One TD3 update or one TLA step (slow TD3 + gate + fast TD3), on one core or spread over both
+// (the learner's default, parallel_updates).
 void learner_update(benchmark::State& state, Shape shape, bench::LearnerUpdate update, bool two_threads) {
   bench::LearnerWorkload workload(shape, update, two_threads);
   workload.warm_up(4);

@@ -27,14 +27,16 @@ std::string format_step_time(const LearnerStats& now, double wall_seconds, const
   const std::uint64_t steps = now.transitions - since.transitions;
   const std::uint64_t updates = now.updates - since.updates;
   const double update_seconds = now.update_seconds - since.update_seconds;
-  const double per_step = 1000.0 * wall_seconds / static_cast<double>(std::max<std::uint64_t>(steps, 1));
+  const auto per_step_ms = [&](double seconds) {
+    return 1000.0 * seconds / static_cast<double>(std::max<std::uint64_t>(steps, 1));
+  };
   char text[160];
   if (updates == 0) {
-    std::snprintf(text, sizeof(text), "%.2f ms per step", per_step);
+    std::snprintf(text, sizeof(text), "%.2f ms per step", per_step_ms(wall_seconds));
   } else {
-    std::snprintf(text, sizeof(text), "%.2f ms per step: updates %.2f ms each, the rest %.2f ms per step", per_step,
-                  1000.0 * update_seconds / static_cast<double>(updates),
-                  1000.0 * (wall_seconds - update_seconds) / static_cast<double>(std::max<std::uint64_t>(steps, 1)));
+    std::snprintf(text, sizeof(text), "%.2f ms per step: updates %.2f ms each, the rest %.2f ms per step",
+                  per_step_ms(wall_seconds), 1000.0 * update_seconds / static_cast<double>(updates),
+                  per_step_ms(wall_seconds - update_seconds));
   }
   return text;
 }

@@ -1,6 +1,6 @@
 // learner: consumes /tla/transition, trains the slow TD3, the gate and the fast TD3, and
-// publishes versioned weights on /tla/weights/{slow,fast,gate} (latched: a new subscriber gets
-// the latest) and its progress on /tla/learner/status. It collects the evaluations from
+// publishes versioned weights on /tla/weights/{slow,fast,gate} (each new subscriber gets the
+// latest, tla_ros/latest_publisher.h) and its progress on /tla/learner/status. It collects the evaluations from
 // /tla/episode into the run directory (progress.csv, checkpoints, final weights) and ends the run
 // after the final evaluation.
 // With evaluate_only it loads a run directory's weights instead of learning.

@@ -1,6 +1,7 @@
 #include "tla_core/agents/td3.h"
 
 #include <algorithm>
+#include <string>
 
 #include "tla_core/common/error.h"
 
@@ -45,9 +46,30 @@ Td3::Td3(int state_dim, int action_dim, float max_action, const Td3Config& confi
   actor_grads_ = actor_.zero_gradients();
 }
 
+void Td3::target_actions(const TransitionBatch& batch, int half, Matrix& actions) {
+  if (half != 0 && half != 1) throw InvalidInput("target_actions: expected half 0 or 1, got " + std::to_string(half));
+  const Eigen::Index n = batch.next_state.cols();
+  if (actions.rows() != action_dim() || actions.cols() != n) {
+    throw InvalidInput("target_actions: expected actions sized " + std::to_string(action_dim()) + "x" +
+                       std::to_string(n) + ", got " + std::to_string(actions.rows()) + "x" +
+                       std::to_string(actions.cols()));
+  }
+  const Eigen::Index begin = half == 0 ? 0 : n / 2;
+  const Eigen::Index count = (half == 0 ? n / 2 : n) - begin;
+  if (count == 0) return;
+  const Matrix next_state = batch.next_state.middleCols(begin, count);
+  actions.middleCols(begin, count) = actor_target_.forward(next_state, target_action_traces_[half]);
+}
+
 Matrix Td3::critic_target(const TransitionBatch& batch) {
+  Matrix next_action(action_dim(), batch.next_state.cols());
+  target_actions(batch, 0, next_action);
+  target_actions(batch, 1, next_action);
+  return critic_target(batch, std::move(next_action));
+}
+
+Matrix Td3::critic_target(const TransitionBatch& batch, Matrix next_action) {
   const int n = static_cast<int>(batch.state.cols());
-  Matrix next_action = actor_target_.forward(batch.next_state, trace_a_);
   const float noise_scale = config_.policy_noise * max_action_;
   const float clip = config_.noise_clip * max_action_;
   for (Eigen::Index i = 0; i < next_action.size(); ++i) {
@@ -70,10 +92,20 @@ void Td3::update(const TransitionBatch& batch) {
   end_update();
 }
 
-void Td3::begin_update(const TransitionBatch& batch) {
+void Td3::begin_update(const TransitionBatch& batch) { begin_update_with_target(batch, critic_target(batch)); }
+
+void Td3::begin_update(const TransitionBatch& batch, const Matrix& actions) {
+  if (actions.rows() != action_dim() || actions.cols() != batch.next_state.cols()) {
+    throw InvalidInput("begin_update: expected target actions sized " + std::to_string(action_dim()) + "x" +
+                       std::to_string(batch.next_state.cols()));
+  }
+  begin_update_with_target(batch, critic_target(batch, actions));
+}
+
+void Td3::begin_update_with_target(const TransitionBatch& batch, Matrix target) {
   ++iterations_;
   batch_ = &batch;
-  target_ = critic_target(batch);
+  target_ = std::move(target);
   concat_rows(batch.state, batch.action, joint_);  // both critics' input, read-only from here
 }
 

@@ -119,4 +119,36 @@ TEST(Td3, PhasesInAnotherOrderEqualUpdate) {
   EXPECT_THROW(phased.end_update(), InvalidInput);
 }
 
+// The target actions made in halves by the caller (as two threads share them) give the same
+// update as begin_update alone, bit for bit, on a batch whose halves differ in size.
+TEST(Td3, TargetActionsInHalvesEqualBeginUpdate) {
+  TransitionBatch batch = tiny_batch();
+  for (Matrix* m : {&batch.state, &batch.action, &batch.next_state, &batch.reward, &batch.not_done}) {
+    m->conservativeResize(Eigen::NoChange, 5);
+    m->col(4) = m->col(0) * 0.5f;
+  }
+  batch.choice.assign(5, 0);
+  Td3 whole(3, 1, 2.0f, small_config(), Rng(1), Rng(2));
+  Td3 halves(3, 1, 2.0f, small_config(), Rng(1), Rng(2));
+  for (int i = 0; i < 4; ++i) {
+    whole.update(batch);
+    Matrix actions(1, 5);
+    halves.target_actions(batch, 1, actions);  // either order, as either thread may finish first
+    halves.target_actions(batch, 0, actions);
+    halves.begin_update(batch, actions);
+    halves.update_critic(0);
+    halves.update_critic(1);
+    halves.update_actor();
+    halves.end_update();
+    EXPECT_EQ(whole.last_losses().critic, halves.last_losses().critic);
+  }
+  EXPECT_EQ(whole.actor().parameters(), halves.actor().parameters());
+  EXPECT_EQ(whole.critic2().parameters(), halves.critic2().parameters());
+  Matrix wrong(1, 4);
+  EXPECT_THROW(halves.target_actions(batch, 0, wrong), InvalidInput);
+  EXPECT_THROW(halves.begin_update(batch, wrong), InvalidInput);
+  Matrix actions(1, 5);
+  EXPECT_THROW(halves.target_actions(batch, 2, actions), InvalidInput);
+}
+
 }  // namespace tla

@@ -62,7 +62,8 @@ TEST(Trainer, EpisodesCountDecisionsOfTheTlaSchedule) {
 
 
 // Each step's updates spread over two threads change nothing: same episodes, same weights, for
-// every algorithm's split (TLA: the slow TD3 split, the fast TD3 beside it, the gate after; TD3
+// every algorithm's split (TLA: the slow TD3 split, the fast TD3 beside it but for half of its
+// target actions, the gate after the slow TD3, or before its last phase when the targets stay; TD3
 // and TD3-EA: the one TD3 split; TempoRL: the repeat network beside the fast TD3).
 TEST(Trainer, ParallelUpdatesGiveTheSameRunBitForBit) {
   const auto quiet = [](const std::string&) {};

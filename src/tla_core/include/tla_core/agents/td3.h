@@ -40,9 +40,18 @@ class Td3 {
   // order or concurrently; update_actor once critic 0 has stepped (it reads only that critic);
   // end_update once all of them are done.
   void begin_update(const TransitionBatch& batch);
+  // begin_update's first product, the target policy on the batch's next states, comes in two
+  // halves of the batch (columns [0, n/2) and [n/2, n)) so that two threads can share it: each
+  // writes its half of actions (sized action_dim x n beforehand), then begin_update(batch,
+  // actions) goes on from there. begin_update(batch) computes both halves itself, so the bits are
+  // the same either way. The two halves may run concurrently, but beside nothing else of this TD3.
+  void target_actions(const TransitionBatch& batch, int half, Matrix& actions);
+  void begin_update(const TransitionBatch& batch, const Matrix& actions);
   void update_critic(int index);
   void update_actor();  // does nothing but every policy_frequency-th update
   void end_update();
+  // Whether the update in progress steps the actor and moves the target networks at end_update.
+  bool update_moves_targets() const { return actor_due(); }
   // y = r + not_done * discount * min(Q1', Q2')(s', clip(pi'(s') + clip(noise)))
   Matrix critic_target(const TransitionBatch& batch);
 
@@ -53,6 +62,7 @@ class Td3 {
   const Mlp& critic2() const { return critic2_; }
   const Mlp& critic2_target() const { return critic2_target_; }
   Mlp& mutable_actor() { return actor_; }
+  int action_dim() const { return actor_.output_size(); }
   long iterations() const { return iterations_; }
   const Td3Losses& last_losses() const { return losses_; }
   float max_action() const { return max_action_; }
@@ -69,13 +79,16 @@ class Td3 {
   bool actor_due() const { return iterations_ % config_.policy_frequency == 0; }
 
   // The update in progress: its batch, critic target and each critic's squared error.
+  Matrix critic_target(const TransitionBatch& batch, Matrix next_action);
+  void begin_update_with_target(const TransitionBatch& batch, Matrix target);
+
   const TransitionBatch* batch_ = nullptr;
   Matrix target_;
   float squared_error_[2] = {0.0f, 0.0f};
   // Reused between updates so an update allocates little; each phase that may run beside
   // another has its own (critic 1: trace_a_, critic 2: trace_b_, the actor step: trace_c_ and
-  // actor_joint_ besides critic 1's trace).
-  Mlp::Trace trace_a_, trace_b_, trace_c_;
+  // actor_joint_ besides critic 1's trace; each half of the target actions its own too).
+  Mlp::Trace trace_a_, trace_b_, trace_c_, target_action_traces_[2];
   MlpGradients critic1_grads_, critic2_grads_, actor_grads_;
   Matrix joint_, actor_joint_;
 };

@@ -31,8 +31,9 @@ void run_in_sequence(const AgentUpdates& updates);
 
 // The same operations on two threads (this one and helper, which must be idle): the slow TD3
 // (or, without it, the fast one) steps its second critic on the helper, which also runs the
-// other TD3 and TempoRL's repeat network; the gate that follows the slow update runs here. Rethrows the first failure
-// of either thread after both have stopped.
+// other TD3 (but for half of its target actions, made here) and TempoRL's repeat network; the
+// gate that follows the slow update runs here. Rethrows the first failure of either thread after
+// both have stopped.
 void run_on_two_threads(const AgentUpdates& updates, WorkerThread& helper);
 
 }  // namespace tla

@@ -46,14 +46,17 @@ Td3::Td3(int state_dim, int action_dim, float max_action, const Td3Config& confi
   actor_grads_ = actor_.zero_gradients();
 }
 
+void Td3::check_target_actions(const TransitionBatch& batch, const Matrix& actions, const char* caller) const {
+  if (actions.rows() == action_dim() && actions.cols() == batch.next_state.cols()) return;
+  throw InvalidInput(std::string(caller) + ": expected target actions sized " + std::to_string(action_dim()) + "x" +
+                     std::to_string(batch.next_state.cols()) + ", got " + std::to_string(actions.rows()) + "x" +
+                     std::to_string(actions.cols()));
+}
+
 void Td3::target_actions(const TransitionBatch& batch, int half, Matrix& actions) {
   if (half != 0 && half != 1) throw InvalidInput("target_actions: expected half 0 or 1, got " + std::to_string(half));
+  check_target_actions(batch, actions, "target_actions");
   const Eigen::Index n = batch.next_state.cols();
-  if (actions.rows() != action_dim() || actions.cols() != n) {
-    throw InvalidInput("target_actions: expected actions sized " + std::to_string(action_dim()) + "x" +
-                       std::to_string(n) + ", got " + std::to_string(actions.rows()) + "x" +
-                       std::to_string(actions.cols()));
-  }
   const Eigen::Index begin = half == 0 ? 0 : n / 2;
   const Eigen::Index count = (half == 0 ? n / 2 : n) - begin;
   if (count == 0) return;
@@ -95,10 +98,7 @@ void Td3::update(const TransitionBatch& batch) {
 void Td3::begin_update(const TransitionBatch& batch) { begin_update_with_target(batch, critic_target(batch)); }
 
 void Td3::begin_update(const TransitionBatch& batch, const Matrix& actions) {
-  if (actions.rows() != action_dim() || actions.cols() != batch.next_state.cols()) {
-    throw InvalidInput("begin_update: expected target actions sized " + std::to_string(action_dim()) + "x" +
-                       std::to_string(batch.next_state.cols()));
-  }
+  check_target_actions(batch, actions, "begin_update");
   begin_update_with_target(batch, critic_target(batch, actions));
 }
 

@@ -78,10 +78,12 @@ class Td3 {
   Td3Losses losses_;
   bool actor_due() const { return iterations_ % config_.policy_frequency == 0; }
 
-  // The update in progress: its batch, critic target and each critic's squared error.
   Matrix critic_target(const TransitionBatch& batch, Matrix next_action);
   void begin_update_with_target(const TransitionBatch& batch, Matrix target);
+  // Throws InvalidInput (naming caller) unless actions is action_dim x the batch's size.
+  void check_target_actions(const TransitionBatch& batch, const Matrix& actions, const char* caller) const;
 
+  // The update in progress: its batch, critic target and each critic's squared error.
   const TransitionBatch* batch_ = nullptr;
   Matrix target_;
   float squared_error_[2] = {0.0f, 0.0f};

@@ -15,4 +15,4 @@ uint8 mode
 bool act               # the policies act on this observation (false when the episode ended
                        # or while the sim runs an evaluation before continuing from here)
 uint64 total_steps     # training env steps taken in the run so far
-uint64 weights_version # sync mode: policies act only with weights of at least this version
+uint64 weights_version # sync mode: policies act only with weights current at this version

@@ -1,5 +1,6 @@
 #include "tla_ros/conversions.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "tla_core/common/error.h"
@@ -160,15 +161,21 @@ tla::EpisodeSummary from_msg(const tla_msgs::EpisodeStats& msg) {
   return s;
 }
 
-tla_msgs::PolicyWeights to_msg(const tla::Mlp& network, const std::string& agent, std::uint64_t version) {
+tla_msgs::PolicyWeights to_msg(const tla::Mlp& network, const std::string& agent, std::uint64_t version,
+                               std::uint64_t valid_through) {
   tla_msgs::PolicyWeights msg;
   msg.agent = agent;
   msg.version = version;
+  msg.valid_through = valid_through;
   msg.layer_sizes.assign(network.layer_sizes().begin(), network.layer_sizes().end());
   msg.output = tla::to_string(network.output_activation());
   msg.output_scale = network.output_scale();
   msg.parameters = network.parameters();
   return msg;
+}
+
+std::uint64_t current_through(const tla_msgs::PolicyWeights& msg) {
+  return std::max(msg.version, msg.valid_through);
 }
 
 namespace {

@@ -31,6 +31,7 @@ void WeightsCache::on_weights(const tla_msgs::PolicyWeights::ConstPtr& msg) {
   pending_ = msg;
   received_ = true;
   version_ = msg->version;
+  valid_through_ = current_through(*msg);
   if (on_update_) on_update_();
 }
 

@@ -65,13 +65,23 @@ TEST(Conversions, WeightsRoundTripExactlyAndShapesAreChecked) {
   tla::Rng rng(1);
   tla::Mlp net({3, 5, 1}, tla::OutputActivation::kTanh, 2.0f);
   net.init_uniform(rng);
-  const tla_msgs::PolicyWeights msg = to_msg(net, "slow", 7);
+  const tla_msgs::PolicyWeights msg = to_msg(net, "slow", 7, 8);
   EXPECT_EQ(msg.layer_sizes, (std::vector<std::uint32_t>{3, 5, 1}));
+  EXPECT_EQ(msg.version, 7u);
+  EXPECT_EQ(current_through(msg), 8u);
   tla::Mlp copy({3, 5, 1}, tla::OutputActivation::kTanh, 2.0f);
   load_weights(msg, copy);
   EXPECT_EQ(copy.parameters(), net.parameters());
   tla::Mlp other({3, 6, 1}, tla::OutputActivation::kTanh, 2.0f);
   EXPECT_THROW(load_weights(msg, other), tla::InvalidInput);
+}
+
+TEST(Conversions, WeightsWithoutValidThroughAreCurrentForTheirOwnVersion) {
+  tla_msgs::PolicyWeights msg;  // as `rostopic pub` leaves it, or a publisher that predates the field
+  msg.version = 12;
+  EXPECT_EQ(current_through(msg), 12u);
+  msg.valid_through = 13;
+  EXPECT_EQ(current_through(msg), 13u);
 }
 
 TEST(Conversions, WeightsAreCheckedWithoutLoading) {
@@ -80,7 +90,7 @@ TEST(Conversions, WeightsAreCheckedWithoutLoading) {
   net.init_uniform(rng);
   tla::Mlp target({3, 5, 1}, tla::OutputActivation::kTanh, 2.0f);
   const std::vector<float> before = target.parameters();
-  tla_msgs::PolicyWeights msg = to_msg(net, "fast", 3);
+  tla_msgs::PolicyWeights msg = to_msg(net, "fast", 3, 3);
   check_weights(msg, target);
   EXPECT_EQ(target.parameters(), before);  // checked, not loaded
 
@@ -98,7 +108,7 @@ TEST(Conversions, WeightsAreCheckedWithoutLoading) {
   tla_msgs::PolicyWeights short_of_one = msg;
   short_of_one.parameters.pop_back();
   EXPECT_EQ(rejection(short_of_one), "parameters: expected 26 floats, got 25");
-  tla_msgs::PolicyWeights wider = to_msg(tla::Mlp({3, 6, 1}, tla::OutputActivation::kTanh, 2.0f), "fast", 3);
+  tla_msgs::PolicyWeights wider = to_msg(tla::Mlp({3, 6, 1}, tla::OutputActivation::kTanh, 2.0f), "fast", 3, 3);
   EXPECT_EQ(rejection(wider), "layer_sizes: expected 3x5x1 for agent 'fast'");
 }
 

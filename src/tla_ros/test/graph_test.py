@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """The node graph runs a short TLA training: slow actions at every window start, a gate state
-and a transition for every step, increasing weight versions, and a readable bag."""
+and a transition for every step, weight versions that cover every update, and a readable bag."""
 import math
 import os
 import time
@@ -24,7 +24,7 @@ class GraphTest(unittest.TestCase):
         rospy.Subscriber('/tla/slow/action', Action, lambda m: self.slow.__setitem__(m.episode, self.slow[m.episode] + 1), queue_size=10000)
         rospy.Subscriber('/tla/gate', GateState, lambda m: self.gates.__setitem__(m.episode, self.gates[m.episode] + 1), queue_size=10000)
         rospy.Subscriber('/tla/transition', Transition, lambda m: self.transitions.append((m.total_step, m.episode, m.step)), queue_size=10000)
-        rospy.Subscriber('/tla/weights/slow', PolicyWeights, lambda m: self.versions.append(m.version), queue_size=10000)
+        rospy.Subscriber('/tla/weights/slow', PolicyWeights, lambda m: self.versions.append((m.version, m.valid_through)), queue_size=10000)
         rospy.Subscriber('/tla/episode', EpisodeStats, lambda m: self.episodes.append(m), queue_size=10000)
         rospy.Subscriber('/tla/observation', Observation, lambda m: None, queue_size=10000)
         # The sim waits for this announcement (ready_nodes), so nothing above is missed.
@@ -59,12 +59,20 @@ class GraphTest(unittest.TestCase):
         totals = [t[0] for t in self.transitions]
         self.assertEqual(totals, list(range(steps)))
 
-        # Versions increase and end at one per update. The first is the initial one, which the
-        # learner publishes once, at its start, most likely before this test subscribed: the
-        # topic hands a new subscriber the latest weights, as a latched one does.
-        self.assertEqual(self.versions[0], 0)
-        self.assertEqual(self.versions, sorted(self.versions))
-        self.assertEqual(self.versions[-1], steps - start)
+        # Each message of the slow actor stays current through its valid_through, and the next
+        # one starts where it ends: together they cover every version from the initial weights to
+        # the last update, with no gap. The learner sends the initial weights once, at its start,
+        # most likely before this test subscribed: the topic hands a new subscriber the latest
+        # weights, as a latched one does. The slow actor changes on every second update only, so
+        # the learner sends it after about half of them.
+        self.assertEqual(self.versions[0][0], 0)
+        for (version, through), (next_version, _) in zip(self.versions, self.versions[1:]):
+            self.assertGreaterEqual(through, version)
+            self.assertEqual(next_version, through + 1, 'versions %s' % self.versions)
+        updates = steps - start
+        self.assertGreaterEqual(self.versions[-1][1], updates)
+        self.assertLessEqual(self.versions[-1][0], updates)
+        self.assertLessEqual(len(self.versions), updates // 2 + 2)
 
         # progress.csv has the evaluations at 0, 1200 and 2400 steps.
         with open(os.path.join(run_dir, 'progress.csv')) as f:

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
 
 #include "tla_core/common/error.h"
@@ -79,6 +80,17 @@ TlaLearner::TlaLearner(int state_dim, int action_dim, float max_action, const Le
   if (config.batch_size < 1) {
     throw InvalidInput("batch_size: expected >= 1, got " + std::to_string(config.batch_size));
   }
+}
+
+ValidThrough TlaLearner::valid_through() const {
+  constexpr std::uint64_t kNever = std::numeric_limits<std::uint64_t>::max();
+  const std::uint64_t now = version();
+  const auto actor_through = [now](const Td3& td3) {
+    return now + static_cast<std::uint64_t>(td3.updates_until_actor_steps()) - 1;
+  };
+  const Layers& layers = config_.layers;
+  return {layers.slow ? actor_through(slow_) : kNever, layers.fast ? actor_through(fast_) : kNever,
+          layers.gate ? now : kNever};
 }
 
 std::uint64_t Learner::expected_version(std::uint64_t total_steps, std::uint64_t start_steps) {

@@ -82,6 +82,25 @@ TEST(Td3, ActorUpdatesEveryOtherIterationAndCriticLearns) {
   EXPECT_LT(td3.last_losses().critic, 0.01f * first);
 }
 
+TEST(Td3, CountsTheUpdatesUntilTheActorSteps) {
+  Td3Config config = small_config();
+  config.policy_frequency = 3;
+  Td3 td3(3, 1, 2.0f, config, Rng(1), Rng(2));
+  const TransitionBatch batch = tiny_batch();
+  for (int update = 0; update < 7; ++update) {
+    const int until = td3.updates_until_actor_steps();
+    EXPECT_EQ(until, 3 - update % 3);
+    const std::vector<float> actor = td3.actor().parameters();
+    td3.update(batch);
+    // The actor changes on exactly the update the count said would step it.
+    if (until == 1) {
+      EXPECT_NE(td3.actor().parameters(), actor) << "update " << update;
+    } else {
+      EXPECT_EQ(td3.actor().parameters(), actor) << "update " << update;
+    }
+  }
+}
+
 TEST(Td3, SameSeedsGiveIdenticalUpdates) {
   const TransitionBatch batch = tiny_batch();
   Td3 a(3, 1, 2.0f, small_config(), Rng(4), Rng(5));

@@ -52,6 +52,45 @@ TEST(TlaLearner, UpdatesFromStartStepsOnAndVersionsCount) {
   EXPECT_EQ(learner.slow_buffer().size(), 3u);  // windows [0,1] [2,3] [4,5] stored when the next starts
 }
 
+TEST(TlaLearner, ValidThroughCoversTheUpdatesThatLeaveANetworkAsItIs) {
+  TlaLearner learner(3, 1, 2.0f, small_config(), 0);
+  const auto parameters = [&] {
+    return std::vector<std::vector<float>>{learner.slow_actor().parameters(), learner.fast_actor().parameters(),
+                                           learner.gate_network().parameters()};
+  };
+  int kept[3] = {0, 0, 0};
+  for (int t = 0; t < 20; ++t) {
+    const ValidThrough promised = learner.valid_through();
+    const std::uint64_t through[3] = {promised.slow, promised.fast, promised.gate};
+    const auto before = parameters();
+    learner.observe(record(t, t));
+    const auto after = parameters();
+    const ValidThrough next = learner.valid_through();
+    for (const std::uint64_t v : {next.slow, next.fast, next.gate}) EXPECT_GE(v, learner.version());
+    for (int net = 0; net < 3; ++net) {
+      if (learner.version() > through[net]) continue;
+      EXPECT_EQ(after[net], before[net]) << "network " << net << " changed at version " << learner.version()
+                                         << ", promised unchanged through " << through[net];
+      ++kept[net];
+    }
+  }
+  // 17 updates (versions 1..17) and warm-up: the actors are promised every other update, the gate none.
+  EXPECT_EQ(kept[0], 3 + 9);
+  EXPECT_EQ(kept[1], 3 + 9);
+  EXPECT_EQ(kept[2], 3);
+}
+
+TEST(TlaLearner, NetworksOfAgentsThatDoNotLearnStayValidForever) {
+  LearnerConfig config = small_config();
+  config.layers = {false, false, true};  // TD3 alone: the fast layer
+  TlaLearner learner(3, 1, 2.0f, config, 0);
+  for (int t = 0; t < 6; ++t) learner.observe(record(t, t));
+  const ValidThrough through = learner.valid_through();
+  EXPECT_EQ(through.slow, std::numeric_limits<std::uint64_t>::max());
+  EXPECT_EQ(through.gate, std::numeric_limits<std::uint64_t>::max());
+  EXPECT_LE(through.fast, learner.version() + 1);
+}
+
 TEST(TlaLearner, RejectsMalformedRecordsAndKeepsWhatItLearned) {
   TlaLearner learner(3, 1, 2.0f, small_config(), 0);
   for (int t = 0; t < 5; ++t) learner.observe(record(t, t));

@@ -36,7 +36,12 @@ tla::StepRecord from_msg(const tla_msgs::Transition& msg);
 tla_msgs::EpisodeStats to_msg(const tla::EpisodeSummary& summary);
 tla::EpisodeSummary from_msg(const tla_msgs::EpisodeStats& msg);
 
-tla_msgs::PolicyWeights to_msg(const tla::Mlp& network, const std::string& agent, std::uint64_t version);
+// valid_through: the last version these weights stay current for (see PolicyWeights.msg).
+tla_msgs::PolicyWeights to_msg(const tla::Mlp& network, const std::string& agent, std::uint64_t version,
+                               std::uint64_t valid_through);
+// The last version the weights are current for: valid_through, or version itself when
+// valid_through is below it (a message that leaves the field at 0).
+std::uint64_t current_through(const tla_msgs::PolicyWeights& msg);
 // Throws InvalidInput unless the message would load into the network: the same layer sizes, as
 // many parameters, all finite.
 void check_weights(const tla_msgs::PolicyWeights& msg, const tla::Mlp& network);

@@ -1,5 +1,5 @@
 // The latest weights a policy node received for one agent, with their version; sync mode
-// lets a node act only once it holds the version an observation asks for.
+// lets a node act only once it holds weights current at the version an observation asks for.
 #pragma once
 
 #include <ros/ros.h>
@@ -16,7 +16,9 @@ class WeightsCache {
  public:
   // Subscribes to <topic>; on_update runs after each accepted message.
   WeightsCache(ros::NodeHandle& nh, const std::string& topic, tla::Mlp shape, std::function<void()> on_update);
-  bool ready_for(std::uint64_t version) const { return received_ && version_ >= version; }
+  // The learner sends a network again only once an update may have changed it, so the weights
+  // held may be older than `version` and still current for it (PolicyWeights.valid_through).
+  bool ready_for(std::uint64_t version) const { return received_ && version <= valid_through_; }
   // The latest accepted weights. They are copied into the network here, on the first call after
   // they arrive, not on arrival: the learner sends every network after every update, and the
   // slow policy and the gate act once per window, the fast policy only while the gate is open.
@@ -30,6 +32,7 @@ class WeightsCache {
   tla_msgs::PolicyWeights::ConstPtr pending_;  // accepted (checked), not yet in network_
   bool received_ = false;
   std::uint64_t version_ = 0;
+  std::uint64_t valid_through_ = 0;
   std::function<void()> on_update_;
   ros::Subscriber subscriber_;
 };

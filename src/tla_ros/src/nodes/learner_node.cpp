@@ -1,6 +1,7 @@
 // learner: consumes /tla/transition, trains the slow TD3, the gate and the fast TD3, and
-// publishes versioned weights on /tla/weights/{slow,fast,gate} (each new subscriber gets the
-// latest, tla_ros/latest_publisher.h) and its progress on /tla/learner/status. It collects the evaluations from
+// publishes versioned weights on /tla/weights/{slow,fast,gate}, each network after the updates
+// that may change it (each new subscriber gets the latest, tla_ros/latest_publisher.h), and its
+// progress on /tla/learner/status. It collects the evaluations from
 // /tla/episode into the run directory (progress.csv, checkpoints, final weights) and ends the run
 // after the final evaluation.
 // With evaluate_only it loads a run directory's weights instead of learning.
@@ -11,8 +12,11 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <memory>
+#include <vector>
 
+#include "tla_core/common/worker_thread.h"
 #include "tla_core/run/run_directory.h"
 #include "tla_core/run/components.h"
 #include "tla_core/tla/learner.h"
@@ -40,14 +44,17 @@ class LearnerNode {
     status_pub_ = nh.advertise<tla_msgs::LearnerStatus>("learner/status", 10);
     if (weights_dir_.empty()) {
       run_dir_->write_config(config_.train.to_yaml());
-      publish_weights(learner_->slow_actor(), learner_->fast_actor(), learner_->gate_network(), 0);
+      publish_weights(learner_->slow_actor(), learner_->fast_actor(), learner_->gate_network(), 0,
+                      learner_->valid_through(), true);
       // Queue without limit: in sync mode a dropped transition would stall the graph.
       transition_sub_ = nh.subscribe("transition", 0, &LearnerNode::on_transition, this,
                                      ros::TransportHints().tcpNoDelay());
     } else {
       const std::string dir = weights_dir_;
+      // Nothing updates these: they stay current through every version.
+      constexpr std::uint64_t kForever = std::numeric_limits<std::uint64_t>::max();
       publish_weights(tla::load_network(dir + "/slow.bin"), tla::load_network(dir + "/fast.bin"),
-                      tla::load_network(dir + "/gate.bin"), 0);
+                      tla::load_network(dir + "/gate.bin"), 0, {kForever, kForever, kForever}, true);
       ROS_INFO("learner: evaluating the weights in %s", dir.c_str());
     }
     episode_sub_ = nh.subscribe("episode", 1000, &LearnerNode::on_episode, this);
@@ -59,10 +66,41 @@ class LearnerNode {
   }
 
  private:
-  void publish_weights(const tla::Mlp& slow, const tla::Mlp& fast, const tla::Mlp& gate, std::uint64_t version) {
-    slow_pub_.publish(to_msg(slow, "slow", version));
-    fast_pub_.publish(to_msg(fast, "fast", version));
-    gate_pub_.publish(to_msg(gate, "gate", version));
+  // Sends each network whose last message has run out (or every one, with `all`), stamped with
+  // the version through which it stays current. A TD3's actor changes on every second update
+  // only, so after most updates two networks go out, not three.
+  void publish_weights(const tla::Mlp& slow, const tla::Mlp& fast, const tla::Mlp& gate, std::uint64_t version,
+                       const tla::ValidThrough& through, bool all) {
+    struct Due {
+      const tla::Mlp& network;
+      const char* agent;
+      std::uint64_t through;
+      std::uint64_t& sent_through;
+      LatestPublisher<tla_msgs::PolicyWeights>& publisher;
+      tla_msgs::PolicyWeights msg;
+    };
+    std::vector<Due> due;
+    const auto add = [&](const tla::Mlp& network, const char* agent, std::uint64_t valid, std::uint64_t& sent,
+                         LatestPublisher<tla_msgs::PolicyWeights>& publisher) {
+      if (all || sent < version) due.push_back(Due{network, agent, valid, sent, publisher, {}});
+    };
+    add(slow, "slow", through.slow, sent_through_.slow, slow_pub_);
+    add(fast, "fast", through.fast, sent_through_.fast, fast_pub_);
+    add(gate, "gate", through.gate, sent_through_.gate, gate_pub_);
+    // Copying a network into its message is bound by writing 480 KB (Pendulum's actor) to memory
+    // that is not in cache, about 4.5 GB/s a core here: with two or more due, the copier writes one.
+    const auto copy = [version](Due& d) { d.msg = to_msg(d.network, d.agent, version, d.through); };
+    if (due.size() > 1) copier_.start([&] { copy(due.back()); });
+    for (std::size_t i = 0; i + 1 < due.size(); ++i) copy(due[i]);
+    if (due.size() > 1) {
+      copier_.wait();
+    } else if (!due.empty()) {
+      copy(due.back());
+    }
+    for (Due& d : due) {
+      d.publisher.publish(std::move(d.msg));
+      d.sent_through = d.through;
+    }
   }
 
   void on_transition(const tla_msgs::Transition::ConstPtr& msg) {
@@ -77,7 +115,8 @@ class LearnerNode {
     }
     last_transition_version_ = msg->gate_version;
     if (learner_->version() != before) {
-      publish_weights(learner_->slow_actor(), learner_->fast_actor(), learner_->gate_network(), learner_->version());
+      publish_weights(learner_->slow_actor(), learner_->fast_actor(), learner_->gate_network(), learner_->version(),
+                      learner_->valid_through(), false);
     }
   }
 
@@ -184,6 +223,8 @@ class LearnerNode {
   std::string weights_dir_;
   std::uint64_t last_transition_version_ = 0;
   LatestPublisher<tla_msgs::PolicyWeights> slow_pub_, fast_pub_, gate_pub_;  // the latest to each new subscriber
+  tla::ValidThrough sent_through_;  // each network's last message stays current through these
+  tla::WorkerThread copier_;        // copies one network into its message while this thread copies the rest
   ros::Publisher status_pub_;
   ros::Subscriber transition_sub_, episode_sub_;
   ReadyAnnouncement ready_;

@@ -52,6 +52,10 @@ class Td3 {
   void end_update();
   // Whether the update in progress steps the actor and moves the target networks at end_update.
   bool update_moves_targets() const { return actor_due(); }
+  // How many more updates until one steps the actor: 1 when the next one does.
+  int updates_until_actor_steps() const {
+    return config_.policy_frequency - static_cast<int>(iterations_ % config_.policy_frequency);
+  }
   // y = r + not_done * discount * min(Q1', Q2')(s', clip(pi'(s') + clip(noise)))
   Matrix critic_target(const TransitionBatch& batch);
 

@@ -58,6 +58,13 @@ struct StoredTransitions {
   std::size_t gate = 0;
 };
 
+// Per network the policies act with: the last learner version through which it stays as it is.
+struct ValidThrough {
+  std::uint64_t slow = 0;
+  std::uint64_t fast = 0;
+  std::uint64_t gate = 0;
+};
+
 // What the trainer and the learner node need of any algorithm's learner.
 class Learner {
  public:
@@ -76,6 +83,10 @@ class Learner {
   // optimiser state are not restored). Throws InvalidInput naming a shape that does not match.
   virtual void load(const Mlp& slow_actor, const Mlp& fast_actor, const Mlp& gate) = 0;
   std::uint64_t version() const { return stats().updates; }
+  // Through which version each network above stays as it is now (each >= version()), so that
+  // the graph sends a network again only once an update may have changed it. By default every
+  // update may change every network.
+  virtual ValidThrough valid_through() const { return {version(), version(), version()}; }
 
   // The weights version the policies use at a training step in sync mode: updates done after
   // total_steps training steps.
@@ -118,6 +129,10 @@ class TlaLearner final : public Learner {
   const Mlp& gate_network() const override { return gate_.network(); }
   void count_rejected() override { ++stats_.rejected; }
   void load(const Mlp& slow_actor, const Mlp& fast_actor, const Mlp& gate) override;
+  // A TD3 steps its actor on every policy_frequency-th update only, and a network whose agent
+  // does not learn never changes. Counted as if every update to come steps every agent that
+  // learns; one that skips an update (an empty buffer) only makes the count short, never long.
+  ValidThrough valid_through() const override;
   const ReplayBuffer& slow_buffer() const { return slow_buffer_; }
   const ReplayBuffer& fast_buffer() const { return fast_buffer_; }
   const ReplayBuffer& gate_buffer() const { return gate_buffer_; }

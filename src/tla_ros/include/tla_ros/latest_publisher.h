@@ -1,7 +1,7 @@
 // A publisher that hands each subscriber the latest message when it connects, as a latched one
 // does. roscpp's own latch serialises each message it publishes, to keep a copy for later
 // subscribers, even when every subscriber shares the process and takes the message by pointer:
-// for the learner's three networks, 1.5 MB copied after every update. This one keeps the pointer
+// for the learner's networks, up to 1.5 MB copied after each update. This one keeps the pointer
 // and serialises only for a subscriber that connects.
 //
 // Limits against a real latch: roscpp makes one connection per topic and process, so a second

@@ -68,7 +68,8 @@ class LearnerNode {
  private:
   // Sends each network whose last message has run out (or every one, with `all`), stamped with
   // the version through which it stays current. A TD3's actor changes on every second update
-  // only, so after most updates two networks go out, not three.
+  // only, so for TLA all three networks go out after every second update, the gate alone after
+  // the others.
   void publish_weights(const tla::Mlp& slow, const tla::Mlp& fast, const tla::Mlp& gate, std::uint64_t version,
                        const tla::ValidThrough& through, bool all) {
     struct Due {

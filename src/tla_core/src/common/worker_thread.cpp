@@ -34,6 +34,20 @@ void WorkerThread::wait() {
   if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
 }
 
+void WorkerThread::run_beside(std::function<void()> theirs, const std::function<void()>& ours) {
+  start(std::move(theirs));
+  try {
+    ours();
+  } catch (...) {
+    try {
+      wait();
+    } catch (...) {  // ours failed first: its error is the one worth reporting
+    }
+    throw;
+  }
+  wait();
+}
+
 void WorkerThread::run() {
   std::unique_lock<std::mutex> lock(mutex_);
   for (;;) {

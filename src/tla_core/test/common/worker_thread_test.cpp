@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
 #include <stdexcept>
 #include <thread>
 
@@ -60,6 +61,36 @@ TEST(WorkerThread, DestructorWaitsForTheTaskInProgress) {
     });
   }
   EXPECT_TRUE(finished);
+}
+
+TEST(WorkerThread, RunBesideRunsBothTasksOnTwoThreads) {
+  WorkerThread worker;
+  std::thread::id theirs, ours;
+  worker.run_beside([&] { theirs = std::this_thread::get_id(); }, [&] { ours = std::this_thread::get_id(); });
+  EXPECT_EQ(ours, std::this_thread::get_id());
+  EXPECT_NE(theirs, std::thread::id());
+  EXPECT_NE(theirs, ours);
+}
+
+TEST(WorkerThread, RunBesideWaitsForTheirsWhenOursThrows) {
+  WorkerThread worker;
+  std::atomic<bool> theirs_done{false};
+  const auto slow = [&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    theirs_done = true;
+  };
+  try {
+    worker.run_beside(slow, [] { throw std::runtime_error("ours"); });
+    FAIL() << "expected ours to be rethrown";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "ours");
+    EXPECT_TRUE(theirs_done);  // finished before the error left run_beside
+  }
+  // Theirs' error comes back when ours succeeds, and the worker goes on.
+  EXPECT_THROW(worker.run_beside([] { throw std::runtime_error("theirs"); }, [] {}), std::runtime_error);
+  int runs = 0;
+  worker.run_beside([&] { ++runs; }, [] {});
+  EXPECT_EQ(runs, 1);
 }
 
 TEST(WorkerThread, WaitWithoutATaskReturns) {

@@ -92,16 +92,11 @@ class LearnerNode {
     // that is not in cache, about 4.5 GB/s a core here: with two or more due, the copier writes one.
     const auto copy = [version](Due& d) { d.msg = to_msg(d.network, d.agent, version, d.through); };
     if (due.size() > 1) {
-      copier_.start([&] { copy(due.back()); });
-      try {
+      copier_.run_beside([&] { copy(due.back()); }, [&] {
         for (std::size_t i = 0; i + 1 < due.size(); ++i) copy(due[i]);
-      } catch (...) {
-        copier_.wait();  // it writes into `due`
-        throw;
-      }
-      copier_.wait();
-    } else if (!due.empty()) {
-      copy(due.front());
+      });
+    } else {
+      for (Due& d : due) copy(d);
     }
     for (Due& d : due) {
       d.publisher.publish(std::move(d.msg));

@@ -25,6 +25,10 @@ class WorkerThread {
   // Blocks until the task started last has returned; rethrows what it threw. Returns at once
   // if no task was started.
   void wait();
+  // Runs theirs on the worker and ours on this thread, and returns once both have. It waits for
+  // theirs even when ours throws (their captures may refer to this frame), then rethrows ours,
+  // else what theirs threw.
+  void run_beside(std::function<void()> theirs, const std::function<void()>& ours);
 
  private:
   void run();

@@ -49,6 +49,7 @@ add_library(tla_core
   src/envs/registry.cpp
   src/nn/gemm.cpp
   src/nn/mlp.cpp
+  src/nn/fused_passes.cpp
   src/nn/packed_mlp.cpp
   src/nn/adam.cpp
   src/common/process.cpp
@@ -84,6 +85,8 @@ target_compile_definitions(tla_core PUBLIC EIGEN_USE_BLAS)
 target_compile_options(tla_core PUBLIC -Wall -Wextra -Wno-maybe-uninitialized -O3 -march=native)
 # Gym's start states to the last bit: NumPy rounds the product and the sum separately.
 set_source_files_properties(src/common/gym_random_state.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+# The fused passes keep a product and an add apart, as the separate passes they replace did.
+set_source_files_properties(src/nn/fused_passes.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 # Adam's fused loop vectorises only if sqrt need not set errno (its argument is never negative).
 set_source_files_properties(src/nn/adam.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
 target_link_libraries(tla_core PUBLIC Eigen3::Eigen ${OPENBLAS_LIBRARY} yaml-cpp Threads::Threads PRIVATE mujoco::mujoco box2d::box2d OpenSSL::Crypto ${DNNL_LIBRARY} ${OpenMP_CXX_LIBRARIES})
@@ -114,9 +117,11 @@ install(TARGETS tla_core tla_train pendulum_optimum env_benchmark learner_benchm
 install(DIRECTORY include/tla_core DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  set(TLA_CORE_TESTS common/rng common/gym_random_state common/handoff common/worker_thread common/flush_denormals common/finite envs/env envs/pendulum envs/mountain_car envs/decision_budget envs/gridworld envs/inverted_pendulum envs/inverted_double_pendulum envs/hopper envs/walker2d envs/half_cheetah envs/ant envs/lunar_lander nn/gemm nn/mlp nn/packed_mlp nn/adam replay/replay_buffer agents/td3 agents/gate_q
+  set(TLA_CORE_TESTS common/rng common/gym_random_state common/handoff common/worker_thread common/flush_denormals common/finite envs/env envs/pendulum envs/mountain_car envs/decision_budget envs/gridworld envs/inverted_pendulum envs/inverted_double_pendulum envs/hopper envs/walker2d envs/half_cheetah envs/ant envs/lunar_lander nn/gemm nn/mlp nn/fused_passes nn/packed_mlp nn/adam replay/replay_buffer agents/td3 agents/gate_q
       agents/actor_policy agents/q_table agents/tabular_policy tla/algorithm tla/switch tla/transition_builder tla/repetition_builder tla/learner tla/tabular_learner metrics/episode_metrics metrics/evaluation
       run/sim_driver run/train_config run/trainer analysis/pendulum_optimum)
+  # Its reference chains, like the passes, keep a product and an add apart.
+  set_source_files_properties(test/nn/fused_passes_test.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
   foreach(test_path ${TLA_CORE_TESTS})
     string(REPLACE "/" "_" test_name ${test_path})
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test/${test_path}_test.cpp)

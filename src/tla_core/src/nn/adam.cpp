@@ -6,7 +6,9 @@ namespace tla {
 namespace {
 
 // One fused pass per tensor (PyTorch's Adam, element by element): reading param, grad and both
-// moments once each matters here, as the step is memory-bound.
+// moments once each matters here, as the step is memory-bound. kCorrect2 = false leaves out the
+// division by bias_correction2_sqrt, for when it is 1 and the division changes nothing.
+template <bool kCorrect2>
 void adam_update(float* __restrict param, const float* __restrict grad, float* __restrict m,
                  float* __restrict v, Eigen::Index size, const AdamConfig& c, float step_size,
                  float bias_correction2_sqrt) {
@@ -15,7 +17,20 @@ void adam_update(float* __restrict param, const float* __restrict grad, float* _
     const float g = grad[i];
     m[i] = c.beta1 * m[i] + keep1 * g;
     v[i] = c.beta2 * v[i] + keep2 * (g * g);
-    param[i] -= step_size * m[i] / (std::sqrt(v[i]) / bias_correction2_sqrt + c.epsilon);
+    const float root = std::sqrt(v[i]);
+    param[i] -= step_size * m[i] / ((kCorrect2 ? root / bias_correction2_sqrt : root) + c.epsilon);
+  }
+}
+
+void adam_update(float* param, const float* grad, float* m, float* v, Eigen::Index size, const AdamConfig& c,
+                 float step_size, float bias_correction2_sqrt) {
+  // Two divisions and a square root per parameter bound this loop, on the divider. Once
+  // sqrt(1 - beta2^t) rounds to 1 in float (beta2 = 0.999: from about step 16,600 on) the
+  // first division is exact, and leaving it out saves a third of that work.
+  if (bias_correction2_sqrt == 1.0f) {
+    adam_update<false>(param, grad, m, v, size, c, step_size, bias_correction2_sqrt);
+  } else {
+    adam_update<true>(param, grad, m, v, size, c, step_size, bias_correction2_sqrt);
   }
 }
 

@@ -4,6 +4,7 @@
 
 #include "tla_core/common/error.h"
 #include "tla_core/common/finite.h"
+#include "tla_core/nn/fused_passes.h"
 #include "tla_core/nn/gemm.h"
 #include "tla_core/nn/packed_mlp.h"
 
@@ -72,6 +73,10 @@ const Matrix& Mlp::forward(const Matrix& input, Trace& trace) const {
   for (int l = 0; l < layer_count(); ++l) {
     const bool hidden = l + 1 < layer_count();
     Matrix& z = hidden ? trace.inputs[l + 1] : trace.output;
+    if (hidden && weights_[l].cols() <= kFusedInnerMax) {
+      relu_layer_few_inputs(weights_[l], biases_[l], trace.inputs[l], z);
+      continue;
+    }
     gemm(weights_[l], Transpose::kNo, trace.inputs[l], Transpose::kNo, z);
     // Bias and ReLU in one pass over the product.
     if (hidden) {
@@ -95,21 +100,29 @@ void Mlp::backward(const Trace& trace, const Matrix& output_grad, MlpGradients* 
     delta = output_grad;
   }
   Matrix previous;
-  for (int l = layer_count() - 1; l >= 0; --l) {
-    if (grads != nullptr) {
-      gemm(delta, Transpose::kNo, trace.inputs[l], Transpose::kYes, grads->weight[l]);
-      // Column by column: contiguous reads (a row-wise sum strides across the batch).
-      Vector& bias_grad = grads->bias[l];
-      bias_grad.setZero(delta.rows());
-      for (Eigen::Index b = 0; b < delta.cols(); ++b) bias_grad += delta.col(b);
+  const int top = layer_count() - 1;
+  if (grads != nullptr) {
+    // Column by column: contiguous reads (a row-wise sum strides across the batch). The hidden
+    // layers' bias gradients come out of the ReLU passes below.
+    Vector& bias_grad = grads->bias[top];
+    bias_grad.setZero(delta.rows());
+    for (Eigen::Index b = 0; b < delta.cols(); ++b) bias_grad += delta.col(b);
+  }
+  for (int l = top; l >= 0; --l) {
+    if (grads != nullptr) gemm(delta, Transpose::kNo, trace.inputs[l], Transpose::kYes, grads->weight[l]);
+    if (l == 0) {
+      if (input_grad != nullptr) gemm(weights_[l], Transpose::kYes, delta, Transpose::kNo, previous);
+      break;
     }
-    if (l == 0 && input_grad == nullptr) break;
-    gemm(weights_[l], Transpose::kYes, delta, Transpose::kNo, previous);
-    if (l > 0) {
-      // ReLU: the gradient passes where the activation was positive.
-      previous = (trace.inputs[l].array() > 0.0f).select(previous.array(), 0.0f).matrix();
-      std::swap(delta, previous);
+    // ReLU: the gradient passes where the activation was positive.
+    Vector* const below_bias_grad = grads != nullptr ? &grads->bias[l - 1] : nullptr;
+    if (weights_[l].rows() <= kFusedInnerMax) {
+      relu_input_gradient_few_outputs(weights_[l], delta, trace.inputs[l], previous, below_bias_grad);
+    } else {
+      gemm(weights_[l], Transpose::kYes, delta, Transpose::kNo, previous);
+      relu_gradient(trace.inputs[l], previous, below_bias_grad);
     }
+    std::swap(delta, previous);
   }
   if (input_grad != nullptr) *input_grad = std::move(previous);
 }

@@ -31,4 +31,30 @@ TEST(Adam, MatchesAHandComputedUpdate) {
   EXPECT_EQ(adam.steps(), 2);
 }
 
+// With beta2 = 0.1, sqrt(1 - beta2^t) rounds to 1 in float from step 8 on, where the step
+// leaves out its division: the update must follow the formula on both sides of that.
+TEST(Adam, FollowsTheFormulaOnceTheSecondBiasCorrectionRoundsToOne) {
+  Mlp net({1, 1}, OutputActivation::kLinear);
+  net.weight(0)(0, 0) = 0.5f;
+  net.bias(0)[0] = -0.25f;
+  const AdamConfig config{0.01f, 0.9f, 0.1f, 1e-8f};
+  Adam adam(net, config);
+  MlpGradients g = net.zero_gradients();
+  double weight = 0.5, m = 0.0, v = 0.0;
+  int steps_after_rounding = 0;
+  for (int t = 1; t <= 14; ++t) {
+    const double grad = (t % 3 == 0 ? -1.0 : 0.5) * t;
+    g.weight[0](0, 0) = static_cast<float>(grad);
+    adam.step(net, g);
+    m = 0.9 * m + 0.1 * grad;
+    v = 0.1 * v + 0.9 * grad * grad;
+    const double bias_correction2 = 1.0 - std::pow(0.1, t);
+    weight -= 0.01 / (1.0 - std::pow(0.9, t)) * m / (std::sqrt(v) / std::sqrt(bias_correction2) + 1e-8);
+    EXPECT_NEAR(net.weight(0)(0, 0), weight, 1e-5 * std::abs(weight) + 1e-6) << "step " << t;
+    if (static_cast<float>(std::sqrt(bias_correction2)) == 1.0f) ++steps_after_rounding;
+  }
+  EXPECT_EQ(steps_after_rounding, 7);  // steps 8 to 14 ran without the division
+  EXPECT_EQ(net.bias(0)[0], -0.25f);
+}
+
 }  // namespace tla

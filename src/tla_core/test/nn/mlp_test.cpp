@@ -80,9 +80,9 @@ void check_gradients(const std::vector<int>& sizes, OutputActivation output) {
 
 }  // namespace
 
-// Small layers, whose products all run on OpenBLAS (nn/gemm picks by shape), and layers wide
-// enough for oneDNN's sgemm and matmul.
-const std::vector<int> kNarrowLayers = {4, 6, 5, 3}, kWideLayers = {4, 16, 12, 1};
+// Small layers, all of whose passes are fused with their products (nn/fused_passes), and a
+// middle layer wide enough for nn/gemm's products and the separate ReLU gradient.
+const std::vector<int> kNarrowLayers = {4, 6, 5, 3}, kWideLayers = {4, 24, 20, 1};
 
 TEST(Mlp, LinearOutputGradientsMatchFiniteDifferences) {
   check_gradients(kNarrowLayers, OutputActivation::kLinear);

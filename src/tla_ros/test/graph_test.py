@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """The node graph runs a short TLA training: slow actions at every window start, a gate state
-and a transition for every step, weight versions that cover every update, and a readable bag."""
+and a transition for every step, slow weights current at every window start, and a readable bag."""
 import math
 import os
 import time
@@ -21,12 +21,13 @@ class GraphTest(unittest.TestCase):
         self.transitions = []
         self.versions = []
         self.episodes = []
+        self.observations = []
         rospy.Subscriber('/tla/slow/action', Action, lambda m: self.slow.__setitem__(m.episode, self.slow[m.episode] + 1), queue_size=10000)
         rospy.Subscriber('/tla/gate', GateState, lambda m: self.gates.__setitem__(m.episode, self.gates[m.episode] + 1), queue_size=10000)
         rospy.Subscriber('/tla/transition', Transition, lambda m: self.transitions.append((m.total_step, m.episode, m.step)), queue_size=10000)
         rospy.Subscriber('/tla/weights/slow', PolicyWeights, lambda m: self.versions.append((m.version, m.valid_through)), queue_size=10000)
         rospy.Subscriber('/tla/episode', EpisodeStats, lambda m: self.episodes.append(m), queue_size=10000)
-        rospy.Subscriber('/tla/observation', Observation, lambda m: None, queue_size=10000)
+        rospy.Subscriber('/tla/observation', Observation, lambda m: self.observations.append((m.step, m.act, m.mode, m.weights_version)), queue_size=10000)
         # The sim waits for this announcement (ready_nodes), so nothing above is missed.
         self.ready = rospy.Publisher('/tla/ready', String, queue_size=1, latch=True)
         self.ready.publish(String(data='graph_test'))
@@ -60,19 +61,25 @@ class GraphTest(unittest.TestCase):
         self.assertEqual(totals, list(range(steps)))
 
         # Each message of the slow actor stays current through its valid_through, and the next
-        # one starts where it ends: together they cover every version from the initial weights to
-        # the last update, with no gap. The learner sends the initial weights once, at its start,
+        # one starts after it ends. The learner sends the initial weights once, at its start,
         # most likely before this test subscribed: the topic hands a new subscriber the latest
-        # weights, as a latched one does. The slow actor changes on every second update only, so
-        # the learner sends it after about half of them.
+        # weights, as a latched one does. After that it sends the slow actor only for a window
+        # start that asks for a version its last message does not cover: every acting window
+        # start is covered, in fewer messages than there are windows, where one after each update
+        # that steps the actor would be half as many as updates.
         self.assertEqual(self.versions[0][0], 0)
         for (version, through), (next_version, _) in zip(self.versions, self.versions[1:]):
             self.assertGreaterEqual(through, version)
-            self.assertEqual(next_version, through + 1, 'versions %s' % self.versions)
+            self.assertGreater(next_version, through, 'versions %s' % self.versions)
+        needed = sorted({v for step, act, mode, v in self.observations
+                         if act and mode != Observation.MODE_WARMUP and step % tau == 0})
         updates = steps - start
-        self.assertGreaterEqual(self.versions[-1][1], updates)
-        self.assertLessEqual(self.versions[-1][0], updates)
-        self.assertLessEqual(len(self.versions), updates // 2 + 2)
+        self.assertGreater(len(needed), updates // tau)
+        for v in needed:
+            self.assertTrue(any(version <= v <= through for version, through in self.versions),
+                            'no slow weights current at version %d: %s' % (v, self.versions))
+        self.assertLessEqual(len(self.versions), len(needed) + 1)
+        self.assertLess(len(self.versions), updates // 2)
 
         # progress.csv has the evaluations at 0, 1200 and 2400 steps.
         with open(os.path.join(run_dir, 'progress.csv')) as f:

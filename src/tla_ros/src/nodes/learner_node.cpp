@@ -1,25 +1,32 @@
 // learner: consumes /tla/transition, trains the slow TD3, the gate and the fast TD3, and
-// publishes versioned weights on /tla/weights/{slow,fast,gate}, each network after the updates
-// that may change it (each new subscriber gets the latest, tla_ros/latest_publisher.h), and its
-// progress on /tla/learner/status. It collects the evaluations from
+// publishes versioned weights on /tla/weights/{slow,fast,gate}: a network an update changed
+// goes out when a policy may act with it at the observation the graph waits at (it watches
+// /tla/observation; each new subscriber gets the latest, tla_ros/latest_publisher.h). It
+// publishes its progress on /tla/learner/status. It collects the evaluations from
 // /tla/episode into the run directory (progress.csv, checkpoints, final weights) and ends the run
 // after the final evaluation.
 // With evaluate_only it loads a run directory's weights instead of learning.
 #include <tla_msgs/EpisodeStats.h>
 #include <tla_msgs/LearnerStatus.h>
+#include <tla_msgs/Observation.h>
 #include <tla_msgs/PolicyWeights.h>
 #include <tla_msgs/Transition.h>
 
 #include <cstdio>
 #include <cstdlib>
+#include <iterator>
 #include <limits>
+#include <map>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "tla_core/common/worker_thread.h"
 #include "tla_core/run/run_directory.h"
 #include "tla_core/run/components.h"
 #include "tla_core/tla/learner.h"
+#include "tla_core/tla/network_use.h"
+#include "tla_core/tla/switch.h"
 #include "tla_ros/conversions.h"
 #include "tla_ros/latest_publisher.h"
 #include "tla_core/common/error.h"
@@ -32,6 +39,7 @@ class LearnerNode {
   LearnerNode(ros::NodeHandle& nh, ros::NodeHandle& private_nh)
       : config_(load_node_config(nh)),
         learner_(tla::make_learner(config_.train)),
+      algorithm_(tla::algorithm_from_string(config_.train.algo)),
         evaluations_(config_.train.eval_episodes, config_.train.return_range()),
         nh_(nh) {
     in_manager_ = ros::this_node::getName() != private_nh.getNamespace();
@@ -45,16 +53,19 @@ class LearnerNode {
     if (weights_dir_.empty()) {
       run_dir_->write_config(config_.train.to_yaml());
       publish_weights(learner_->slow_actor(), learner_->fast_actor(), learner_->gate_network(), 0,
-                      learner_->valid_through(), true);
-      // Queue without limit: in sync mode a dropped transition would stall the graph.
+                      learner_->valid_through(), kEveryNetwork, true);
+      // Queue without limit: in sync mode a dropped transition, or an observation the learner
+      // must send weights for, would stall the graph.
       transition_sub_ = nh.subscribe("transition", 0, &LearnerNode::on_transition, this,
                                      ros::TransportHints().tcpNoDelay());
+      observation_sub_ = nh.subscribe("observation", 0, &LearnerNode::on_observation, this,
+                                      ros::TransportHints().tcpNoDelay());
     } else {
       const std::string dir = weights_dir_;
       // Nothing updates these: they stay current through every version.
       constexpr std::uint64_t kForever = std::numeric_limits<std::uint64_t>::max();
       publish_weights(tla::load_network(dir + "/slow.bin"), tla::load_network(dir + "/fast.bin"),
-                      tla::load_network(dir + "/gate.bin"), 0, {kForever, kForever, kForever}, true);
+                      tla::load_network(dir + "/gate.bin"), 0, {kForever, kForever, kForever}, kEveryNetwork, true);
       ROS_INFO("learner: evaluating the weights in %s", dir.c_str());
     }
     episode_sub_ = nh.subscribe("episode", 1000, &LearnerNode::on_episode, this);
@@ -66,12 +77,12 @@ class LearnerNode {
   }
 
  private:
-  // Sends each network whose last message has run out (or every one, with `all`), stamped with
-  // the version through which it stays current. A TD3's actor changes on every second update
-  // only, so for TLA all three networks go out after every second update, the gate alone after
-  // the others.
+  static constexpr tla::NetworkUse kEveryNetwork{true, true, true};
+
+  // Sends each wanted network whose last message has run out (or every one, with `all`),
+  // stamped with the version through which it stays current.
   void publish_weights(const tla::Mlp& slow, const tla::Mlp& fast, const tla::Mlp& gate, std::uint64_t version,
-                       const tla::ValidThrough& through, bool all) {
+                       const tla::ValidThrough& through, const tla::NetworkUse& wanted, bool all) {
     struct Due {
       const tla::Mlp& network;
       const char* agent;
@@ -81,13 +92,13 @@ class LearnerNode {
       tla_msgs::PolicyWeights msg;
     };
     std::vector<Due> due;
-    const auto add = [&](const tla::Mlp& network, const char* agent, std::uint64_t valid, std::uint64_t& sent,
-                         LatestPublisher<tla_msgs::PolicyWeights>& publisher) {
-      if (all || sent < version) due.push_back(Due{network, agent, valid, sent, publisher, {}});
+    const auto add = [&](bool want, const tla::Mlp& network, const char* agent, std::uint64_t valid,
+                         std::uint64_t& sent, LatestPublisher<tla_msgs::PolicyWeights>& publisher) {
+      if (all || (want && sent < version)) due.push_back(Due{network, agent, valid, sent, publisher, {}});
     };
-    add(slow, "slow", through.slow, sent_through_.slow, slow_pub_);
-    add(fast, "fast", through.fast, sent_through_.fast, fast_pub_);
-    add(gate, "gate", through.gate, sent_through_.gate, gate_pub_);
+    add(wanted.slow, slow, "slow", through.slow, sent_through_.slow, slow_pub_);
+    add(wanted.fast, fast, "fast", through.fast, sent_through_.fast, fast_pub_);
+    add(wanted.gate, gate, "gate", through.gate, sent_through_.gate, gate_pub_);
     // Copying a network into its message is bound by writing 480 KB (Pendulum's actor) to memory
     // that is not in cache, about 4.5 GB/s a core here: with two or more due, the copier writes one.
     const auto copy = [version](Due& d) { d.msg = to_msg(d.network, d.agent, version, d.through); };
@@ -115,10 +126,55 @@ class LearnerNode {
       return;
     }
     last_transition_version_ = msg->gate_version;
-    if (learner_->version() != before) {
-      publish_weights(learner_->slow_actor(), learner_->fast_actor(), learner_->gate_network(), learner_->version(),
-                      learner_->valid_through(), false);
+    last_step_ = StepSeen{msg->episode, static_cast<int>(msg->step), msg->gate != 0};
+    if (learner_->version() == before) return;
+    // The observations that arrived before the update they wait for.
+    tla::NetworkUse wanted;
+    while (!wanted_.empty() && wanted_.begin()->first <= learner_->version()) {
+      wanted |= wanted_.begin()->second;
+      wanted_.erase(wanted_.begin());
     }
+    send_current(wanted);
+  }
+
+  // The policies act on an observation with weights current at its weights_version. Most steps
+  // repeat an action and need none (Pendulum's TLA: a window of 6 steps, the fast layer mostly
+  // closed), so the learner sends a network an update changed only for an observation that may
+  // act with it: at once if the learner has made that version, else after the update that makes it.
+  void on_observation(const tla_msgs::Observation::ConstPtr& msg) {
+    tla::Observation obs;
+    try {
+      obs = from_msg(*msg, config_.state_dim);
+    } catch (const std::exception& e) {
+      ROS_ERROR("learner: rejected observation (episode %lu step %u): %s", static_cast<unsigned long>(msg->episode),
+                msg->step, e.what());
+      return;
+    }
+    const tla::NetworkUse use = tla::networks_used_at(algorithm_, config_.train.slow_period, obs, window_open(obs));
+    if (!use.any()) return;
+    if (obs.weights_version <= learner_->version()) {
+      send_current(use);
+      return;
+    }
+    wanted_[obs.weights_version] |= use;
+    // The graph's observations run at most a few updates ahead of the learner; the farthest
+    // entries beyond this can only come from elsewhere (rostopic pub), and are dropped.
+    constexpr std::size_t kMaxWanted = 4096;
+    if (wanted_.size() > kMaxWanted) wanted_.erase(std::prev(wanted_.end()));
+  }
+
+  // The gate of obs's window, if a transition of that window has told it (training steps only).
+  std::optional<bool> window_open(const tla::Observation& obs) const {
+    if (!last_step_ || obs.mode == tla::ActMode::kEval || last_step_->episode != obs.episode) return std::nullopt;
+    const int period = config_.train.slow_period;
+    if (last_step_->step > obs.step || last_step_->step / period != obs.step / period) return std::nullopt;
+    return last_step_->gate;
+  }
+
+  void send_current(const tla::NetworkUse& wanted) {
+    if (!wanted.any()) return;
+    publish_weights(learner_->slow_actor(), learner_->fast_actor(), learner_->gate_network(), learner_->version(),
+                    learner_->valid_through(), wanted, false);
   }
 
   void on_episode(const tla_msgs::EpisodeStats::ConstPtr& msg) {
@@ -219,6 +275,7 @@ class LearnerNode {
 
   NodeConfig config_;
   std::unique_ptr<tla::Learner> learner_;
+  tla::Algorithm algorithm_;
   tla::EvaluationCollector evaluations_;
   std::unique_ptr<tla::RunDirectory> run_dir_;
   std::string weights_dir_;
@@ -226,8 +283,15 @@ class LearnerNode {
   LatestPublisher<tla_msgs::PolicyWeights> slow_pub_, fast_pub_, gate_pub_;  // the latest to each new subscriber
   tla::ValidThrough sent_through_;  // each network's last message stays current through these
   tla::WorkerThread copier_;        // copies one network into its message while this thread copies the rest
+  std::map<std::uint64_t, tla::NetworkUse> wanted_;  // by weights version, for versions still to come
+  struct StepSeen {
+    std::uint64_t episode = 0;
+    int step = 0;
+    bool gate = false;
+  };
+  std::optional<StepSeen> last_step_;  // the latest transition's step and its window's gate
   ros::Publisher status_pub_;
-  ros::Subscriber transition_sub_, episode_sub_;
+  ros::Subscriber transition_sub_, observation_sub_, episode_sub_;
   ReadyAnnouncement ready_;
   ros::WallTimer status_timer_;
   ros::WallTimer shutdown_timer_;

@@ -14,8 +14,10 @@
 namespace tla {
 namespace {
 
-void require(bool condition, const std::string& what) {
-  if (!condition) throw InvalidInput(what);
+// Called on every training pass: the message is built only on failure.
+template <class Message>
+void require(bool condition, Message what) {
+  if (!condition) throw InvalidInput(what());
 }
 
 // The ReLU's gradient: it passes where the activation was positive.
@@ -117,19 +119,22 @@ void relu_input_gradient_columns(const float* transposed, const float* output_gr
 
 void relu_layer_few_inputs(const Matrix& weight, const Vector& bias, const Matrix& input, Matrix& output) {
   const Eigen::Index in = weight.cols(), out = weight.rows(), batch = input.cols();
-  require(in >= 1 && in <= kFusedInnerMax, "relu_layer_few_inputs: expected 1 to " + std::to_string(kFusedInnerMax) +
-                                               " inputs, got " + std::to_string(in));
-  require(input.rows() == in && bias.size() == out, "relu_layer_few_inputs: expected an input of " +
-                                                        std::to_string(in) + " rows and a bias of " +
-                                                        std::to_string(out));
-  require(&output != &input, "relu_layer_few_inputs: expected an output that is not the input");
+  require(in >= 1 && in <= kFusedInnerMax, [&] {
+    return "relu_layer_few_inputs: expected 1 to " + std::to_string(kFusedInnerMax) + " inputs, got " +
+           std::to_string(in);
+  });
+  require(input.rows() == in && bias.size() == out, [&] {
+    return "relu_layer_few_inputs: expected an input of " + std::to_string(in) + " rows and a bias of " +
+           std::to_string(out);
+  });
+  require(&output != &input, [&] { return "relu_layer_few_inputs: expected an output that is not the input"; });
   output.resize(out, batch);
   relu_layer_columns(weight.data(), bias.data(), input.data(), in, out, batch, output.data());
 }
 
 void relu_gradient(const Matrix& activation, Matrix& grad, Vector* bias_grad) {
   require(activation.rows() == grad.rows() && activation.cols() == grad.cols(),
-          "relu_gradient: expected a gradient of the activation's shape");
+          [&] { return "relu_gradient: expected a gradient of the activation's shape"; });
   float* bias = nullptr;
   if (bias_grad != nullptr) {
     bias_grad->setZero(grad.rows());
@@ -153,14 +158,16 @@ void relu_gradient(const Matrix& activation, Matrix& grad, Vector* bias_grad) {
 void relu_input_gradient_few_outputs(const Matrix& weight, const Matrix& output_grad, const Matrix& activation,
                                      Matrix& input_grad, Vector* bias_grad) {
   const Eigen::Index out = weight.rows(), in = weight.cols(), batch = output_grad.cols();
-  require(out >= 1 && out <= kFusedInnerMax, "relu_input_gradient_few_outputs: expected 1 to " +
-                                                 std::to_string(kFusedInnerMax) + " outputs, got " +
-                                                 std::to_string(out));
-  require(output_grad.rows() == out && activation.rows() == in && activation.cols() == batch,
-          "relu_input_gradient_few_outputs: expected an output gradient of " + std::to_string(out) +
-              " rows and an activation of " + std::to_string(in) + " rows by the batch");
+  require(out >= 1 && out <= kFusedInnerMax, [&] {
+    return "relu_input_gradient_few_outputs: expected 1 to " + std::to_string(kFusedInnerMax) + " outputs, got " +
+           std::to_string(out);
+  });
+  require(output_grad.rows() == out && activation.rows() == in && activation.cols() == batch, [&] {
+    return "relu_input_gradient_few_outputs: expected an output gradient of " + std::to_string(out) +
+           " rows and an activation of " + std::to_string(in) + " rows by the batch";
+  });
   require(&input_grad != &output_grad && &input_grad != &activation,
-          "relu_input_gradient_few_outputs: expected an input gradient that is neither input");
+          [&] { return "relu_input_gradient_few_outputs: expected an input gradient that is neither input"; });
   // Columns of weightᵀ, so the chain reads each contiguously.
   const Matrix transposed = weight.transpose();
   input_grad.resize(in, batch);

@@ -26,7 +26,6 @@
 #include "tla_core/run/components.h"
 #include "tla_core/tla/learner.h"
 #include "tla_core/tla/network_use.h"
-#include "tla_core/tla/switch.h"
 #include "tla_ros/conversions.h"
 #include "tla_ros/latest_publisher.h"
 #include "tla_core/common/error.h"
@@ -39,7 +38,7 @@ class LearnerNode {
   LearnerNode(ros::NodeHandle& nh, ros::NodeHandle& private_nh)
       : config_(load_node_config(nh)),
         learner_(tla::make_learner(config_.train)),
-      algorithm_(tla::algorithm_from_string(config_.train.algo)),
+        algorithm_(tla::algorithm_from_string(config_.train.algo)),
         evaluations_(config_.train.eval_episodes, config_.train.return_range()),
         nh_(nh) {
     in_manager_ = ros::this_node::getName() != private_nh.getNamespace();

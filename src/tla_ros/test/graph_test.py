@@ -65,8 +65,8 @@ class GraphTest(unittest.TestCase):
         # most likely before this test subscribed: the topic hands a new subscriber the latest
         # weights, as a latched one does. After that it sends the slow actor only for a window
         # start that asks for a version its last message does not cover: every acting window
-        # start is covered, in fewer messages than there are windows, where one after each update
-        # that steps the actor would be half as many as updates.
+        # start is covered, in at most one message per acting window start, where one after each
+        # update that steps the actor would be half as many as updates.
         self.assertEqual(self.versions[0][0], 0)
         for (version, through), (next_version, _) in zip(self.versions, self.versions[1:]):
             self.assertGreaterEqual(through, version)

@@ -20,8 +20,8 @@ class WeightsCache {
   // held may be older than `version` and still current for it (PolicyWeights.valid_through).
   bool ready_for(std::uint64_t version) const { return received_ && version <= valid_through_; }
   // The latest accepted weights. They are copied into the network here, on the first call after
-  // they arrive, not on arrival: the learner sends every network after every update, and the
-  // slow policy and the gate act once per window, the fast policy only while the gate is open.
+  // they arrive, not on arrival: a node may hold a newer message before it acts again (a
+  // subscriber joining mid-run, or weights published from elsewhere).
   const tla::Mlp& network();
   std::uint64_t version() const { return version_; }
 

@@ -1,5 +1,7 @@
 #include "tla_ros/conversions.h"
 
+#include <ros/console.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -60,6 +62,17 @@ tla::Observation from_msg(const tla_msgs::Observation& msg, int state_dim) {
   obs.total_steps = msg.total_steps;
   obs.weights_version = msg.weights_version;
   return obs;
+}
+
+std::optional<tla::Observation> accepted_observation(const tla_msgs::Observation& msg, int state_dim,
+                                                     const char* node) {
+  try {
+    return from_msg(msg, state_dim);
+  } catch (const std::exception& e) {
+    ROS_ERROR("%s: rejected observation (episode %lu step %u): %s", node, static_cast<unsigned long>(msg.episode),
+              msg.step, e.what());
+    return std::nullopt;
+  }
 }
 
 tla_msgs::Action to_msg(const tla::ExecutedAction& action, std::uint64_t policy_version) {

@@ -15,8 +15,10 @@ NetworkUse networks_used_at(Algorithm algorithm, int slow_period, const Observat
                             std::optional<bool> window_open) {
   if (!obs.act || obs.mode == ActMode::kWarmup) return {};
   const Layers layers = layers_of(algorithm);
-  if (gate_chooses_repeat(algorithm)) return {layers.slow, layers.gate, layers.fast};
-  if (is_window_start(obs.step, window_period(algorithm, slow_period))) return {layers.slow, layers.gate, layers.fast};
+  // TempoRL's window starts are its gate's choice, which the learner does not see.
+  if (gate_chooses_repeat(algorithm) || is_window_start(obs.step, window_period(algorithm, slow_period))) {
+    return {layers.slow, layers.gate, layers.fast};
+  }
   return {false, false, layers.fast && window_open.value_or(true)};
 }
 

@@ -8,6 +8,7 @@
 #include <tla_msgs/PolicyWeights.h>
 #include <tla_msgs/Transition.h>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,10 @@ tla::Vector checked_vector(const std::vector<float>& values, int expected, const
 tla_msgs::Observation to_msg(const tla::Observation& obs);
 // Checks the state size; the mode must be one of the known values.
 tla::Observation from_msg(const tla_msgs::Observation& msg, int state_dim);
+// from_msg for a node's subscriber: a rejected observation is logged as an ERROR naming the
+// node and the field, and gives nothing.
+std::optional<tla::Observation> accepted_observation(const tla_msgs::Observation& msg, int state_dim,
+                                                     const char* node);
 
 tla_msgs::Action to_msg(const tla::ExecutedAction& action, std::uint64_t policy_version);
 tla::ExecutedAction from_msg(const tla_msgs::Action& msg, int action_dim);

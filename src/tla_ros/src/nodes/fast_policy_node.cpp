@@ -33,13 +33,9 @@ class FastPolicyNode {
  private:
   void on_observation(const tla_msgs::Observation::ConstPtr& msg) {
     if (!msg->act) return;
-    try {
-      observations_.put({msg->episode, msg->step}, from_msg(*msg, config_.state_dim));
-    } catch (const std::exception& e) {
-      ROS_ERROR("fast_policy: rejected observation (episode %lu step %u): %s", static_cast<unsigned long>(msg->episode),
-                msg->step, e.what());
-      return;
-    }
+    std::optional<tla::Observation> obs = accepted_observation(*msg, config_.state_dim, "fast_policy");
+    if (!obs) return;
+    observations_.put({msg->episode, msg->step}, std::move(*obs));
     try_act();
   }
 

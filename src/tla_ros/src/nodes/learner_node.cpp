@@ -141,21 +141,15 @@ class LearnerNode {
   // closed), so the learner sends a network an update changed only for an observation that may
   // act with it: at once if the learner has made that version, else after the update that makes it.
   void on_observation(const tla_msgs::Observation::ConstPtr& msg) {
-    tla::Observation obs;
-    try {
-      obs = from_msg(*msg, config_.state_dim);
-    } catch (const std::exception& e) {
-      ROS_ERROR("learner: rejected observation (episode %lu step %u): %s", static_cast<unsigned long>(msg->episode),
-                msg->step, e.what());
-      return;
-    }
-    const tla::NetworkUse use = tla::networks_used_at(algorithm_, config_.train.slow_period, obs, window_open(obs));
+    const std::optional<tla::Observation> obs = accepted_observation(*msg, config_.state_dim, "learner");
+    if (!obs) return;
+    const tla::NetworkUse use = tla::networks_used_at(algorithm_, config_.train.slow_period, *obs, window_open(*obs));
     if (!use.any()) return;
-    if (obs.weights_version <= learner_->version()) {
+    if (obs->weights_version <= learner_->version()) {
       send_current(use);
       return;
     }
-    wanted_[obs.weights_version] |= use;
+    wanted_[obs->weights_version] |= use;
     // The graph's observations run at most a few updates ahead of the learner; the farthest
     // entries beyond this can only come from elsewhere (rostopic pub), and are dropped.
     constexpr std::size_t kMaxWanted = 4096;

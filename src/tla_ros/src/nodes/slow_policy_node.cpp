@@ -32,13 +32,9 @@ class SlowPolicyNode {
     // Without a slow layer (TD3) the node stays in the graph but never acts.
     if (!layers_.slow) return;
     if (!msg->act || !tla::is_window_start(static_cast<int>(msg->step), config_.train.slow_period)) return;
-    try {
-      pending_ = from_msg(*msg, config_.state_dim);
-    } catch (const std::exception& e) {
-      ROS_ERROR("slow_policy: rejected observation (episode %lu step %u): %s", static_cast<unsigned long>(msg->episode),
-                msg->step, e.what());
-      return;
-    }
+    std::optional<tla::Observation> obs = accepted_observation(*msg, config_.state_dim, "slow_policy");
+    if (!obs) return;
+    pending_ = std::move(obs);
     try_act();
   }
 

@@ -70,14 +70,9 @@ class SwitchNode {
   }
 
   void on_observation(const tla_msgs::Observation::ConstPtr& msg) {
-    tla::Observation obs;
-    try {
-      obs = from_msg(*msg, config_.state_dim);
-    } catch (const std::exception& e) {
-      ROS_ERROR("switch: rejected observation (episode %lu step %u): %s", static_cast<unsigned long>(msg->episode),
-                msg->step, e.what());
-      return;
-    }
+    std::optional<tla::Observation> accepted = accepted_observation(*msg, config_.state_dim, "switch");
+    if (!accepted) return;
+    tla::Observation& obs = *accepted;
     if (auto record = switch_.complete(obs)) {
       tla_msgs::Transition transition = to_msg(*record);
       transition.gate_version = weights_.version();

@@ -139,20 +139,25 @@ void adam_step_denormal(benchmark::State& state, bool flush) {
 }
 
 // One core's arithmetic limit: multiply-accumulates on registers only, twelve independent chains
-// of 16-float vectors (enough to keep both FMA units busy through their latency), no memory. A
-// product streams its operands through the caches as well, so no GEMM reaches this; the gap
-// between the two shows how much the caches cost at the time of the run (on this VM it swings
-// with the hour: docs/benchmarks.md).
-using Floats16 = float __attribute__((vector_size(64)));
+// of the widest vectors the build targets (16 floats with AVX-512, else 8), enough to keep both
+// FMA units busy through their latency, and no memory. A product streams its operands through
+// the caches as well, so no GEMM reaches this; the gap between the two shows how much the
+// caches cost at the time of the run (on a VM it swings with the hour: docs/benchmarks.md).
+#if defined(__AVX512F__)
+constexpr int kLanes = 16;
+#else
+constexpr int kLanes = 8;
+#endif
+using Floats = float __attribute__((vector_size(kLanes * sizeof(float))));
 
 // Each chain starts from its own value: chains the compiler could prove equal it would merge.
 // noipa: a call the compiler knew to be pure it would hoist out of the timing loop.
-__attribute__((noipa)) Floats16 fma_chains(long rounds, float start) {
-  const Floats16 zero{};
-  Floats16 a0 = zero + start, a1 = zero + 2 * start, a2 = zero + 3 * start, a3 = zero + 4 * start;
-  Floats16 a4 = zero + 5 * start, a5 = zero + 6 * start, a6 = zero + 7 * start, a7 = zero + 8 * start;
-  Floats16 a8 = zero + 9 * start, a9 = zero + 10 * start, a10 = zero + 11 * start, a11 = zero + 12 * start;
-  const Floats16 scale = zero + 0.9999f, shift = zero + 0.0001f;
+__attribute__((noipa)) Floats fma_chains(long rounds, float start) {
+  const Floats zero{};
+  Floats a0 = zero + start, a1 = zero + 2 * start, a2 = zero + 3 * start, a3 = zero + 4 * start;
+  Floats a4 = zero + 5 * start, a5 = zero + 6 * start, a6 = zero + 7 * start, a7 = zero + 8 * start;
+  Floats a8 = zero + 9 * start, a9 = zero + 10 * start, a10 = zero + 11 * start, a11 = zero + 12 * start;
+  const Floats scale = zero + 0.9999f, shift = zero + 0.0001f;
   for (long r = 0; r < rounds; ++r) {
     a0 = a0 * scale + shift, a1 = a1 * scale + shift, a2 = a2 * scale + shift, a3 = a3 * scale + shift;
     a4 = a4 * scale + shift, a5 = a5 * scale + shift, a6 = a6 * scale + shift, a7 = a7 * scale + shift;
@@ -164,7 +169,7 @@ __attribute__((noipa)) Floats16 fma_chains(long rounds, float start) {
 void fma_limit(benchmark::State& state) {
   constexpr long kRounds = 1000000;
   for (auto _ : state) benchmark::DoNotOptimize(fma_chains(kRounds, 0.001f));
-  const double macs = 12.0 * 16.0 * kRounds;
+  const double macs = 12.0 * kLanes * kRounds;
   state.counters["GMAC/s"] = benchmark::Counter(macs * 1e-9, benchmark::Counter::kIsIterationInvariantRate);
 }
 

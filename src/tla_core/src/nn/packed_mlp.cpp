@@ -10,10 +10,19 @@
 namespace tla {
 namespace {
 
-// 16 floats as one value: GCC maps it to one AVX-512 register, or to two AVX2 or four SSE ones.
-typedef float Lanes __attribute__((vector_size(64), may_alias));
+// One register of floats: 16 with AVX-512, else 8. A wider generic vector than the target's
+// registers GCC splits with stores and reloads through the stack, at 1.3x the time.
+#if defined(__AVX512F__)
+constexpr unsigned kLaneWidth = 16;
+#else
+constexpr unsigned kLaneWidth = 8;
+#endif
+typedef float Lanes __attribute__((vector_size(kLaneWidth * sizeof(float)), may_alias));
+// Lanes per 64-byte block of the packed layout.
+constexpr unsigned kLanesPerBlock = sizeof(PackedMlp::Block) / sizeof(Lanes);
+static_assert(kLanesPerBlock * sizeof(Lanes) == sizeof(PackedMlp::Block), "a block is whole registers");
 
-float lane(const Lanes* values, unsigned i) { return values[i / 16][i % 16]; }
+float lane(const Lanes* values, unsigned i) { return values[i / kLaneWidth][i % kLaneWidth]; }
 
 // One nonzero input of a layer: its weight column and its value.
 struct Term {
@@ -24,23 +33,24 @@ struct Term {
 // y = bias + sum over j of x[j] * column j, skipping the zero inputs unless the layer has a
 // non-finite weight (0 * inf is NaN, as in the batch pass). The nonzero inputs are gathered
 // first: a branch per column would mispredict on about half of them. Padding lanes stay zero
-// (zero weights and bias), so ReLU and the next layer may run over whole blocks.
-void layer_forward(const Lanes* __restrict weights, const Lanes* __restrict bias, unsigned blocks, unsigned cols,
+// (zero weights and bias), so ReLU and the next layer may run over whole blocks. A column is
+// `vectors` registers long.
+void layer_forward(const Lanes* __restrict weights, const Lanes* __restrict bias, unsigned vectors, unsigned cols,
                    bool skip_zero_inputs, const Lanes* __restrict x, bool relu, Term* __restrict terms,
                    Lanes* __restrict out) {
   unsigned count = 0;
   for (unsigned j = 0; j < cols; ++j) {
     const float scale = lane(x, j);
-    terms[count] = {weights + static_cast<std::size_t>(j) * blocks, scale};
+    terms[count] = {weights + static_cast<std::size_t>(j) * vectors, scale};
     count += scale != 0.0f || !skip_zero_inputs;
   }
-  for (unsigned i = 0; i < blocks; ++i) out[i] = bias[i];
+  for (unsigned i = 0; i < vectors; ++i) out[i] = bias[i];
   // Four columns per pass over the output: a quarter of the output loads and stores, and the
   // same sums in the same order as one column at a time.
   unsigned k = 0;
   for (; k + 4 <= count; k += 4) {
     const Term t0 = terms[k], t1 = terms[k + 1], t2 = terms[k + 2], t3 = terms[k + 3];
-    for (unsigned i = 0; i < blocks; ++i) {
+    for (unsigned i = 0; i < vectors; ++i) {
       Lanes sum = out[i];
       sum += t0.column[i] * t0.scale;
       sum += t1.column[i] * t1.scale;
@@ -51,12 +61,12 @@ void layer_forward(const Lanes* __restrict weights, const Lanes* __restrict bias
   }
   for (; k < count; ++k) {
     const Term t = terms[k];
-    for (unsigned i = 0; i < blocks; ++i) out[i] += t.column[i] * t.scale;
+    for (unsigned i = 0; i < vectors; ++i) out[i] += t.column[i] * t.scale;
   }
   if (relu) {
     // NaN stays NaN, as in the batch pass's max(x, 0).
     const Lanes zero = {};
-    for (unsigned i = 0; i < blocks; ++i) out[i] = out[i] < zero ? zero : out[i];
+    for (unsigned i = 0; i < vectors; ++i) out[i] = out[i] < zero ? zero : out[i];
   }
 }
 
@@ -99,12 +109,12 @@ Vector PackedMlp::forward(const Vector& input) const {
   std::vector<Block> buffers(2 * static_cast<std::size_t>(widest_));
   std::vector<Term> terms(most_inputs_);
   Lanes* x = reinterpret_cast<Lanes*>(buffers.data());
-  Lanes* y = x + widest_;
-  for (int i = 0; i < in; ++i) x[i / 16][i % 16] = input[i];
+  Lanes* y = x + static_cast<std::size_t>(widest_) * kLanesPerBlock;
+  for (int i = 0; i < in; ++i) x[i / kLaneWidth][i % kLaneWidth] = input[i];
   for (std::size_t l = 0; l < layers_.size(); ++l) {
     const Layer& layer = layers_[l];
     layer_forward(reinterpret_cast<const Lanes*>(layer.weights.data()), reinterpret_cast<const Lanes*>(layer.bias.data()),
-                  layer.blocks, layer.cols, layer.skip_zero_inputs, x, l + 1 < layers_.size(), terms.data(), y);
+                  layer.blocks * kLanesPerBlock, layer.cols, layer.skip_zero_inputs, x, l + 1 < layers_.size(), terms.data(), y);
     std::swap(x, y);
   }
   const int out = layers_.back().rows;

@@ -37,20 +37,24 @@ void expect_same_bits(const Matrix& expected, const Matrix& actual) {
   }
 }
 
+// Outputs (or inputs, for the gradient) of a layer: two of the passes' blocks of 64 sums and a
+// tail of 13, so both the blocked loop and the masked one run, on AVX-512 and on AVX2.
+constexpr Eigen::Index kLayerWidth = 141;
+
 TEST(FusedPasses, ReluLayerIsTheInOrderChainPlusBiasThenRelu) {
   Rng rng(1);
   for (const Eigen::Index in : {Eigen::Index{1}, Eigen::Index{4}, kFusedInnerMax}) {
-    const Matrix weight = random_matrix(37, in, rng), input = random_matrix(in, 9, rng);
-    const Vector bias = random_matrix(37, 1, rng);
-    Matrix expected(37, 9);
+    const Matrix weight = random_matrix(kLayerWidth, in, rng), input = random_matrix(in, 9, rng);
+    const Vector bias = random_matrix(kLayerWidth, 1, rng);
+    Matrix expected(kLayerWidth, 9);
     for (Eigen::Index c = 0; c < 9; ++c) {
-      for (Eigen::Index r = 0; r < 37; ++r) expected(r, c) = std::max(chain(weight, input, r, c) + bias[r], 0.0f);
+      for (Eigen::Index r = 0; r < kLayerWidth; ++r) expected(r, c) = std::max(chain(weight, input, r, c) + bias[r], 0.0f);
     }
     Matrix output;
     relu_layer_few_inputs(weight, bias, input, output);
     expect_same_bits(expected, output);
-    EXPECT_GT((output.array() > 0.0f).count(), 37 * 9 / 4);  // both sides of the ReLU were taken
-    EXPECT_LT((output.array() > 0.0f).count(), 37 * 9 * 3 / 4);
+    EXPECT_GT((output.array() > 0.0f).count(), kLayerWidth * 9 / 4);  // both sides of the ReLU were taken
+    EXPECT_LT((output.array() > 0.0f).count(), kLayerWidth * 9 * 3 / 4);
     // The same numbers as the library product (which may round in another order elsewhere).
     Matrix product;
     gemm(weight, Transpose::kNo, input, Transpose::kNo, product);
@@ -93,13 +97,13 @@ TEST(FusedPasses, ReluGradientMasksAndSumsTheColumnsInOrder) {
 TEST(FusedPasses, InputGradientOfFewOutputsIsTheChainMaskedWithItsBiasGradient) {
   Rng rng(3);
   for (const Eigen::Index out : {Eigen::Index{1}, Eigen::Index{3}, kFusedInnerMax}) {
-    const Matrix weight = random_matrix(out, 40, rng), output_grad = random_matrix(out, 6, rng);
-    const Matrix activation = random_matrix(40, 6, rng).cwiseMax(0.0f);
+    const Matrix weight = random_matrix(out, kLayerWidth, rng), output_grad = random_matrix(out, 6, rng);
+    const Matrix activation = random_matrix(kLayerWidth, 6, rng).cwiseMax(0.0f);
     const Matrix transposed = weight.transpose();
-    Matrix expected(40, 6);
-    Vector expected_bias = Vector::Zero(40);
+    Matrix expected(kLayerWidth, 6);
+    Vector expected_bias = Vector::Zero(kLayerWidth);
     for (Eigen::Index c = 0; c < 6; ++c) {
-      for (Eigen::Index r = 0; r < 40; ++r) {
+      for (Eigen::Index r = 0; r < kLayerWidth; ++r) {
         expected(r, c) = activation(r, c) > 0.0f ? chain(transposed, output_grad, r, c) : 0.0f;
       }
       expected_bias += expected.col(c);

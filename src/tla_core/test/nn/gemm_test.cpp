@@ -66,27 +66,38 @@ TEST(Gemm, EveryLibraryMatchesTheProductInEveryTransposition) {
   }
 }
 
-// The choice measured in docs/benchmarks.md, for a 400-300 layer on a batch of 256: OpenBLAS for
-// an output layer's products and a small input's gradient, oneDNN's matmul for the input
-// gradient, its sgemm for the rest.
+// The choice measured in docs/benchmarks.md, for a 400-300 layer on a batch of 256. With
+// AVX-512: OpenBLAS for an output layer's products and a small input's gradient, oneDNN's matmul
+// for the input gradient, its sgemm for the rest. Without it, oneDNN's sgemm for all.
+#if defined(__AVX512F__)
+constexpr GemmLibrary kWide = GemmLibrary::kOneDnnSgemm, kInputGradient = GemmLibrary::kOneDnnMatmul,
+                      kNarrowOutput = GemmLibrary::kOpenBlas;
+#else
+constexpr GemmLibrary kWide = GemmLibrary::kOneDnnSgemm, kInputGradient = GemmLibrary::kOneDnnSgemm,
+                      kNarrowOutput = GemmLibrary::kOneDnnSgemm;
+#endif
+
 TEST(Gemm, LibraryIsChosenByShape) {
   const Matrix w = random(300, 400, 3), x = random(400, 256, 4), dy = random(300, 256, 5);
-  EXPECT_EQ(gemm_library(w, Transpose::kNo, x, Transpose::kNo), GemmLibrary::kOneDnnSgemm);    // forward
-  EXPECT_EQ(gemm_library(dy, Transpose::kNo, x, Transpose::kYes), GemmLibrary::kOneDnnSgemm);  // dW
-  EXPECT_EQ(gemm_library(w, Transpose::kYes, dy, Transpose::kNo), GemmLibrary::kOneDnnMatmul);  // dX
+  EXPECT_EQ(gemm_library(w, Transpose::kNo, x, Transpose::kNo), kWide);             // forward
+  EXPECT_EQ(gemm_library(dy, Transpose::kNo, x, Transpose::kYes), kWide);           // dW
+  EXPECT_EQ(gemm_library(w, Transpose::kYes, dy, Transpose::kNo), kInputGradient);  // dX
   const Matrix out = random(2, 300, 6), dout = random(2, 256, 7), h = random(300, 256, 8);
-  EXPECT_EQ(gemm_library(out, Transpose::kNo, h, Transpose::kNo), GemmLibrary::kOpenBlas);     // forward
-  EXPECT_EQ(gemm_library(dout, Transpose::kNo, h, Transpose::kYes), GemmLibrary::kOpenBlas);   // dW
+  EXPECT_EQ(gemm_library(out, Transpose::kNo, h, Transpose::kNo), kNarrowOutput);    // forward
+  EXPECT_EQ(gemm_library(dout, Transpose::kNo, h, Transpose::kYes), kNarrowOutput);  // dW
   const Matrix first = random(400, 4, 9), dfirst = random(400, 256, 10);
-  EXPECT_EQ(gemm_library(first, Transpose::kYes, dfirst, Transpose::kNo), GemmLibrary::kOpenBlas);  // dX
+  EXPECT_EQ(gemm_library(first, Transpose::kYes, dfirst, Transpose::kNo), kNarrowOutput);  // dX
   // The threshold: an output of 8 rows (Ant's actor) is narrow, one of 9 is not.
-  EXPECT_EQ(gemm_library(random(8, 300, 11), Transpose::kNo, h, Transpose::kNo), GemmLibrary::kOpenBlas);
-  EXPECT_EQ(gemm_library(random(9, 300, 12), Transpose::kNo, h, Transpose::kNo), GemmLibrary::kOneDnnSgemm);
+  EXPECT_EQ(gemm_library(random(8, 300, 11), Transpose::kNo, h, Transpose::kNo), kNarrowOutput);
+  EXPECT_EQ(gemm_library(random(9, 300, 12), Transpose::kNo, h, Transpose::kNo), kWide);
 }
 
 // gemm without a library runs the one gemm_library names: the same bits as asking for it. The
 // shapes are ones on which the libraries round differently (with inner dimensions up to about
-// 300 the three often agree to the bit), so the wrong library would show.
+// 300 the three often agree to the bit), so the wrong library would show. Not every pair
+// differs on every machine: without AVX-512, oneDNN's matmul runs on its sgemm kernels, the
+// same bits, and a choice between two libraries that agree cannot change a result. So each
+// case asks that some other library rounds differently, and that the pick is not it.
 TEST(Gemm, RunsOnTheLibraryItPicks) {
   const Matrix w = random(300, 400, 13), x = random(400, 256, 14), tall = random(1000, 300, 15),
                dy = random(1000, 256, 16), v = random(2, 300, 17), h = random(300, 256, 18);
@@ -97,21 +108,24 @@ TEST(Gemm, RunsOnTheLibraryItPicks) {
     Transpose op_b;
     GemmLibrary expected;
   };
-  const Case cases[] = {{w, Transpose::kNo, x, Transpose::kNo, GemmLibrary::kOneDnnSgemm},
-                        {tall, Transpose::kYes, dy, Transpose::kNo, GemmLibrary::kOneDnnMatmul},
-                        {v, Transpose::kNo, h, Transpose::kNo, GemmLibrary::kOpenBlas}};
+  const Case cases[] = {{w, Transpose::kNo, x, Transpose::kNo, kWide},
+                        {tall, Transpose::kYes, dy, Transpose::kNo, kInputGradient},
+                        {v, Transpose::kNo, h, Transpose::kNo, kNarrowOutput}};
   for (const Case& c : cases) {
     ASSERT_EQ(gemm_library(c.a, c.op_a, c.b, c.op_b), c.expected);
     Matrix picked, asked;
     gemm(c.a, c.op_a, c.b, c.op_b, picked);
     gemm(c.a, c.op_a, c.b, c.op_b, asked, c.expected);
     EXPECT_EQ(picked, asked) << "library " << static_cast<int>(c.expected);
+    int rounding_differently = 0;
     for (const GemmLibrary other : kLibraries) {
       if (other == c.expected) continue;
       Matrix elsewhere;
       gemm(c.a, c.op_a, c.b, c.op_b, elsewhere, other);
-      EXPECT_NE(picked, elsewhere) << "libraries " << static_cast<int>(c.expected) << " and " << static_cast<int>(other);
+      if (elsewhere != asked) ++rounding_differently;
     }
+    EXPECT_GE(rounding_differently, 1) << "no library rounds differently from " << static_cast<int>(c.expected)
+                                       << " on this shape, so the test cannot tell them apart";
   }
 }
 

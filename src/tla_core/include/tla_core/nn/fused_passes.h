@@ -4,9 +4,12 @@
 // gradient. Each pass over a batch costs a read and a write of it, so one pass instead of two
 // or three is what these save (docs/benchmarks.md).
 //
-// The products sum their inner dimension as one in-order FMA chain, which is how oneDNN's
-// kernels sum it on this project's machines, so a network computes the bits it computed with
-// separate passes; the bias gradients add the batch's columns in order, as Mlp did.
+// The products sum their inner dimension as one in-order FMA chain. oneDNN's kernels sum a
+// layer's forward product that way on every machine measured, and with AVX-512 the input
+// gradient too, so there a network computes the bits it computed with separate passes; on AVX2
+// (AMD Zen 2) oneDNN sums the input gradient in another order, so the bits differ from separate
+// passes there, deterministically. The bias gradients add the batch's columns in order, as Mlp
+// did.
 #pragma once
 
 #include "tla_core/common/types.h"

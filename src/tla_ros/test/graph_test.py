@@ -22,12 +22,19 @@ class GraphTest(unittest.TestCase):
         self.versions = []
         self.episodes = []
         self.observations = []
-        rospy.Subscriber('/tla/slow/action', Action, lambda m: self.slow.__setitem__(m.episode, self.slow[m.episode] + 1), queue_size=10000)
-        rospy.Subscriber('/tla/gate', GateState, lambda m: self.gates.__setitem__(m.episode, self.gates[m.episode] + 1), queue_size=10000)
-        rospy.Subscriber('/tla/transition', Transition, lambda m: self.transitions.append((m.total_step, m.episode, m.step)), queue_size=10000)
-        rospy.Subscriber('/tla/weights/slow', PolicyWeights, lambda m: self.versions.append((m.version, m.valid_through)), queue_size=10000)
-        rospy.Subscriber('/tla/episode', EpisodeStats, lambda m: self.episodes.append(m), queue_size=10000)
-        rospy.Subscriber('/tla/observation', Observation, lambda m: self.observations.append((m.step, m.act, m.mode, m.weights_version)), queue_size=10000)
+        subscribers = [
+            rospy.Subscriber('/tla/slow/action', Action, lambda m: self.slow.__setitem__(m.episode, self.slow[m.episode] + 1), queue_size=10000),
+            rospy.Subscriber('/tla/gate', GateState, lambda m: self.gates.__setitem__(m.episode, self.gates[m.episode] + 1), queue_size=10000),
+            rospy.Subscriber('/tla/transition', Transition, lambda m: self.transitions.append((m.total_step, m.episode, m.step)), queue_size=10000),
+            rospy.Subscriber('/tla/weights/slow', PolicyWeights, lambda m: self.versions.append((m.version, m.valid_through)), queue_size=10000),
+            rospy.Subscriber('/tla/episode', EpisodeStats, lambda m: self.episodes.append(m), queue_size=10000),
+            rospy.Subscriber('/tla/observation', Observation, lambda m: self.observations.append((m.step, m.act, m.mode, m.weights_version)), queue_size=10000),
+        ]
+        # A subscription connects to its publisher some time after it is made: wait for every
+        # one (the graph's nodes advertise before they announce themselves ready).
+        deadline = time.time() + 60
+        while any(s.get_num_connections() == 0 for s in subscribers) and time.time() < deadline:
+            time.sleep(0.1)
         # The sim waits for this announcement (ready_nodes), so nothing above is missed.
         self.ready = rospy.Publisher('/tla/ready', String, queue_size=1, latch=True)
         self.ready.publish(String(data='graph_test'))
@@ -42,7 +49,18 @@ class GraphTest(unittest.TestCase):
         while not os.path.exists(final) and time.time() < deadline and not rospy.is_shutdown():
             time.sleep(0.5)
         self.assertTrue(os.path.exists(final), 'the run did not finish: no ' + final)
-        time.sleep(1.0)
+        # rospy runs each subscription on a thread of its own, so the last episode's stats can
+        # arrive while its gate states still wait in their queue (seen on a slower machine a
+        # second after the run ended). Wait until every topic has caught up with the episodes
+        # heard of; a lost message still fails below, once this wait gives up.
+        def caught_up():
+            return len(self.transitions) >= steps and all(
+                self.gates[e.episode] >= e.length and self.slow[e.episode] >= math.ceil(e.length / tau)
+                for e in self.episodes)
+        settle_deadline = time.time() + 30
+        while not caught_up() and time.time() < settle_deadline:
+            time.sleep(0.2)
+        time.sleep(0.5)  # anything beyond the counts (an extra message) fails below as well
 
         # Training episodes that ran completely while this test listened.
         train = [e for e in self.episodes if not e.evaluation]

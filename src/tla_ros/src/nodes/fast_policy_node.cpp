@@ -12,6 +12,7 @@
 #include "tla_ros/conversions.h"
 #include "tla_ros/node_config.h"
 #include "tla_ros/pending_by_step.h"
+#include "tla_ros/queues.h"
 #include "tla_ros/weights_cache.h"
 
 namespace tla_ros {
@@ -22,7 +23,7 @@ class FastPolicyNode {
       : config_(load_node_config(nh)),
         policy_(tla::make_policy(config_.train, tla::streams::kFastPolicy)),
         weights_(nh, "weights/fast", actor_shape(config_), [this] { try_act(); }) {
-    publisher_ = nh.advertise<tla_msgs::Action>("fast/action", 100);
+    publisher_ = nh.advertise<tla_msgs::Action>("fast/action", kPerStepQueue);
     observation_sub_ = nh.subscribe("observation", 1000, &FastPolicyNode::on_observation, this,
                                  ros::TransportHints().tcpNoDelay());
     gate_sub_ = nh.subscribe("gate", 1000, &FastPolicyNode::on_gate, this, ros::TransportHints().tcpNoDelay());

@@ -18,6 +18,7 @@
 #include "tla_core/run/sim_driver.h"
 #include "tla_ros/conversions.h"
 #include "tla_ros/node_config.h"
+#include "tla_ros/queues.h"
 
 namespace tla_ros {
 
@@ -33,8 +34,8 @@ class SimNode {
     std::istringstream names(ready_nodes);
     for (std::string name; names >> name;) waiting_for_.insert(name);
     ready_sub_ = nh.subscribe("ready", 100, &SimNode::on_ready, this);
-    observation_pub_ = nh.advertise<tla_msgs::Observation>("observation", 1000);
-    episode_pub_ = nh.advertise<tla_msgs::EpisodeStats>("episode", 1000);
+    observation_pub_ = nh.advertise<tla_msgs::Observation>("observation", kPerStepQueue);
+    episode_pub_ = nh.advertise<tla_msgs::EpisodeStats>("episode", kPerStepQueue);
     clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
     action_sub_ = nh.subscribe("action", 100, &SimNode::on_action, this, ros::TransportHints().tcpNoDelay());
     nh.setParam("resolved_config", config_.train.to_yaml());

@@ -10,6 +10,7 @@
 #include "tla_core/tla/switch.h"
 #include "tla_ros/conversions.h"
 #include "tla_ros/node_config.h"
+#include "tla_ros/queues.h"
 #include "tla_ros/weights_cache.h"
 
 namespace tla_ros {
@@ -20,7 +21,7 @@ class SlowPolicyNode {
       : config_(load_node_config(nh)),
         policy_(tla::make_policy(config_.train, tla::streams::kSlowPolicy)),
         weights_(nh, "weights/slow", actor_shape(config_), [this] { try_act(); }) {
-    publisher_ = nh.advertise<tla_msgs::Action>("slow/action", 100);
+    publisher_ = nh.advertise<tla_msgs::Action>("slow/action", kPerStepQueue);
     subscriber_ = nh.subscribe("observation", 1000, &SlowPolicyNode::on_observation, this,
                                ros::TransportHints().tcpNoDelay());
     ready_ = ReadyAnnouncement(nh, private_nh);

@@ -19,6 +19,7 @@
 #include "tla_ros/conversions.h"
 #include "tla_ros/node_config.h"
 #include "tla_ros/pending_by_step.h"
+#include "tla_ros/queues.h"
 #include "tla_ros/weights_cache.h"
 
 namespace tla_ros {
@@ -33,9 +34,9 @@ class SwitchNode {
         repeats_(tla::gate_chooses_repeat(algorithm_)),
         switch_(tla::make_switch(config_.train)),
         weights_(nh, "weights/gate", gate_shape(config_), [this] { advance(); }) {
-    action_pub_ = nh.advertise<tla_msgs::Action>("action", 100);
-    gate_pub_ = nh.advertise<tla_msgs::GateState>("gate", 100);
-    transition_pub_ = nh.advertise<tla_msgs::Transition>("transition", 10000);
+    action_pub_ = nh.advertise<tla_msgs::Action>("action", kPerStepQueue);
+    gate_pub_ = nh.advertise<tla_msgs::GateState>("gate", kPerStepQueue);
+    transition_pub_ = nh.advertise<tla_msgs::Transition>("transition", kPerStepQueue);
     slow_sub_ = nh.subscribe("slow/action", 100, &SwitchNode::on_slow_action, this, ros::TransportHints().tcpNoDelay());
     fast_sub_ = nh.subscribe("fast/action", 100, &SwitchNode::on_fast_action, this, ros::TransportHints().tcpNoDelay());
     // Transitions must not be lost: wait for the learner before taking observations. A timer, not

@@ -46,7 +46,7 @@ struct RowMajorProduct {
 constexpr dnnl::memory::dim kNarrow = 8;
 #endif
 
-GemmLibrary library_for(const RowMajorProduct& p) {
+GemmLibrary library_for([[maybe_unused]] const RowMajorProduct& p) {
 #if defined(__AVX512F__)
   if (p.n <= kNarrow) return GemmLibrary::kOpenBlas;
   // The input gradient, dX = dY · W: oneDNN's matmul (its brgemm kernels) runs it 1.3x faster
@@ -58,7 +58,6 @@ GemmLibrary library_for(const RowMajorProduct& p) {
   // 15 % on every product but a 2-output layer's weight gradient (OpenBLAS 23.5 µs, sgemm 28.5),
   // and up to 5x faster than OpenBLAS on narrow ones; its matmul runs on the same kernels, the
   // same bits. So it takes them all.
-  static_cast<void>(p);
   return GemmLibrary::kOneDnnSgemm;
 #endif
 }

@@ -5,9 +5,10 @@
 //   products alone on OpenBLAS, oneDNN's sgemm, oneDNN's matmul, and nn/gemm's pick by shape.
 // Prints, per shape, the MACs of a TLA step, the MAC/s it achieves and that as a fraction of the
 // fastest library's and of one core's FMA limit (registers only), and the TLA step on two
-// threads (the learner's default) against one; each product on each library; then PyTorch's
-// time for the same TD3 update and TLA step on the same shapes, timed in alternation with ours
-// on one thread and on two (bench/torch_comparison.cpp), and the replay memory of a full learner.
+// threads (the learner's default) against one and against both cores' FMA limit at once; each
+// product on each library; then PyTorch's time for the same TD3 update and TLA step on the same
+// shapes, timed in alternation with ours on one thread and on two (bench/torch_comparison.cpp),
+// and the replay memory of a full learner.
 //   rosrun tla_core learner_benchmark
 // TLA_SKIP_PRODUCTS=1 skips the table by product, TLA_SKIP_TORCH=1 the PyTorch reference,
 // TLA_SKIP_MEMORY=1 the replay memory.
@@ -28,6 +29,7 @@
 #include "tla_core/agents/gate_q.h"
 #include "tla_core/common/flush_denormals.h"
 #include "tla_core/common/rng.h"
+#include "tla_core/common/worker_thread.h"
 #include "tla_core/common/process.h"
 #include "tla_core/nn/adam.h"
 #include "tla_core/nn/gemm.h"
@@ -173,6 +175,20 @@ void fma_limit(benchmark::State& state) {
   state.counters["GMAC/s"] = benchmark::Counter(macs * 1e-9, benchmark::Counter::kIsIterationInvariantRate);
 }
 
+// The same chains on this thread and a helper at once: the limit of the two-thread step. On a VM
+// this falls below twice one core's when the host runs other work on the same physical cores
+// (here it swung from minute to minute: docs/benchmarks.md).
+void fma_limit_both_cores(benchmark::State& state) {
+  constexpr long kRounds = 1000000;
+  tla::WorkerThread helper;
+  for (auto _ : state) {
+    helper.run_beside([] { benchmark::DoNotOptimize(fma_chains(kRounds, 0.002f)); },
+                      [] { benchmark::DoNotOptimize(fma_chains(kRounds, 0.001f)); });
+  }
+  const double macs = 2 * 12.0 * kLanes * kRounds;
+  state.counters["GMAC/s"] = benchmark::Counter(macs * 1e-9, benchmark::Counter::kIsIterationInvariantRate);
+}
+
 // One TD3 update or one TLA step (slow TD3 + gate + fast TD3), on one core or spread over both
 // (the learner's default, parallel_updates).
 void learner_update(benchmark::State& state, Shape shape, bench::LearnerUpdate update, bool two_threads) {
@@ -300,6 +316,15 @@ class SummaryReporter : public benchmark::ConsoleReporter {
       }
       std::printf("\n");
     }
+    const auto both = gmacs_.find("fma_limit_both_cores");
+    if (both != gmacs_.end()) {
+      std::printf("Both cores' FMA limit at once: %.1f GMAC/s. Against it, the two-thread step:", both->second);
+      for (const Shape& s : kShapes) {
+        const auto two = gmacs_.find(std::string("tla_step_two_threads/") + s.name);
+        if (two != gmacs_.end()) std::printf(" %s %.0f %%;", s.name, 100.0 * two->second / both->second);
+      }
+      std::printf("\n");
+    }
     const char* core = std::getenv("OPENBLAS_CORETYPE");
     std::printf("OPENBLAS_CORETYPE=%s, one BLAS thread\n", core ? core : "(unset)");
   }
@@ -417,6 +442,7 @@ int main(int argc, char** argv) {
   add("adam_step_denormal/flushed", adam_step_denormal, true);
   add("adam_step_denormal/not_flushed", adam_step_denormal, false);
   add("fma_limit", fma_limit);
+  add("fma_limit_both_cores", fma_limit_both_cores);
   for (const Shape& shape : kShapes) {
     const std::string suffix = std::string("/") + shape.name;
     add("actor_inference" + suffix, actor_inference, shape);

@@ -28,9 +28,9 @@
 
 #include "tla_core/agents/gate_q.h"
 #include "tla_core/common/flush_denormals.h"
+#include "tla_core/common/process.h"
 #include "tla_core/common/rng.h"
 #include "tla_core/common/worker_thread.h"
-#include "tla_core/common/process.h"
 #include "tla_core/nn/adam.h"
 #include "tla_core/nn/gemm.h"
 #include "tla_core/nn/mlp.h"

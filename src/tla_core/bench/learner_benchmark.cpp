@@ -168,25 +168,29 @@ __attribute__((noipa)) Floats fma_chains(long rounds, float start) {
   return ((a0 + a1) + (a2 + a3)) + ((a4 + a5) + (a6 + a7)) + ((a8 + a9) + (a10 + a11));
 }
 
-void fma_limit(benchmark::State& state) {
-  constexpr long kRounds = 1000000;
-  for (auto _ : state) benchmark::DoNotOptimize(fma_chains(kRounds, 0.001f));
-  const double macs = 12.0 * kLanes * kRounds;
+constexpr long kFmaRounds = 1000000;  // per call of fma_chains: 2-3 ms
+
+// The rate of `chains` calls of fma_chains per iteration.
+void set_fma_rate(benchmark::State& state, int chains) {
+  const double macs = chains * 12.0 * kLanes * kFmaRounds;
   state.counters["GMAC/s"] = benchmark::Counter(macs * 1e-9, benchmark::Counter::kIsIterationInvariantRate);
+}
+
+void fma_limit(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(fma_chains(kFmaRounds, 0.001f));
+  set_fma_rate(state, 1);
 }
 
 // The same chains on this thread and a helper at once: the limit of the two-thread step. On a VM
 // this falls below twice one core's when the host runs other work on the same physical cores
 // (here it swung from minute to minute: docs/benchmarks.md).
 void fma_limit_both_cores(benchmark::State& state) {
-  constexpr long kRounds = 1000000;
   tla::WorkerThread helper;
   for (auto _ : state) {
-    helper.run_beside([] { benchmark::DoNotOptimize(fma_chains(kRounds, 0.002f)); },
-                      [] { benchmark::DoNotOptimize(fma_chains(kRounds, 0.001f)); });
+    helper.run_beside([] { benchmark::DoNotOptimize(fma_chains(kFmaRounds, 0.002f)); },
+                      [] { benchmark::DoNotOptimize(fma_chains(kFmaRounds, 0.001f)); });
   }
-  const double macs = 2 * 12.0 * kLanes * kRounds;
-  state.counters["GMAC/s"] = benchmark::Counter(macs * 1e-9, benchmark::Counter::kIsIterationInvariantRate);
+  set_fma_rate(state, 2);
 }
 
 // One TD3 update or one TLA step (slow TD3 + gate + fast TD3), on one core or spread over both

@@ -8,7 +8,7 @@ packages=(
   ros-core-dev rosbash python3-rostest python3-rosbag librosbag-dev
   libnodelet-dev libnodeletlib-dev libnodeletlib-tools pluginlib-dev
   libgtest-dev libbenchmark-dev libeigen3-dev libopenblas-dev libopenblas0-pthread
-  libyaml-cpp-dev libcli11-dev libssl-dev libdnnl-dev
+  libyaml-cpp-dev libcli11-dev libssl-dev zlib1g-dev libdnnl-dev
   libmujoco-dev libqhull-dev libgl-dev libbox2d-dev
   python3-numpy python3-matplotlib python3-torch
 )

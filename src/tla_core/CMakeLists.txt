@@ -18,6 +18,7 @@ find_package(mujoco REQUIRED)
 find_package(box2d REQUIRED)
 find_package(Threads REQUIRED)
 find_package(OpenSSL REQUIRED)
+find_package(ZLIB REQUIRED)
 # oneDNN (sgemm and matmul) for most of the networks' products; its threads are OpenMP's, which gemm.cpp limits
 # (the library only: no source is compiled with -fopenmp).
 find_library(DNNL_LIBRARY NAMES dnnl REQUIRED)
@@ -33,6 +34,8 @@ catkin_package(
 add_library(tla_core
   src/common/rng.cpp
   src/common/gym_random_state.cpp
+  src/common/archive.cpp
+  src/common/durable_file.cpp
   src/envs/env.cpp
   src/envs/pendulum.cpp
   src/envs/mountain_car.cpp
@@ -76,6 +79,9 @@ add_library(tla_core
   src/run/sim_driver.cpp
   src/run/train_config.cpp
   src/run/run_directory.cpp
+  src/run/run_recorder.cpp
+  src/run/run_state.cpp
+  src/run/checkpoint_store.cpp
   src/run/components.cpp
   src/run/trainer.cpp)
 target_include_directories(tla_core PUBLIC include PRIVATE ${DNNL_INCLUDE_DIR})
@@ -90,7 +96,7 @@ set_source_files_properties(src/common/gym_random_state.cpp PROPERTIES COMPILE_O
 set_source_files_properties(src/nn/fused_passes.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 # Adam's fused loop vectorises only if sqrt need not set errno (its argument is never negative).
 set_source_files_properties(src/nn/adam.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
-target_link_libraries(tla_core PUBLIC Eigen3::Eigen ${OPENBLAS_LIBRARY} yaml-cpp Threads::Threads PRIVATE mujoco::mujoco box2d::box2d OpenSSL::Crypto ${DNNL_LIBRARY} ${OpenMP_CXX_LIBRARIES})
+target_link_libraries(tla_core PUBLIC Eigen3::Eigen ${OPENBLAS_LIBRARY} yaml-cpp Threads::Threads PRIVATE mujoco::mujoco box2d::box2d OpenSSL::Crypto ZLIB::ZLIB ${DNNL_LIBRARY} ${OpenMP_CXX_LIBRARIES})
 # The project's MJCF models; TLA_MODEL_DIR in the environment overrides the path.
 target_compile_definitions(tla_core PRIVATE TLA_MODEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")
 
@@ -118,9 +124,9 @@ install(TARGETS tla_core tla_train pendulum_optimum env_benchmark learner_benchm
 install(DIRECTORY include/tla_core DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  set(TLA_CORE_TESTS common/rng common/gym_random_state common/handoff common/worker_thread common/flush_denormals common/finite envs/env envs/pendulum envs/mountain_car envs/decision_budget envs/gridworld envs/inverted_pendulum envs/inverted_double_pendulum envs/hopper envs/walker2d envs/half_cheetah envs/ant envs/lunar_lander nn/gemm nn/mlp nn/fused_passes nn/packed_mlp nn/adam replay/replay_buffer agents/td3 agents/gate_q
+  set(TLA_CORE_TESTS common/rng common/gym_random_state common/archive common/durable_file common/handoff common/worker_thread common/flush_denormals common/finite envs/env envs/pendulum envs/mountain_car envs/decision_budget envs/gridworld envs/inverted_pendulum envs/inverted_double_pendulum envs/hopper envs/walker2d envs/half_cheetah envs/ant envs/lunar_lander nn/gemm nn/mlp nn/fused_passes nn/packed_mlp nn/adam replay/replay_buffer agents/td3 agents/gate_q
       agents/actor_policy agents/q_table agents/tabular_policy tla/algorithm tla/network_use tla/switch tla/transition_builder tla/repetition_builder tla/learner tla/tabular_learner metrics/episode_metrics metrics/evaluation
-      run/sim_driver run/train_config run/trainer analysis/pendulum_optimum)
+      run/sim_driver run/train_config run/trainer run/run_recorder run/checkpoint_store analysis/pendulum_optimum)
   # Its reference chains, like the passes, keep a product and an add apart.
   set_source_files_properties(test/nn/fused_passes_test.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
   foreach(test_path ${TLA_CORE_TESTS})
@@ -131,6 +137,11 @@ if(CATKIN_ENABLE_TESTING)
       target_compile_definitions(${test_name}_test PRIVATE TLA_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../tla_ros/config")
     endif()
   endforeach()
+  # tla_train killed and resumed, as processes of the binary.
+  catkin_add_gtest(apps_tla_train_test test/apps/tla_train_test.cpp)
+  target_link_libraries(apps_tla_train_test tla_core gtest_main)
+  target_compile_definitions(apps_tla_train_test PRIVATE TLA_TRAIN_BINARY="$<TARGET_FILE:tla_train>")
+  add_dependencies(apps_tla_train_test tla_train)
   # bench/torch_reference.py against our TD3 and gate updates. It needs python3-torch, which the
   # project's test command installs, so a missing torch fails the test rather than skipping it.
   catkin_add_gtest(bench_torch_reference_test test/bench/torch_reference_test.cpp bench/learner_workload.cpp)

@@ -1,7 +1,11 @@
 // tla_train: trains (or evaluates) one run in a single process with the components of the
 // node graph. Example: tla_train --env Pendulum-v1 --algo tla --seed 0 --run-dir runs/pendulum
 // Evaluation of a finished run: tla_train --eval-only runs/pendulum [--episodes 100]
+// A run that was stopped goes on from its newest checkpoint: tla_train --resume runs/pendulum
 #include <CLI/CLI.hpp>
+#include <signal.h>
+#include <unistd.h>
+
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -34,6 +38,33 @@ int evaluate_run(const std::string& dir, int episodes, std::vector<std::string> 
   return 0;
 }
 
+void print_result(const tla::TrainConfig& config, const tla::TrainResult& result, const std::string& run_dir) {
+  if (!result.evaluations.empty()) {
+    std::cout << "\nfinal evaluation:\n"
+              << tla::format_table({config.env + " seed " + std::to_string(config.seed)}, {result.evaluations.back()});
+  }
+  std::cout << "wall time " << result.wall_seconds << " s, " << tla::format_step_time(result.learner, result.wall_seconds)
+            << "; results in " << run_dir << std::endl;
+}
+
+// --crash-at checkpoint:N:STAGE: the process kills itself (SIGKILL, as a crash would end it)
+// inside the write of the checkpoint at step N, after STAGE ("replay" or "state").
+tla::Trainer::CheckpointHook crash_hook(const std::string& spec) {
+  unsigned long long step = 0;
+  char stage[16] = {0};
+  if (std::sscanf(spec.c_str(), "checkpoint:%llu:%15s", &step, stage) != 2 ||
+      (std::string(stage) != "replay" && std::string(stage) != "state")) {
+    throw tla::InvalidInput("--crash-at: expected checkpoint:<step>:replay or checkpoint:<step>:state, got '" + spec + "'");
+  }
+  const std::string at(stage);
+  return [step, at](std::uint64_t checkpoint_step, const char* done) {
+    if (checkpoint_step == step && at == done) {
+      std::fflush(stdout);
+      ::kill(::getpid(), SIGKILL);
+    }
+  };
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -48,6 +79,8 @@ int main(int argc, char** argv) {
   std::uint64_t steps = 0;
   std::vector<std::string> overrides;
   std::string eval_only;
+  std::string resume_dir;
+  std::string crash_at;
   int episodes = 0;
   app.add_option("--env", env, "environment name")->capture_default_str();
   app.add_option("--algo", algo, "algorithm: tla, td3, td3_ea, temporl; gridworlds: q, q_ea, tla_tabular")->capture_default_str();
@@ -59,12 +92,30 @@ int main(int argc, char** argv) {
   app.add_option("--run-dir", run_dir, "where to write config, progress.csv and weights (default: runs/<env>-<algo>-seed<seed>)");
   app.add_option("--eval-only", eval_only,
                  "evaluate the final weights of this run directory (its config; writes evaluation.txt there)");
+  app.add_option("--resume", resume_dir,
+                 "go on with the run in this directory (its config.yaml) from its newest whole checkpoint; a run "
+                 "with none starts from the beginning")
+      ->excludes("--env", "--algo", "--seed", "--steps", "--config", "--set", "--run-dir", "--eval-only");
+  app.add_option("--crash-at", crash_at, "fault injection for tests: checkpoint:<step>:replay|state ends the process "
+                                         "with SIGKILL inside that checkpoint's write");
   app.add_option("--episodes", episodes, "with --eval-only: evaluation episodes (default: the run's eval_episodes)")
       ->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
 
   try {
     if (!eval_only.empty()) return evaluate_run(eval_only, episodes, overrides);
+    const auto log = [](const std::string& line) { std::cout << line << std::endl; };
+    if (!resume_dir.empty()) {
+      const tla::TrainConfig config = tla::resolve_config(resume_dir + "/config.yaml", {});
+      std::cout << "tla_train: resuming " << resume_dir << " (" << config.env << " algo " << config.algo << " seed "
+                << config.seed << ", " << config.steps << " steps)" << std::endl;
+      tla::Trainer trainer(config, resume_dir);
+      if (!crash_at.empty()) trainer.set_checkpoint_hook(crash_hook(crash_at));
+      trainer.resume(log);
+      const tla::TrainResult result = trainer.run(log);
+      print_result(config, result, resume_dir);
+      return 0;
+    }
     const bool explicit_config = !config_file.empty();
     if (config_file.empty()) {
       const std::string candidate = config_dir + "/" + env + ".yaml";
@@ -83,14 +134,9 @@ int main(int argc, char** argv) {
               << config.steps << " steps, config " << (config_file.empty() ? "(defaults)" : config_file)
               << ", run dir " << run_dir << std::endl;
     tla::Trainer trainer(config, run_dir);
-    const tla::TrainResult result = trainer.run([](const std::string& line) { std::cout << line << std::endl; });
-    if (!result.evaluations.empty()) {
-      std::cout << "\nfinal evaluation:\n"
-                << tla::format_table({config.env + " seed " + std::to_string(config.seed)}, {result.evaluations.back()});
-    }
-    std::cout << "wall time " << result.wall_seconds << " s, "
-              << tla::format_step_time(result.learner, result.wall_seconds)
-              << "; results in " << run_dir << std::endl;
+    if (!crash_at.empty()) trainer.set_checkpoint_hook(crash_hook(crash_at));
+    const tla::TrainResult result = trainer.run(log);
+    print_result(config, result, run_dir);
   } catch (const tla::InvalidInput& e) {
     std::cerr << "tla_train: " << e.what() << std::endl;
     return 2;

@@ -3,9 +3,24 @@
 #include <cmath>
 #include <string>
 
+#include "tla_core/common/archive.h"
 #include "tla_core/common/error.h"
 
 namespace tla {
+
+void GateQ::save(ArchiveWriter& out) const {
+  network_.save(out);
+  target_network_.save(out);
+  optimizer_.save(out);
+  out.f32(loss_);
+}
+
+void GateQ::restore(ArchiveReader& in, const std::string& what) {
+  network_.restore(in, what + " network");
+  target_network_.restore(in, what + " target network");
+  optimizer_.restore(in, what + " optimiser");
+  loss_ = in.f32();
+}
 
 GateTarget gate_target_from_string(const std::string& name) {
   if (name == "slow_critic") return GateTarget::kSlowCritic;

@@ -38,25 +38,30 @@ int gate_row(const Env& states, const Vector& state, const Vector& action) {
   return states.state_index(state) * actions + static_cast<int>(action[0]);
 }
 
-TabularPolicy::TabularPolicy(std::shared_ptr<const Env> states, float epsilon, Rng rng)
-    : states_(std::move(states)), actions_(states_->discrete_actions()), epsilon_(epsilon), rng_(rng) {}
+TabularPolicy::TabularPolicy(std::shared_ptr<const Env> states, float epsilon, EpisodeRng rng)
+    : states_(std::move(states)), actions_(states_->discrete_actions()), epsilon_(epsilon), rng_(std::move(rng)) {}
 
-Vector TabularPolicy::act(const Mlp& q_table, const Vector& state, ActMode mode) {
+Vector TabularPolicy::act(const Mlp& q_table, const Observation& obs) {
+  const ActMode mode = obs.mode;
+  const Vector& state = obs.state;
+  Rng& rng = rng_.of(obs.episode, mode == ActMode::kEval);
   // Warm-up draws no row: the state need not be valid then, as for the network policies.
   const int row = mode == ActMode::kWarmup ? 0 : states_->state_index(state);
   bool explored = false;
-  return Vector::Constant(1, static_cast<float>(epsilon_greedy(q_table, row, actions_, epsilon_, rng_, mode, explored)));
+  return Vector::Constant(1, static_cast<float>(epsilon_greedy(q_table, row, actions_, epsilon_, rng, mode, explored)));
 }
 
-TabularGatePolicy::TabularGatePolicy(std::shared_ptr<const Env> states, float epsilon, Rng rng)
-    : states_(std::move(states)), actions_(states_->discrete_actions()), epsilon_(epsilon), rng_(rng) {}
+TabularGatePolicy::TabularGatePolicy(std::shared_ptr<const Env> states, float epsilon, EpisodeRng rng)
+    : states_(std::move(states)), actions_(states_->discrete_actions()), epsilon_(epsilon), rng_(std::move(rng)) {}
 
-GateChoice TabularGatePolicy::choose(const Mlp& gate_table, const Vector& state, const Vector& held_action,
-                                     ActMode mode) {
+GateChoice TabularGatePolicy::choose(const Mlp& gate_table, const Observation& obs, const Vector& held_action) {
+  const ActMode mode = obs.mode;
+  const Vector& state = obs.state;
+  Rng& rng = rng_.of(obs.episode, mode == ActMode::kEval);
   GateChoice choice;
   const int row = mode == ActMode::kWarmup ? 0 : gate_row(*states_, state, held_action);
   if (mode != ActMode::kWarmup) choice.q_values = gate_table.weight(0).col(row);
-  choice.choice = epsilon_greedy(gate_table, row, 2, epsilon_, rng_, mode, choice.explored);
+  choice.choice = epsilon_greedy(gate_table, row, 2, epsilon_, rng, mode, choice.explored);
   choice.open = choice.choice == 1;
   return choice;
 }

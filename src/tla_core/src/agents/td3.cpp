@@ -3,9 +3,43 @@
 #include <algorithm>
 #include <string>
 
+#include "tla_core/common/archive.h"
 #include "tla_core/common/error.h"
 
 namespace tla {
+
+void Td3::save(ArchiveWriter& out) const {
+  for (const Mlp* network : {&actor_, &actor_target_, &critic1_, &critic2_, &critic1_target_, &critic2_target_}) {
+    network->save(out);
+  }
+  actor_optimizer_.save(out);
+  critic1_optimizer_.save(out);
+  critic2_optimizer_.save(out);
+  out.i64(iterations_);
+  out.f32(losses_.critic);
+  out.f32(losses_.actor);
+  out.string(noise_rng_.state());
+}
+
+void Td3::restore(ArchiveReader& in, const std::string& what) {
+  actor_.restore(in, what + " actor");
+  actor_target_.restore(in, what + " target actor");
+  critic1_.restore(in, what + " critic 1");
+  critic2_.restore(in, what + " critic 2");
+  critic1_target_.restore(in, what + " target critic 1");
+  critic2_target_.restore(in, what + " target critic 2");
+  actor_optimizer_.restore(in, what + " actor optimiser");
+  critic1_optimizer_.restore(in, what + " critic 1 optimiser");
+  critic2_optimizer_.restore(in, what + " critic 2 optimiser");
+  iterations_ = static_cast<long>(in.i64());
+  losses_.critic = in.f32();
+  losses_.actor = in.f32();
+  try {
+    noise_rng_.set_state(in.string());
+  } catch (const InvalidInput& e) {
+    in.fail(what + " target noise: " + e.what());
+  }
+}
 namespace {
 
 std::vector<int> sizes(int in, const std::vector<int>& hidden, int out) {

@@ -5,9 +5,12 @@
 #include <algorithm>
 #include <array>
 #include <cstddef>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "tla_core/common/error.h"
 
 namespace tla {
 namespace {
@@ -89,5 +92,19 @@ double GymRandomState::uniform() {
 // The file is compiled with -ffp-contract=off: a fused multiply-add would round once where
 // NumPy rounds twice, and the start states would differ from Gym's in the last bit.
 double GymRandomState::uniform(double low, double high) { return low + (high - low) * uniform(); }
+
+std::string GymRandomState::state() const {
+  std::ostringstream text;
+  text << engine_;
+  return text.str();
+}
+
+void GymRandomState::set_state(const std::string& text) {
+  std::istringstream in(text);
+  std::mt19937 engine;
+  in >> engine;
+  if (in.fail()) throw InvalidInput("random state: expected a mt19937 state");
+  engine_ = engine;
+}
 
 }  // namespace tla

@@ -1,6 +1,9 @@
 #include "tla_core/common/rng.h"
 
 #include <cmath>
+#include <sstream>
+
+#include "tla_core/common/error.h"
 
 namespace tla {
 
@@ -14,6 +17,37 @@ std::uint64_t derive_seed(std::uint64_t run_seed, std::string_view component) {
   z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
   z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
   return z ^ (z >> 31);
+}
+
+std::uint64_t derive_seed(std::uint64_t stream_seed, std::uint64_t index) {
+  std::uint64_t z = stream_seed + (index + 1) * 0x9E3779B97F4A7C15ULL;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  return z ^ (z >> 31);
+}
+
+Rng& EpisodeRng::of(std::uint64_t episode, bool evaluation) {
+  Lane& lane = evaluation ? eval_ : train_;
+  if (!lane.seeded || lane.episode != episode) {
+    lane.rng = Rng(run_seed_, component_, episode);
+    lane.episode = episode;
+    lane.seeded = true;
+  }
+  return lane.rng;
+}
+
+std::string Rng::state() const {
+  std::ostringstream text;
+  text << engine_;
+  return text.str();
+}
+
+void Rng::set_state(const std::string& text) {
+  std::istringstream in(text);
+  std::mt19937_64 engine;
+  in >> engine;
+  if (in.fail()) throw InvalidInput("random state: expected a mt19937_64 state");
+  engine_ = engine;
 }
 
 std::uint64_t Rng::uniform_int(std::uint64_t n) {

@@ -72,6 +72,10 @@ Gridworld::Gridworld(GridLayout layout) : layout_(std::move(layout)) {
 
 Vector Gridworld::reset(std::uint64_t) { return reset(); }  // deterministic: the seed changes nothing
 
+void Gridworld::set_random_state(const std::string& state) {
+  if (!state.empty()) throw InvalidInput("random state: a gridworld has none, got " + std::to_string(state.size()) + " bytes");
+}
+
 Vector Gridworld::reset() {
   row_ = start_row_;
   col_ = start_col_;

@@ -64,14 +64,14 @@ bool EvaluationCollector::add(const EpisodeSummary& episode) {
 
 std::string csv_header() {
   return "total_steps,return_mean,return_std,length,decisions,slow_steps,fast_steps,action_repetition,jerk,macs,"
-         "auc,wall_seconds\n";
+         "auc\n";
 }
 
-std::string csv_row(const EvaluationResult& r, double wall_seconds) {
+std::string csv_row(const EvaluationResult& r) {
   char line[512];
-  std::snprintf(line, sizeof(line), "%llu,%.6f,%.6f,%.3f,%.3f,%.3f,%.3f,%.4f,%.6f,%.1f,%.4f,%.2f\n",
+  std::snprintf(line, sizeof(line), "%llu,%.6f,%.6f,%.3f,%.3f,%.3f,%.3f,%.4f,%.6f,%.1f,%.4f\n",
                 static_cast<unsigned long long>(r.total_steps), r.return_mean, r.return_std, r.length, r.decisions,
-                r.slow_steps, r.fast_steps, r.action_repetition, r.jerk, r.macs, r.auc, wall_seconds);
+                r.slow_steps, r.fast_steps, r.action_repetition, r.jerk, r.macs, r.auc);
   return line;
 }
 

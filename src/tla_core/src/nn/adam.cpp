@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "tla_core/common/archive.h"
+
 namespace tla {
 namespace {
 
@@ -40,6 +42,46 @@ Adam::Adam(const Mlp& network, AdamConfig config)
     : config_(config),
       first_moment_(network.zero_gradients()),
       second_moment_(network.zero_gradients()) {}
+
+namespace {
+
+void save_moments(const MlpGradients& moments, ArchiveWriter& out) {
+  out.u64(moments.weight.size());
+  for (std::size_t l = 0; l < moments.weight.size(); ++l) {
+    out.matrix(moments.weight[l]);
+    out.vector(moments.bias[l]);
+  }
+}
+
+void restore_moments(MlpGradients& moments, ArchiveReader& in, const std::string& what) {
+  if (in.u64() != moments.weight.size()) in.fail(what + ": a different number of layers");
+  for (std::size_t l = 0; l < moments.weight.size(); ++l) {
+    Matrix weight = in.matrix();
+    Vector bias = in.vector();
+    if (weight.rows() != moments.weight[l].rows() || weight.cols() != moments.weight[l].cols() ||
+        bias.size() != moments.bias[l].size()) {
+      in.fail(what + ": layer " + std::to_string(l) + " has another shape");
+    }
+    moments.weight[l] = std::move(weight);
+    moments.bias[l] = std::move(bias);
+  }
+}
+
+}  // namespace
+
+void Adam::save(ArchiveWriter& out) const {
+  out.i64(steps_);
+  save_moments(first_moment_, out);
+  save_moments(second_moment_, out);
+}
+
+void Adam::restore(ArchiveReader& in, const std::string& what) {
+  const std::int64_t steps = in.i64();
+  if (steps < 0) in.fail(what + ": a negative step count");
+  restore_moments(first_moment_, in, what + " first moment");
+  restore_moments(second_moment_, in, what + " second moment");
+  steps_ = static_cast<long>(steps);
+}
 
 void Adam::step(Mlp& network, const MlpGradients& grads) {
   ++steps_;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "tla_core/common/archive.h"
 #include "tla_core/common/error.h"
 #include "tla_core/common/finite.h"
 #include "tla_core/nn/fused_passes.h"
@@ -140,6 +141,25 @@ std::size_t Mlp::parameter_count() const {
   std::size_t count = 0;
   for (int l = 0; l < layer_count(); ++l) count += weights_[l].size() + biases_[l].size();
   return count;
+}
+
+void Mlp::save(ArchiveWriter& out) const {
+  out.u64(layer_sizes_.size());
+  for (const int size : layer_sizes_) out.u64(static_cast<std::uint64_t>(size));
+  out.floats(parameters());
+}
+
+void Mlp::restore(ArchiveReader& in, const std::string& what) {
+  const std::uint64_t layers = in.u64();
+  std::vector<int> sizes;
+  for (std::uint64_t i = 0; i < layers && i <= layer_sizes_.size(); ++i) sizes.push_back(static_cast<int>(in.u64()));
+  if (sizes != layer_sizes_) in.fail(what + ": layer sizes differ from this run's network");
+  const std::vector<float> values = in.floats();
+  try {
+    set_parameters(values.data(), values.size());
+  } catch (const InvalidInput& e) {
+    in.fail(what + ": " + e.what());
+  }
 }
 
 std::vector<float> Mlp::parameters() const {

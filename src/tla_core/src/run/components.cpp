@@ -31,7 +31,7 @@ std::unique_ptr<Learner> make_learner(const TrainConfig& config) {
 }
 
 std::unique_ptr<Policy> make_policy(const TrainConfig& config, const char* stream) {
-  const Rng rng(config.seed, stream);
+  const EpisodeRng rng(config.seed, stream);
   if (tabular(config)) {
     return std::make_unique<TabularPolicy>(make_env(config.env), static_cast<float>(config.tabular_epsilon), rng);
   }
@@ -41,7 +41,7 @@ std::unique_ptr<Policy> make_policy(const TrainConfig& config, const char* strea
 }
 
 std::unique_ptr<GateChooser> make_gate(const TrainConfig& config) {
-  const Rng rng(config.seed, streams::kSwitch);
+  const EpisodeRng rng(config.seed, streams::kSwitch);
   const auto epsilon = static_cast<float>(config.gate_epsilon);
   if (tabular(config)) return std::make_unique<TabularGatePolicy>(make_env(config.env), epsilon, rng);
   return std::make_unique<GatePolicy>(epsilon, rng, config.gate_choices());

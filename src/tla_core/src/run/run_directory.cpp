@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "tla_core/common/durable_file.h"
 #include "tla_core/common/error.h"
 
 namespace tla {
@@ -64,31 +65,29 @@ void RunDirectory::write_text(const std::string& name, const std::string& text) 
   out << text;
 }
 
-void RunDirectory::append_progress(const EvaluationResult& result, double wall_seconds) {
-  if (!progress_.is_open()) {
-    // A new run in an old directory replaces its rows: appending would splice two curves into one.
-    progress_.open(path_ + "/progress.csv", std::ios::trunc);
-    progress_ << csv_header();
+CsvFile::CsvFile(std::string path, std::string header) : path_(std::move(path)), header_(std::move(header)) {}
+
+void CsvFile::append(const std::string& row) {
+  if (!out_.is_open()) {
+    out_.open(path_, std::ios::trunc);
+    out_ << header_;
   }
-  progress_ << csv_row(result, wall_seconds);
-  progress_.flush();
+  out_ << row;
+  out_.flush();
+  if (!out_) throw InvalidInput("cannot write '" + path_ + "'");
 }
 
-void RunDirectory::append_episode(const EpisodeSummary& e) {
-  if (!episodes_.is_open()) {
-    episodes_.open(path_ + "/episodes.csv", std::ios::trunc);
-    episodes_ << "episode,evaluation,total_steps,return,length,decisions,slow_steps,fast_steps,action_repetition,jerk,"
-                 "macs,terminal,truncated\n";
-  }
-  char line[512];
-  // %.17g keeps every bit of the doubles, so two runs can be compared exactly.
-  std::snprintf(line, sizeof(line), "%llu,%d,%llu,%.17g,%d,%d,%d,%d,%.17g,%.17g,%llu,%d,%d\n",
-                static_cast<unsigned long long>(e.episode), e.evaluation ? 1 : 0,
-                static_cast<unsigned long long>(e.total_steps), e.episode_return, e.length, e.decisions, e.slow_steps,
-                e.fast_steps, e.action_repetition, e.jerk, static_cast<unsigned long long>(e.macs), e.terminal ? 1 : 0,
-                e.truncated ? 1 : 0);
-  episodes_ << line;
-  episodes_.flush();
+void CsvFile::rewrite(const std::vector<std::string>& rows) {
+  std::string text = header_;
+  for (const std::string& row : rows) text += row;
+  if (out_.is_open()) out_.close();
+  write_file_durably(path_, text);
+  out_.open(path_, std::ios::app);
+  if (!out_) throw InvalidInput("cannot append to '" + path_ + "'");
+}
+
+void CsvFile::sync() {
+  if (out_.is_open()) sync_file(path_);
 }
 
 std::string RunDirectory::weights_path(const std::string& subdir, const std::string& agent) const {

@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "tla_core/common/archive.h"
 #include "tla_core/common/error.h"
 #include "tla_core/tla/learner.h"
 
@@ -43,6 +44,8 @@ void SimDriver::publish_current(std::vector<SimEvent>& out) {
 }
 
 void SimDriver::begin_train_episode() {
+  train_reset_seeded_ = !started_;
+  if (started_) train_reset_state_ = train_env_->random_state();
   const Vector state = started_ ? train_env_->reset() : train_env_->reset(config_.seed);
   started_ = true;
   current_ = make_observation(state, 0, train_mode(), next_episode_++);
@@ -72,6 +75,44 @@ std::vector<SimEvent> SimDriver::start() {
   if (started_) return out;
   begin_train_episode();
   begin_evaluation(out);
+  return out;
+}
+
+void SimDriver::save(ArchiveWriter& out) const {
+  if (!started_ || finished_ || evaluating_ || current_.step != 0 || !current_.act) {
+    throw InvalidInput("checkpoint: the sim is not at the start of a training episode");
+  }
+  out.tag("sim");
+  out.boolean(train_reset_seeded_);
+  out.string(train_reset_state_);
+  out.u64(current_.episode);
+  out.u64(next_episode_);  // past the evaluation's episodes when one ran at this step
+  out.u64(total_steps_);
+}
+
+std::vector<SimEvent> SimDriver::resume(ArchiveReader& in) {
+  if (started_) throw InvalidInput("resume: the sim has started already");
+  in.expect("sim");
+  const bool seeded = in.boolean();
+  const std::string reset_state = in.string();
+  const std::uint64_t episode = in.u64();
+  const std::uint64_t next_episode = in.u64();
+  const std::uint64_t total_steps = in.u64();
+  if (next_episode <= episode) in.fail("sim: the next episode comes before the current one");
+  if (!seeded) {
+    try {
+      train_env_->set_random_state(reset_state);
+    } catch (const InvalidInput& e) {
+      in.fail(std::string("training env: ") + e.what());
+    }
+  }
+  started_ = !seeded;  // begin_train_episode reseeds for the run's first episode only
+  next_episode_ = episode;
+  total_steps_ = total_steps;
+  begin_train_episode();
+  next_episode_ = next_episode;
+  std::vector<SimEvent> out;
+  publish_current(out);
   return out;
 }
 

@@ -102,7 +102,7 @@ std::string real_text(double v) {
 const std::map<std::string, Field>& fields() {
   static const std::map<std::string, Field> table = {
       TLA_TEXT(env), TLA_TEXT(algo), TLA_COUNT(seed), TLA_COUNT(steps), TLA_COUNT(start_steps),
-      TLA_COUNT(eval_frequency), TLA_INT(eval_episodes), TLA_INT(slow_period), TLA_REAL(energy_penalty),
+      TLA_COUNT(eval_frequency), TLA_INT(eval_episodes), TLA_INT(checkpoint_every), TLA_INT(slow_period), TLA_REAL(energy_penalty),
       TLA_REAL(consistency_penalty), TLA_REAL(exploration_noise), TLA_REAL(gate_epsilon), TLA_INT(batch_size),
       TLA_COUNT(replay_capacity), TLA_REAL(discount), TLA_REAL(polyak), TLA_REAL(policy_noise),
       TLA_REAL(noise_clip), TLA_INT(policy_frequency), TLA_REAL(learning_rate), TLA_TEXT(gate_target),
@@ -217,6 +217,9 @@ void TrainConfig::validate() const {
           "decision_budget: expected -1 (unbounded) or an integer >= 1, got " + std::to_string(decision_budget));
   require(budget_penalty <= 0, "budget_penalty: expected <= 0, got " + real_text(budget_penalty));
   require(batch_size >= 1, "batch_size: expected an integer >= 1, got " + std::to_string(batch_size));
+  require(checkpoint_every >= -1,
+          "checkpoint_every: expected -1 (every evaluation), 0 (never) or a step count, got " +
+              std::to_string(checkpoint_every));
   require(eval_episodes >= 1, "eval_episodes: expected an integer >= 1, got " + std::to_string(eval_episodes));
   require(replay_capacity >= 1, "replay_capacity: expected >= 1, got 0");
   require(policy_frequency >= 1, "policy_frequency: expected an integer >= 1, got " + std::to_string(policy_frequency));
@@ -237,6 +240,10 @@ void TrainConfig::validate() const {
           "tabular_epsilon: expected a probability in [0, 1], got " + real_text(tabular_epsilon));
   for (const int size : hidden) require(size >= 1, "hidden: expected layer sizes >= 1, got " + std::to_string(size));
   gate_target_from_string(gate_target);
+}
+
+std::uint64_t TrainConfig::checkpoint_period() const {
+  return checkpoint_every < 0 ? eval_frequency : static_cast<std::uint64_t>(checkpoint_every);
 }
 
 std::string TrainConfig::to_yaml() const {

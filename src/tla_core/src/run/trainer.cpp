@@ -2,15 +2,17 @@
 
 #include <chrono>
 #include <cstdio>
-
+#include "tla_core/common/archive.h"
+#include "tla_core/common/error.h"
 #include "tla_core/envs/registry.h"
 #include "tla_core/metrics/evaluation.h"
+#include "tla_core/run/run_state.h"
 
 namespace tla {
 
 GateChoice choose_gate(Algorithm algorithm, GateChooser& gate_policy, const Mlp& gate, const Observation& obs,
                        const Vector& held_action) {
-  if (layers_of(algorithm).gate) return gate_policy.choose(gate, obs.state, held_action, obs.mode);
+  if (layers_of(algorithm).gate) return gate_policy.choose(gate, obs, held_action);
   GateChoice fixed;
   fixed.open = fixed_gate(algorithm);
   fixed.choice = fixed.open ? 1 : 0;
@@ -26,7 +28,10 @@ void begin_window(Algorithm algorithm, TlaSwitch& tla_switch, const Observation&
   }
 }
 
-Trainer::Trainer(const TrainConfig& config, const std::string& run_dir) : config_(config) {
+Trainer::Trainer(const TrainConfig& config, const std::string& run_dir)
+    : config_(config),
+      recorder_(config.eval_episodes, config.return_range(), run_dir),
+      schedule_(run_dir.empty() ? 0 : config.checkpoint_period()) {
   config_.validate();
   auto train_env = make_env(config_.env);
   auto eval_env = make_env(config_.env);
@@ -42,7 +47,51 @@ Trainer::Trainer(const TrainConfig& config, const std::string& run_dir) : config
   if (!run_dir.empty()) {
     run_dir_ = std::make_unique<RunDirectory>(run_dir);
     run_dir_->write_config(config_.to_yaml());
+    checkpoints_ = std::make_unique<CheckpointStore>(run_dir);
   }
+}
+
+void Trainer::write_checkpoint(std::uint64_t step, double wall_seconds, const Log& log) {
+  const auto started = std::chrono::steady_clock::now();
+  ArchiveWriter sim;
+  sim_->save(sim);
+  const std::string state =
+      save_run_state(RunStateHeader{config_.to_yaml(), step, wall_seconds, sim.release()}, *learner_, recorder_);
+  recorder_.sync();
+  CheckpointStore::StageHook hook;
+  if (checkpoint_hook_) hook = [this, step](const char* stage) { checkpoint_hook_(step, stage); };
+  checkpoints_->write(step, state, learner_->replay(), hook);
+  schedule_.taken(step);
+  char line[192];
+  std::snprintf(line, sizeof(line), "checkpoint at %llu steps: %s/step_%llu (state %.1f MB) in %.2f s",
+                static_cast<unsigned long long>(step), checkpoints_->directory().c_str(),
+                static_cast<unsigned long long>(step), static_cast<double>(state.size()) / 1e6,
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
+  log(line);
+}
+
+bool Trainer::resume(const Log& log) {
+  if (!checkpoints_) throw InvalidInput("resume: the run has no run directory");
+  if (resumed_) throw InvalidInput("resume: called twice");
+  const std::optional<Checkpoint> checkpoint = checkpoints_->load_latest(log);
+  if (!checkpoint) {
+    log("resume: no checkpoint in " + checkpoints_->directory() + ", the run starts from the beginning");
+    return false;
+  }
+  const std::string source = checkpoints_->directory() + "/step_" + std::to_string(checkpoint->step) + "/state.bin";
+  const RunStateHeader header = restore_run_state(checkpoint->state, source, config_.to_yaml(), *learner_, recorder_);
+  const std::uint64_t step = header.step;
+  if (step != checkpoint->step) throw InvalidInput(source + ": holds step " + std::to_string(step));
+  wall_before_ = header.wall_seconds;
+  ArchiveReader sim(header.sim_state, source + " (sim)");
+  resumed_events_ = sim_->resume(sim);
+  sim.expect_done();
+  checkpoints_->restore_replay(*checkpoint, learner_->replay());
+  schedule_.taken(step);
+  resumed_ = true;
+  log("resume: from " + source + " (" + std::to_string(step) + " training steps, " +
+      std::to_string(recorder_.evaluations().size()) + " evaluations)");
+  return true;
 }
 
 void Trainer::load_weights(const std::string& dir) {
@@ -55,9 +104,9 @@ ExecutedAction Trainer::act(const Observation& obs) {
     // they anchor nothing, no penalty applies.
     Vector held_action;
     if (gate_chooses_repeat(algorithm_)) {
-      held_action = fast_policy_->act(learner_->fast_actor(), obs.state, obs.mode);
+      held_action = fast_policy_->act(learner_->fast_actor(), obs);
     } else if (layers_.slow) {
-      held_action = slow_policy_->act(learner_->slow_actor(), obs.state, obs.mode);
+      held_action = slow_policy_->act(learner_->slow_actor(), obs);
     } else {
       held_action = Vector::Zero(action_dim_);
     }
@@ -65,7 +114,7 @@ ExecutedAction Trainer::act(const Observation& obs) {
     begin_window(algorithm_, *switch_, obs, held_action, gate);
   }
   if (switch_->fast_active(obs)) {
-    const Vector fast_action = fast_policy_->act(learner_->fast_actor(), obs.state, obs.mode);
+    const Vector fast_action = fast_policy_->act(learner_->fast_actor(), obs);
     return switch_->execute(obs, &fast_action);
   }
   return switch_->execute(obs, nullptr);
@@ -77,24 +126,27 @@ TrainResult Trainer::run(const Log& log) {
   const auto seconds_since = [](Clock::time_point t) {
     return std::chrono::duration<double>(Clock::now() - t).count();
   };
+  const auto run_seconds = [&] { return wall_before_ + seconds_since(started); };
   TrainResult result;
-  EvaluationCollector evaluations(config_.eval_episodes, config_.return_range());
   Observation to_act;
   auto last_report = started;
-  LearnerStats reported;  // the learner's at the last progress line
+  const std::uint64_t first_step = sim_->total_steps();
+  LearnerStats reported = learner_->stats();  // the learner's at the last progress line
 
   const auto handle = [&](std::vector<SimEvent> events) {
     for (auto& event : events) {
       if (auto* obs = std::get_if<Observation>(&event)) {
         if (auto record = switch_->complete(*obs)) learner_->observe(*record);
         if (obs->act) to_act = *obs;
+        if (checkpoints_ && schedule_.due(*obs)) write_checkpoint(obs->total_steps, run_seconds(), log);
       } else {
         const auto& episode = std::get<EpisodeSummary>(event);
-        result.episodes.push_back(episode);
-        if (run_dir_) run_dir_->append_episode(episode);
-        if (evaluations.add(episode)) {
-          const EvaluationResult& eval = evaluations.result();
-          if (run_dir_) run_dir_->append_progress(eval, seconds_since(started));
+        if (recorder_.add(episode, run_seconds())) {
+          const EvaluationResult& eval = recorder_.last_evaluation();
+          if (run_dir_) {
+            run_dir_->save_weights(learner_->slow_actor(), learner_->fast_actor(), learner_->gate_network(),
+                                   "checkpoints/step_" + std::to_string(eval.total_steps));
+          }
           char line[256];
           std::snprintf(line, sizeof(line), "evaluation at %llu steps: return %.2f (std %.2f), decisions %.1f, fast steps %.1f",
                         static_cast<unsigned long long>(eval.total_steps), eval.return_mean, eval.return_std,
@@ -105,28 +157,30 @@ TrainResult Trainer::run(const Log& log) {
     }
   };
 
-  handle(sim_->start());
+  handle(resumed_ ? std::move(resumed_events_) : sim_->start());
   while (!sim_->finished()) {
     handle(sim_->on_action(act(to_act)));
     const double since_report = seconds_since(last_report);
     if (since_report >= 10.0) {
       last_report = Clock::now();
-      const double elapsed = seconds_since(started);
-      const double rate = static_cast<double>(sim_->total_steps()) / elapsed;
+      const double rate = static_cast<double>(sim_->total_steps() - first_step) / seconds_since(started);
       const double eta = rate > 0 ? static_cast<double>(config_.steps - sim_->total_steps()) / rate : 0.0;
       const LearnerStats& stats = learner_->stats();
       const std::string recent = format_step_time(stats, since_report, reported);
       reported = stats;
+      const std::string last_eval =
+          recorder_.evaluations().empty() ? "-" : std::to_string(recorder_.last_evaluation().return_mean);
       char line[384];
-      std::snprintf(line, sizeof(line), "step %llu/%llu  %.1f steps/s  last eval %.2f  ETA %.0f s  (%s)",
+      std::snprintf(line, sizeof(line), "step %llu/%llu  %.1f steps/s  last eval %s  ETA %.0f s  (%s)",
                     static_cast<unsigned long long>(sim_->total_steps()), static_cast<unsigned long long>(config_.steps),
-                    rate, evaluations.history().empty() ? 0.0 : evaluations.result().return_mean, eta, recent.c_str());
+                    rate, last_eval.c_str(), eta, recent.c_str());
       log(line);
     }
   }
-  result.evaluations = evaluations.history();
+  result.evaluations = recorder_.evaluations();
+  result.episodes = recorder_.episodes();
   result.learner = learner_->stats();
-  result.wall_seconds = seconds_since(started);
+  result.wall_seconds = run_seconds();
   if (run_dir_) {
     run_dir_->save_weights(learner_->slow_actor(), learner_->fast_actor(), learner_->gate_network(), "weights");
     if (!result.evaluations.empty()) {

@@ -7,6 +7,7 @@
 #include <limits>
 #include <string>
 
+#include "tla_core/common/archive.h"
 #include "tla_core/common/error.h"
 #include "tla_core/tla/agent_updates.h"
 
@@ -130,6 +131,79 @@ void RecordSequence::accept(const StepRecord& record) {
   last_step_ = record.step;
   last_ended_ = record.terminal || record.truncated;
   last_total_step_ = record.total_step;
+}
+
+void LearnerStats::save(ArchiveWriter& out) const {
+  out.tag("learner stats");
+  out.u64(transitions);
+  out.u64(updates);
+  out.u64(rejected);
+  for (const float loss : {slow.critic, slow.actor, fast.critic, fast.actor, gate_loss}) out.f32(loss);
+  out.f64(update_seconds);
+}
+
+void LearnerStats::restore(ArchiveReader& in) {
+  in.expect("learner stats");
+  transitions = in.u64();
+  updates = in.u64();
+  rejected = in.u64();
+  for (float* loss : {&slow.critic, &slow.actor, &fast.critic, &fast.actor, &gate_loss}) *loss = in.f32();
+  update_seconds = in.f64();
+}
+
+void RecordSequence::save(ArchiveWriter& out) const {
+  out.tag("record sequence");
+  out.boolean(has_last_);
+  out.u64(last_episode_);
+  out.i64(last_step_);
+  out.boolean(last_ended_);
+  out.u64(last_total_step_);
+}
+
+void RecordSequence::restore(ArchiveReader& in) {
+  in.expect("record sequence");
+  has_last_ = in.boolean();
+  last_episode_ = in.u64();
+  last_step_ = static_cast<int>(in.i64());
+  last_ended_ = in.boolean();
+  last_total_step_ = in.u64();
+}
+
+std::vector<NamedBuffer> TlaLearner::replay() {
+  std::vector<NamedBuffer> buffers;
+  if (config_.layers.slow) buffers.push_back({"slow", &slow_buffer_});
+  if (config_.layers.fast) buffers.push_back({"fast", &fast_buffer_});
+  if (config_.layers.gate) buffers.push_back({"gate", &gate_buffer_});
+  return buffers;
+}
+
+void TlaLearner::save(ArchiveWriter& out) const {
+  if (!builder_.idle() || !repetitions_.idle()) {
+    throw InvalidInput("checkpoint: the learner is inside an episode (checkpoints fall between episodes)");
+  }
+  out.tag("tla learner");
+  slow_.save(out);
+  fast_.save(out);
+  gate_.save(out);
+  for (const Rng* sampler : {&slow_sampler_, &fast_sampler_, &gate_sampler_}) out.string(sampler->state());
+  stats_.save(out);
+  sequence_.save(out);
+}
+
+void TlaLearner::restore(ArchiveReader& in) {
+  in.expect("tla learner");
+  slow_.restore(in, "slow TD3");
+  fast_.restore(in, "fast TD3");
+  gate_.restore(in, "gate");
+  for (Rng* sampler : {&slow_sampler_, &fast_sampler_, &gate_sampler_}) {
+    try {
+      sampler->set_state(in.string());
+    } catch (const InvalidInput& e) {
+      in.fail(std::string("replay sampler: ") + e.what());
+    }
+  }
+  stats_.restore(in);
+  sequence_.restore(in);
 }
 
 void TlaLearner::observe(const StepRecord& record) {

@@ -5,6 +5,7 @@
 
 #include "tla_core/agents/q_table.h"
 #include "tla_core/agents/tabular_policy.h"
+#include "tla_core/common/archive.h"
 #include "tla_core/common/error.h"
 
 namespace tla {
@@ -25,6 +26,27 @@ void TabularLearner::load(const Mlp& slow_actor, const Mlp& fast_actor, const Ml
   copy_parameters(slow_actor, slow_, "slow");
   copy_parameters(fast_actor, fast_, "fast");
   copy_parameters(gate, gate_, "gate");
+}
+
+void TabularLearner::save(ArchiveWriter& out) const {
+  if (!builder_.idle()) throw InvalidInput("checkpoint: the learner is inside an episode (checkpoints fall between episodes)");
+  out.tag("tabular learner");
+  slow_.save(out);
+  fast_.save(out);
+  gate_.save(out);
+  stats_.save(out);
+  sequence_.save(out);
+  for (const std::size_t count : {stored_.slow, stored_.fast, stored_.gate}) out.u64(count);
+}
+
+void TabularLearner::restore(ArchiveReader& in) {
+  in.expect("tabular learner");
+  slow_.restore(in, "slow table");
+  fast_.restore(in, "fast table");
+  gate_.restore(in, "gate table");
+  stats_.restore(in);
+  sequence_.restore(in);
+  for (std::size_t* count : {&stored_.slow, &stored_.fast, &stored_.gate}) *count = static_cast<std::size_t>(in.u64());
 }
 
 void TabularLearner::validate(const StepRecord& r) const {

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "tla_core/common/archive.h"
 #include "tla_core/common/error.h"
 
 namespace tla {
@@ -168,6 +169,38 @@ TEST(Td3, TargetActionsInHalvesEqualBeginUpdate) {
   EXPECT_THROW(halves.begin_update(batch, wrong), InvalidInput);
   Matrix actions(1, 5);
   EXPECT_THROW(halves.target_actions(batch, 2, actions), InvalidInput);
+}
+
+// A TD3 restored from a checkpoint goes on as the one saved: networks, optimiser moments, the
+// update count (which updates step the actor) and the target noise stream.
+TEST(Td3, ARestoredTd3UpdatesAsTheOneSaved) {
+  const TransitionBatch batch = tiny_batch();
+  Td3 original(3, 1, 2.0f, small_config(), Rng(4), Rng(5));
+  for (int i = 0; i < 3; ++i) original.update(batch);
+  ArchiveWriter out;
+  original.save(out);
+  Td3 restored(3, 1, 2.0f, small_config(), Rng(40), Rng(50));
+  ArchiveReader in(out.bytes(), "td3");
+  restored.restore(in, "td3");
+  EXPECT_TRUE(in.done());
+  for (int i = 0; i < 3; ++i) {
+    original.update(batch);
+    restored.update(batch);
+  }
+  EXPECT_EQ(original.actor().parameters(), restored.actor().parameters());
+  EXPECT_EQ(original.critic2_target().parameters(), restored.critic2_target().parameters());
+  EXPECT_EQ(original.iterations(), restored.iterations());
+}
+
+TEST(Td3, RestoringAnotherShapeIsRejected) {
+  Td3 original(3, 1, 2.0f, small_config(), Rng(4), Rng(5));
+  ArchiveWriter out;
+  original.save(out);
+  Td3Config wider = small_config();
+  wider.hidden = {9, 8};
+  Td3 other(3, 1, 2.0f, wider, Rng(4), Rng(5));
+  ArchiveReader in(out.bytes(), "td3");
+  EXPECT_THROW(other.restore(in, "td3"), InvalidInput);
 }
 
 }  // namespace tla

@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "tla_core/common/error.h"
+
 namespace tla {
 
 TEST(Rng, SameSeedAndNameGiveTheSameStream) {
@@ -36,6 +38,35 @@ TEST(Rng, DistributionsHaveTheirMoments) {
   EXPECT_NEAR(sq / n, 1.0, 0.01);
   EXPECT_NEAR(usum / n, 0.0, 0.01);
   EXPECT_NEAR(static_cast<double>(ones) / n, 0.5, 0.01);
+}
+
+TEST(Rng, StateRoundTripsAndContinuesTheStream) {
+  Rng a(11, "x");
+  for (int i = 0; i < 5; ++i) a.next_u64();
+  Rng b(0);
+  b.set_state(a.state());
+  for (int i = 0; i < 100; ++i) ASSERT_EQ(a.next_u64(), b.next_u64());
+  EXPECT_THROW(b.set_state("12 not a state"), InvalidInput);
+}
+
+TEST(EpisodeRng, EachEpisodeHasItsOwnStreamWhateverCameBefore) {
+  EpisodeRng a(3, "slow_policy");
+  EpisodeRng b(3, "slow_policy");
+  a.of(0, false).next_u64();
+  a.of(1, false).next_u64();
+  const std::uint64_t a2 = a.of(2, false).next_u64();
+  EXPECT_EQ(b.of(2, false).next_u64(), a2);  // b never saw episodes 0 and 1
+  EXPECT_NE(EpisodeRng(3, "fast_policy").of(2, false).next_u64(), a2);
+  EXPECT_NE(EpisodeRng(4, "slow_policy").of(2, false).next_u64(), a2);
+}
+
+TEST(EpisodeRng, AnEvaluationLeavesTheTrainingEpisodesStreamWhereItWas) {
+  EpisodeRng interrupted(1, "switch");
+  EpisodeRng straight(1, "switch");
+  const std::uint64_t first = interrupted.of(5, false).next_u64();
+  interrupted.of(6, true).next_u64();  // an evaluation episode in between
+  EXPECT_EQ(straight.of(5, false).next_u64(), first);
+  EXPECT_EQ(interrupted.of(5, false).next_u64(), straight.of(5, false).next_u64());
 }
 
 }  // namespace tla

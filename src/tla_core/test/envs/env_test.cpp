@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cstddef>
 
+#include "tla_core/common/error.h"
 #include "tla_core/envs/registry.h"
 
 // Counts heap allocations made through the C allocator (Eigen, MuJoCo and operator new all end
@@ -80,6 +81,44 @@ TEST(Env, TheCounterSeesEigenAllocations) {
   counting = false;
   EXPECT_GE(allocations.load(), 1);
   EXPECT_EQ(v.size(), 1000);
+}
+
+// A checkpoint between episodes keeps an env's random stream, not the env: a new env given that
+// stream must reset to the start the old one reaches, and step from it alike, however many
+// episodes the old one ran.
+TEST(Env, ARestoredRandomStreamResetsToTheSameStart) {
+  for (const std::string& name : known_envs()) {
+    auto used = make_env(name);
+    Vector action = Vector::Constant(used->action_spec().size(), 0.3f);
+    if (used->discrete_actions() > 0) action[0] = 1.0f;
+    used->reset(7);
+    for (int episode = 0; episode < 3; ++episode) {
+      for (int i = 0; i < 40; ++i) {
+        const StepResult& r = used->step(action);
+        if (r.terminal || r.truncated) break;
+      }
+      used->reset();
+    }
+    const std::string state = used->random_state();
+    auto fresh = make_env(name);
+    fresh->set_random_state(state);
+    EXPECT_EQ(fresh->random_state(), state) << name;
+    ASSERT_EQ(used->reset(), fresh->reset()) << name;
+    for (int i = 0; i < 40; ++i) {
+      const StepResult a = used->step(action);
+      const StepResult b = fresh->step(action);
+      ASSERT_EQ(a.observation, b.observation) << name << " step " << i;
+      ASSERT_EQ(a.reward, b.reward) << name << " step " << i;
+      if (a.terminal || a.truncated) break;
+    }
+  }
+}
+
+TEST(Env, AMalformedRandomStateIsRejected) {
+  for (const std::string& name : known_envs()) {
+    auto env = make_env(name);
+    EXPECT_THROW(env->set_random_state("not a state"), InvalidInput) << name;
+  }
 }
 
 }  // namespace

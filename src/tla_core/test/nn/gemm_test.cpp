@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <iostream>
 #include <thread>
 #include <utility>
 
@@ -92,41 +93,52 @@ TEST(Gemm, LibraryIsChosenByShape) {
   EXPECT_EQ(gemm_library(random(9, 300, 12), Transpose::kNo, h, Transpose::kNo), kWide);
 }
 
-// gemm without a library runs the one gemm_library names: the same bits as asking for it. The
-// shapes are ones on which the libraries round differently (with inner dimensions up to about
-// 300 the three often agree to the bit), so the wrong library would show. Not every pair
-// differs on every machine: without AVX-512, oneDNN's matmul runs on its sgemm kernels, the
-// same bits, and a choice between two libraries that agree cannot change a result. So each
-// case asks that some other library rounds differently, and that the pick is not it.
+// gemm without a library runs the one gemm_library names: the same bits as asking for it. That
+// shows only on operands on which some other library rounds differently, and which libraries do
+// depends on the machine's kernels (without AVX-512 oneDNN's matmul runs on its sgemm kernels;
+// with OPENBLAS_CORETYPE=Haswell on an AVX-512 machine, OpenBLAS and oneDNN agree on a narrow
+// output layer's product up to inner dimensions of a few hundred). So each kind of product tries
+// inner dimensions until one shows a difference, and is tested there; a kind on which every
+// library gives the same bits is reported, since no choice between them can change a result.
 TEST(Gemm, RunsOnTheLibraryItPicks) {
-  const Matrix w = random(300, 400, 13), x = random(400, 256, 14), tall = random(1000, 300, 15),
-               dy = random(1000, 256, 16), v = random(2, 300, 17), h = random(300, 256, 18);
-  struct Case {
-    const Matrix& a;
+  struct Kind {
+    const char* name;
+    Eigen::Index rows, cols;  // of the product
     Transpose op_a;
-    const Matrix& b;
-    Transpose op_b;
     GemmLibrary expected;
   };
-  const Case cases[] = {{w, Transpose::kNo, x, Transpose::kNo, kWide},
-                        {tall, Transpose::kYes, dy, Transpose::kNo, kInputGradient},
-                        {v, Transpose::kNo, h, Transpose::kNo, kNarrowOutput}};
-  for (const Case& c : cases) {
-    ASSERT_EQ(gemm_library(c.a, c.op_a, c.b, c.op_b), c.expected);
-    Matrix picked, asked;
-    gemm(c.a, c.op_a, c.b, c.op_b, picked);
-    gemm(c.a, c.op_a, c.b, c.op_b, asked, c.expected);
-    EXPECT_EQ(picked, asked) << "library " << static_cast<int>(c.expected);
-    int rounding_differently = 0;
-    for (const GemmLibrary other : kLibraries) {
-      if (other == c.expected) continue;
-      Matrix elsewhere;
-      gemm(c.a, c.op_a, c.b, c.op_b, elsewhere, other);
-      if (elsewhere != asked) ++rounding_differently;
+  const Kind kinds[] = {{"forward 300x400 by 400x256", 300, 256, Transpose::kNo, kWide},
+                        {"input gradient 300x1000 by 1000x256", 300, 256, Transpose::kYes, kInputGradient},
+                        {"output layer 2x300 by 300x256", 2, 256, Transpose::kNo, kNarrowOutput}};
+  int tested = 0;
+  for (const Kind& kind : kinds) {
+    bool shown = false;
+    unsigned seed = 13;
+    for (const Eigen::Index inner : {Eigen::Index{400}, Eigen::Index{1000}, Eigen::Index{3001}, Eigen::Index{9973}}) {
+      const Matrix a = kind.op_a == Transpose::kNo ? random(kind.rows, inner, seed) : random(inner, kind.rows, seed);
+      const Matrix b = random(inner, kind.cols, seed + 1);
+      seed += 2;
+      if (gemm_library(a, kind.op_a, b, Transpose::kNo) != kind.expected) continue;  // another kind at this size
+      Matrix picked, asked;
+      gemm(a, kind.op_a, b, Transpose::kNo, picked);
+      gemm(a, kind.op_a, b, Transpose::kNo, asked, kind.expected);
+      EXPECT_EQ(picked, asked) << kind.name << ", inner dimension " << inner;
+      for (const GemmLibrary other : kLibraries) {
+        if (other == kind.expected) continue;
+        Matrix elsewhere;
+        gemm(a, kind.op_a, b, Transpose::kNo, elsewhere, other);
+        shown = shown || elsewhere != asked;
+      }
+      if (shown) break;
     }
-    EXPECT_GE(rounding_differently, 1) << "no library rounds differently from " << static_cast<int>(c.expected)
-                                       << " on this shape, so the test cannot tell them apart";
+    if (shown) {
+      ++tested;
+    } else {
+      std::cout << "[   NOTE   ] " << kind.name << ": every library gives the same bits on this machine, so the pick "
+                << "cannot change a result\n";
+    }
   }
+  if (tested == 0) GTEST_SKIP() << "every library gives the same bits on every product tried";
 }
 
 // oneDNN's matmul keeps a primitive per shape and points it at each call's buffers: a second

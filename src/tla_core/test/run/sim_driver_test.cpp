@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <limits>
+#include <optional>
 
+#include "tla_core/common/archive.h"
 #include "tla_core/common/error.h"
 #include "tla_core/envs/pendulum.h"
 
@@ -158,6 +160,73 @@ TEST(SimDriver, DecisionBudgetEndsEpisodesAndIsReported) {
   // Decisions at steps 0, 2, 4, 6, 8: the fifth is spent on step 8, so every episode is 9 steps long.
   ASSERT_FALSE(lengths.empty());
   for (const int length : lengths) EXPECT_EQ(length, 9);
+}
+
+// A driver resumed from the checkpoint of a training episode's start steps on as the one saved:
+// the same observations, rewards and episode summaries, evaluations included. From 600 steps
+// the checkpoint falls after an evaluation run mid-episode (at 500); from 1000, an evaluation
+// falls at the very step the episode ends, and runs before the checkpoint.
+void expect_resumed_driver_steps_as_saved(std::uint64_t from) {
+  SimDriver original = make_driver(1400, 500, 2);
+  std::vector<SimEvent> events = original.start();
+  std::optional<std::string> saved;
+  std::vector<SimEvent> after_save, after_resume;
+  const auto step_on = [](SimDriver& driver, std::vector<SimEvent>& events) {
+    return driver.on_action(action_for(*last_actable(events)));
+  };
+  while (!original.finished()) {
+    const Observation* next = last_actable(events);
+    ASSERT_NE(next, nullptr);
+    if (!saved && next->step == 0 && next->mode != ActMode::kEval && next->total_steps >= from) {
+      ArchiveWriter out;
+      original.save(out);
+      saved = out.bytes();
+      after_save.push_back(*next);
+    }
+    events = step_on(original, events);
+    if (saved) after_save.insert(after_save.end(), events.begin(), events.end());
+  }
+  ASSERT_TRUE(saved);
+  SimDriver resumed = make_driver(1400, 500, 2);
+  ArchiveReader in(*saved, "sim");
+  events = resumed.resume(in);
+  EXPECT_TRUE(in.done());
+  after_resume.insert(after_resume.end(), events.begin(), events.end());
+  while (!resumed.finished()) {
+    events = step_on(resumed, events);
+    after_resume.insert(after_resume.end(), events.begin(), events.end());
+  }
+  ASSERT_EQ(after_resume.size(), after_save.size());
+  for (std::size_t i = 0; i < after_save.size(); ++i) {
+    if (const auto* a = std::get_if<Observation>(&after_save[i])) {
+      const auto* b = std::get_if<Observation>(&after_resume[i]);
+      ASSERT_NE(b, nullptr) << i;
+      EXPECT_EQ(a->state, b->state) << i;
+      EXPECT_EQ(a->episode, b->episode) << i;
+      EXPECT_EQ(a->step, b->step) << i;
+      EXPECT_EQ(a->reward, b->reward) << i;
+      EXPECT_EQ(a->total_steps, b->total_steps) << i;
+      EXPECT_EQ(a->mode, b->mode) << i;
+    } else {
+      const auto& x = std::get<EpisodeSummary>(after_save[i]);
+      const auto* y = std::get_if<EpisodeSummary>(&after_resume[i]);
+      ASSERT_NE(y, nullptr) << i;
+      EXPECT_EQ(x.episode_return, y->episode_return) << i;
+      EXPECT_EQ(x.episode, y->episode) << i;
+    }
+  }
+}
+
+TEST(SimDriver, AResumedDriverStepsAsTheOneSaved) {
+  expect_resumed_driver_steps_as_saved(600);
+  expect_resumed_driver_steps_as_saved(1000);
+}
+
+TEST(SimDriver, SavesOnlyAtATrainingEpisodesStart) {
+  SimDriver driver = make_driver(1000, 500, 1);
+  std::vector<SimEvent> events = driver.start();  // an evaluation episode first
+  ArchiveWriter out;
+  EXPECT_THROW(driver.save(out), InvalidInput);
 }
 
 }  // namespace tla

@@ -57,7 +57,7 @@ class FastPolicyNode {
     out.episode = obs->episode;
     out.step = obs->step;
     out.fast = true;
-    out.action = policy_->act(weights_.network(), obs->state, obs->mode);
+    out.action = policy_->act(weights_.network(), *obs);
     publish_shared(publisher_, to_msg(out, weights_.version()));
     observations_.erase(*last_gate_);
     last_gate_.reset();

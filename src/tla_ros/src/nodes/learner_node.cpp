@@ -23,6 +23,7 @@
 
 #include "tla_core/common/worker_thread.h"
 #include "tla_core/run/run_directory.h"
+#include "tla_core/run/run_recorder.h"
 #include "tla_core/run/components.h"
 #include "tla_core/tla/learner.h"
 #include "tla_core/tla/network_use.h"
@@ -39,12 +40,14 @@ class LearnerNode {
       : config_(load_node_config(nh)),
         learner_(tla::make_learner(config_.train)),
         algorithm_(tla::algorithm_from_string(config_.train.algo)),
-        evaluations_(config_.train.eval_episodes, config_.train.return_range()),
         nh_(nh) {
     in_manager_ = ros::this_node::getName() != private_nh.getNamespace();
     private_nh.param<std::string>("weights_dir", weights_dir_, "");  // private: evaluate.launch sets it on the node
     if (config_.run_dir.empty()) throw tla::InvalidInput("run_dir: expected a directory for the run's results");
     run_dir_ = std::make_unique<tla::RunDirectory>(config_.run_dir);
+    // Evaluating saved weights records nothing of the training run's files.
+    recorder_ = std::make_unique<tla::RunRecorder>(config_.train.eval_episodes, config_.train.return_range(),
+                                                   weights_dir_.empty() ? config_.run_dir : std::string());
     slow_pub_.advertise(nh, "weights/slow", 1);
     fast_pub_.advertise(nh, "weights/fast", 1);
     gate_pub_.advertise(nh, "weights/gate", 1);
@@ -172,10 +175,9 @@ class LearnerNode {
 
   void on_episode(const tla_msgs::EpisodeStats::ConstPtr& msg) {
     const tla::EpisodeSummary episode = from_msg(*msg);
-    if (weights_dir_.empty()) run_dir_->append_episode(episode);
-    if (!evaluations_.add(episode)) return;
-    const tla::EvaluationResult& eval = evaluations_.result();
     const double wall = (ros::SteadyTime::now() - started_).toSec();
+    if (!recorder_->add(episode, wall)) return;
+    const tla::EvaluationResult& eval = recorder_->last_evaluation();
     ROS_INFO("learner: evaluation at %lu steps: return %.2f (std %.2f), decisions %.1f, fast steps %.1f",
              static_cast<unsigned long>(eval.total_steps), eval.return_mean, eval.return_std, eval.decisions,
              eval.fast_steps);
@@ -186,7 +188,6 @@ class LearnerNode {
       finish("evaluation of " + weights_dir_, evaluated);
       return;
     }
-    run_dir_->append_progress(eval, wall);
     run_dir_->save_weights(learner_->slow_actor(), learner_->fast_actor(), learner_->gate_network(),
                            "checkpoints/step_" + std::to_string(eval.total_steps));
     if (eval.total_steps >= config_.train.steps) {
@@ -258,7 +259,7 @@ class LearnerNode {
       // Since the last line: the learner's share of the time, and the graph's.
       const std::string recent = tla::format_step_time(stats, wall - last_log_.wall, last_log_.stats);
       const std::string last_eval =
-          evaluations_.history().empty() ? "-" : std::to_string(evaluations_.result().return_mean);
+          recorder_->evaluations().empty() ? "-" : std::to_string(recorder_->last_evaluation().return_mean);
       ROS_INFO("learner: step %lu/%lu  %.1f steps/s  last eval %s  ETA %.0f s  (%s)",
                static_cast<unsigned long>(stats.transitions), static_cast<unsigned long>(config_.train.steps),
                steps_per_s, last_eval.c_str(), steps_per_s > 0 ? remaining / steps_per_s : 0.0, recent.c_str());
@@ -269,8 +270,8 @@ class LearnerNode {
   NodeConfig config_;
   std::unique_ptr<tla::Learner> learner_;
   tla::Algorithm algorithm_;
-  tla::EvaluationCollector evaluations_;
   std::unique_ptr<tla::RunDirectory> run_dir_;
+  std::unique_ptr<tla::RunRecorder> recorder_;
   std::string weights_dir_;
   std::uint64_t last_transition_version_ = 0;
   LatestPublisher<tla_msgs::PolicyWeights> slow_pub_, fast_pub_, gate_pub_;  // the latest to each new subscriber

@@ -46,7 +46,7 @@ class SlowPolicyNode {
     tla::ExecutedAction out;
     out.episode = obs.episode;
     out.step = obs.step;
-    out.action = policy_->act(weights_.network(), obs.state, obs.mode);
+    out.action = policy_->act(weights_.network(), obs);
     publish_shared(publisher_, to_msg(out, weights_.version()));
     pending_.reset();
   }

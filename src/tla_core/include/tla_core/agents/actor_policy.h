@@ -1,6 +1,7 @@
 // How an actor network is turned into actions: uniform random during warm-up, the actor's
 // action plus Gaussian exploration noise (clipped to the bounds) while training, the actor's
-// action alone in evaluation. Owns the random stream of one policy (slow or fast).
+// action alone in evaluation. Owns the random streams of one policy (slow or fast), one per
+// episode (common/rng.h's EpisodeRng).
 #pragma once
 
 #include "tla_core/common/observation.h"
@@ -14,13 +15,14 @@ namespace tla {
 class Policy {
  public:
   virtual ~Policy() = default;
-  virtual Vector act(const Mlp& parameters, const Vector& state, ActMode mode) = 0;
+  // The action for obs.state in obs.mode, drawing from obs.episode's stream.
+  virtual Vector act(const Mlp& parameters, const Observation& obs) = 0;
 };
 
 class ActorPolicy final : public Policy {
  public:
-  ActorPolicy(int action_dim, float max_action, float exploration_noise, Rng rng);
-  Vector act(const Mlp& actor, const Vector& state, ActMode mode) override;
+  ActorPolicy(int action_dim, float max_action, float exploration_noise, EpisodeRng rng);
+  Vector act(const Mlp& actor, const Observation& obs) override;
   // Forward passes this policy actually ran (warm-up draws run none).
   std::uint64_t passes() const { return passes_; }
 
@@ -28,7 +30,7 @@ class ActorPolicy final : public Policy {
   int action_dim_;
   float max_action_;
   float exploration_noise_;
-  Rng rng_;
+  EpisodeRng rng_;
   std::uint64_t passes_ = 0;
 };
 
@@ -43,19 +45,19 @@ struct GateChoice {
 class GateChooser {
  public:
   virtual ~GateChooser() = default;
-  virtual GateChoice choose(const Mlp& gate_q, const Vector& state, const Vector& held_action, ActMode mode) = 0;
+  virtual GateChoice choose(const Mlp& gate_q, const Observation& obs, const Vector& held_action) = 0;
 };
 
 // Epsilon-greedy over the gate Q-network's outputs (ties go to the lowest output: TLA keeps the
 // slow action, TempoRL repeats the least). Uniformly random during warm-up.
 class GatePolicy final : public GateChooser {
  public:
-  GatePolicy(float epsilon, Rng rng, int choices = 2);
-  GateChoice choose(const Mlp& gate_q, const Vector& state, const Vector& held_action, ActMode mode) override;
+  GatePolicy(float epsilon, EpisodeRng rng, int choices = 2);
+  GateChoice choose(const Mlp& gate_q, const Observation& obs, const Vector& held_action) override;
 
  private:
   float epsilon_;
-  Rng rng_;
+  EpisodeRng rng_;
   int choices_;
 };
 

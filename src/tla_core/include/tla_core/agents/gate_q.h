@@ -41,6 +41,9 @@ class GateQ {
   const Mlp& network() const { return network_; }
   Mlp& mutable_network() { return network_; }
   float last_loss() const { return loss_; }
+  // A checkpoint's copy: both networks, the optimiser and the last loss.
+  void save(ArchiveWriter& out) const;
+  void restore(ArchiveReader& in, const std::string& what);
 
  private:
   GateConfig config_;

@@ -13,28 +13,28 @@ namespace tla {
 
 class TabularPolicy final : public Policy {
  public:
-  TabularPolicy(std::shared_ptr<const Env> states, float epsilon, Rng rng);
-  Vector act(const Mlp& q_table, const Vector& state, ActMode mode) override;
+  TabularPolicy(std::shared_ptr<const Env> states, float epsilon, EpisodeRng rng);
+  Vector act(const Mlp& q_table, const Observation& obs) override;
 
  private:
   std::shared_ptr<const Env> states_;
   int actions_;
   float epsilon_;
-  Rng rng_;
+  EpisodeRng rng_;
 };
 
 // The tabular gate: a table over (state, held action) pairs, row state_index * actions + action,
 // with the outputs [keep the slow action, open the fast layer].
 class TabularGatePolicy final : public GateChooser {
  public:
-  TabularGatePolicy(std::shared_ptr<const Env> states, float epsilon, Rng rng);
-  GateChoice choose(const Mlp& gate_table, const Vector& state, const Vector& held_action, ActMode mode) override;
+  TabularGatePolicy(std::shared_ptr<const Env> states, float epsilon, EpisodeRng rng);
+  GateChoice choose(const Mlp& gate_table, const Observation& obs, const Vector& held_action) override;
 
  private:
   std::shared_ptr<const Env> states_;
   int actions_;
   float epsilon_;
-  Rng rng_;
+  EpisodeRng rng_;
 };
 
 // Row of the gate table for a state and an action index; throws InvalidInput for an action that

@@ -70,6 +70,10 @@ class Td3 {
   long iterations() const { return iterations_; }
   const Td3Losses& last_losses() const { return losses_; }
   float max_action() const { return max_action_; }
+  // A checkpoint's copy of everything an update reads: the six networks, the three optimisers,
+  // the update count, the last losses and the target noise's random stream. Between updates only.
+  void save(ArchiveWriter& out) const;
+  void restore(ArchiveReader& in, const std::string& what);
 
  private:
   Td3Config config_;

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <random>
+#include <string>
 
 namespace tla {
 
@@ -19,6 +20,9 @@ class GymRandomState {
   double uniform();
   // NumPy's uniform(low, high): low + (high - low) * random_sample(), rounded as NumPy rounds it.
   double uniform(double low, double high);
+  // The engine's state as text, and back (InvalidInput on text that is not one).
+  std::string state() const;
+  void set_state(const std::string& text);
 
  private:
   std::mt19937 engine_;

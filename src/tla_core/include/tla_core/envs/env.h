@@ -44,6 +44,11 @@ class Env {
   virtual Vector reset(std::uint64_t seed) = 0;
   // Resets, continuing the env's random stream.
   virtual Vector reset() = 0;
+  // The env's random stream as text, and back: with it a checkpoint taken between episodes
+  // resets a new env to the very start the old one would have reached. Empty for an env that
+  // draws nothing. set_random_state throws InvalidInput on text that is not such a state.
+  virtual std::string random_state() const = 0;
+  virtual void set_random_state(const std::string& state) = 0;
   // Throws InvalidInput for an action of the wrong size or with non-finite entries. The result
   // lives in the env and is overwritten by the next step: stepping allocates nothing.
   virtual const StepResult& step(const Vector& action) = 0;

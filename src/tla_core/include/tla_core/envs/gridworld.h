@@ -38,6 +38,8 @@ class Gridworld final : public Env {
   int discrete_actions() const override { return 4; }
   Vector reset(std::uint64_t seed) override;
   Vector reset() override;
+  std::string random_state() const override { return {}; }  // deterministic
+  void set_random_state(const std::string& state) override;
   const StepResult& step(const Vector& action) override;
 
   const GridLayout& layout() const { return layout_; }

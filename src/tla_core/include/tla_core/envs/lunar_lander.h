@@ -37,6 +37,8 @@ class LunarLander final : public Env {
   double dt() const override { return 1.0 / kFps; }
   Vector reset(std::uint64_t seed) override;
   Vector reset() override;
+  std::string random_state() const override { return rng_.state(); }
+  void set_random_state(const std::string& state) override { rng_.set_state(state); }
   const StepResult& step(const Vector& action) override;
 
   // For tests.

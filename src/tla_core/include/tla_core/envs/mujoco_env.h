@@ -31,6 +31,8 @@ class MujocoEnv : public Env {
   double dt() const override;
   Vector reset(std::uint64_t seed) override;
   Vector reset() override;
+  std::string random_state() const override { return rng_.state(); }
+  void set_random_state(const std::string& state) override { rng_.set_state(state); }
   const StepResult& step(const Vector& action) override;
 
   static constexpr int kMaxSteps = 1000;

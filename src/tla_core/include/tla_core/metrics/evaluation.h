@@ -59,8 +59,11 @@ class EvaluationCollector {
   std::vector<EvaluationResult> history_;
 };
 
+// progress.csv's header and rows: every column is a function of the run's episodes, so a run
+// resumed from a checkpoint writes the same bytes as one never stopped (wall times go to
+// timing.csv).
 std::string csv_header();
-std::string csv_row(const EvaluationResult& result, double wall_seconds);
+std::string csv_row(const EvaluationResult& result);
 // A fixed-width table of evaluation results, one row per label.
 std::string format_table(const std::vector<std::string>& labels, const std::vector<EvaluationResult>& results);
 

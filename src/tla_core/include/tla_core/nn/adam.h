@@ -1,6 +1,7 @@
 // Adam (Kingma & Ba) with PyTorch's update order and bias correction.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "tla_core/nn/mlp.h"
@@ -20,6 +21,9 @@ class Adam {
   Adam(const Mlp& network, AdamConfig config);
   void step(Mlp& network, const MlpGradients& grads);
   long steps() const { return steps_; }
+  // A checkpoint's copy: the step count and both moments (restore checks their shapes).
+  void save(ArchiveWriter& out) const;
+  void restore(ArchiveReader& in, const std::string& what);
 
  private:
   AdamConfig config_;

@@ -15,6 +15,9 @@
 
 namespace tla {
 
+class ArchiveReader;
+class ArchiveWriter;
+
 enum class OutputActivation { kLinear, kTanh };
 
 std::string to_string(OutputActivation activation);
@@ -61,6 +64,10 @@ class Mlp {
   void set_parameters(const float* data, std::size_t size);
   // set_parameters' checks alone.
   void check_parameters(const float* data, std::size_t size) const;
+  // A checkpoint's copy: the layer sizes and every parameter. restore throws InvalidInput
+  // (naming `what`) unless the stored sizes are this network's.
+  void save(ArchiveWriter& out) const;
+  void restore(ArchiveReader& in, const std::string& what);
   std::size_t parameter_count() const;
 
   const std::vector<int>& layer_sizes() const { return layer_sizes_; }

@@ -1,9 +1,11 @@
-// A run's directory: config.yaml (the resolved config), progress.csv (one row per
-// evaluation), episodes.csv (one row per episode), weights/<agent>.bin (final) and checkpoints.
+// A run's directory: config.yaml (the resolved config), the CSV files of its episodes and
+// evaluations (run/run_recorder.h), weights/<agent>.bin (final), checkpoints/step_<N>/ (the
+// weights at each evaluation) and resume/ (run/checkpoint_store.h).
 #pragma once
 
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "tla_core/metrics/evaluation.h"
 #include "tla_core/nn/mlp.h"
@@ -26,17 +28,29 @@ class RunDirectory {
   void write_config(const std::string& yaml) const;
   // Writes (replaces) a text file of the run, e.g. final_evaluation.txt.
   void write_text(const std::string& name, const std::string& text) const;
-  // Appends a row to progress.csv; the first row of this RunDirectory replaces the file's rows.
-  void append_progress(const EvaluationResult& result, double wall_seconds);
-  // Appends a row to episodes.csv (every training and evaluation episode); as progress.csv.
-  void append_episode(const EpisodeSummary& episode);
   void save_weights(const Mlp& slow_actor, const Mlp& fast_actor, const Mlp& gate, const std::string& subdir) const;
   std::string weights_path(const std::string& subdir, const std::string& agent) const;
 
  private:
   std::string path_;
-  std::ofstream progress_;
-  std::ofstream episodes_;
+};
+
+// One CSV file of a run, written a row at a time and flushed after each row.
+class CsvFile {
+ public:
+  CsvFile(std::string path, std::string header);
+  // The first row this object writes replaces the file's rows: a new run in an old directory
+  // would otherwise splice two curves into one.
+  void append(const std::string& row);
+  // The file becomes the header and these rows (written durably); appends go on after them.
+  void rewrite(const std::vector<std::string>& rows);
+  // Flushes what was appended to the disk.
+  void sync();
+
+ private:
+  std::string path_;
+  std::string header_;
+  std::ofstream out_;
 };
 
 }  // namespace tla

@@ -15,6 +15,9 @@
 
 namespace tla {
 
+class ArchiveReader;
+class ArchiveWriter;
+
 struct SimConfig {
   std::uint64_t seed = 0;
   std::uint64_t total_steps = 0;
@@ -34,6 +37,14 @@ class SimDriver {
 
   // Resets and returns the first events (the first observation to act on is the last one).
   std::vector<SimEvent> start();
+  // At a checkpoint: the driver waits at the first observation of a training episode (so no env
+  // is mid-episode). Saves what resuming needs: the training env's random stream as it was
+  // before this episode's reset, the episode and step counters. Throws InvalidInput elsewhere.
+  void save(ArchiveWriter& out) const;
+  // On a driver just built from the same config, in place of start(): goes back to the saved
+  // point (the training env reset again from the saved stream, to the same start) and returns
+  // its observation to act on.
+  std::vector<SimEvent> resume(ArchiveReader& in);
   // Validates the action against the observation being acted on (episode, step, size, finite)
   // and steps. Throws InvalidInput and changes nothing if it is rejected.
   std::vector<SimEvent> on_action(const ExecutedAction& action);
@@ -65,6 +76,8 @@ class SimDriver {
   Observation train_current_;   // the training observation paused during an evaluation
   EpisodeMetrics train_metrics_;
   EpisodeMetrics eval_metrics_;
+  std::string train_reset_state_;  // the training env's random stream before its last reset
+  bool train_reset_seeded_ = false;  // that reset reseeded the stream (the run's first)
   DecisionBudget train_budget_;
   DecisionBudget eval_budget_;
 };

@@ -22,6 +22,9 @@ struct TrainConfig {
   std::uint64_t start_steps = 1000;
   std::uint64_t eval_frequency = 2500;
   int eval_episodes = 10;
+  // Training steps between the checkpoints a run resumes from (run/checkpoint_schedule.h):
+  // -1 at every evaluation (eval_frequency), 0 never.
+  int checkpoint_every = -1;
   int slow_period = 6;
   double energy_penalty = 1.0;
   double consistency_penalty = 1.0;
@@ -69,6 +72,8 @@ struct TrainConfig {
   int repeat_limit() const;
   int gate_choices() const;
   SimConfig sim_config() const;
+  // checkpoint_every resolved: training steps between checkpoints, 0 for none.
+  std::uint64_t checkpoint_period() const;
 };
 
 // Config file + overrides, resolved and validated: the one way nodes and the CLI load a config.

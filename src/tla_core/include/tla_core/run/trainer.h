@@ -9,8 +9,11 @@
 
 #include "tla_core/agents/actor_policy.h"
 #include "tla_core/metrics/evaluation.h"
+#include "tla_core/run/checkpoint_schedule.h"
+#include "tla_core/run/checkpoint_store.h"
 #include "tla_core/run/components.h"
 #include "tla_core/run/run_directory.h"
+#include "tla_core/run/run_recorder.h"
 #include "tla_core/run/sim_driver.h"
 #include "tla_core/run/train_config.h"
 #include "tla_core/tla/learner.h"
@@ -20,9 +23,9 @@ namespace tla {
 
 struct TrainResult {
   std::vector<EvaluationResult> evaluations;
-  std::vector<EpisodeSummary> episodes;  // training and evaluation, in order
+  std::vector<EpisodeSummary> episodes;  // training and evaluation, in order (a resumed run's too)
   LearnerStats learner;
-  double wall_seconds = 0.0;
+  double wall_seconds = 0.0;  // a resumed run's includes the time before its checkpoint
 };
 
 // The gate of a window: the gate policy's choice, or the algorithm's fixed one when it has no gate
@@ -37,8 +40,16 @@ void begin_window(Algorithm algorithm, TlaSwitch& tla_switch, const Observation&
 class Trainer {
  public:
   using Log = std::function<void(const std::string&)>;
-  // run_dir empty: write nothing.
+  // Called between the stages of each checkpoint write, with the checkpoint's step
+  // (CheckpointStore::StageHook), so a fault-injection test can end the process there.
+  using CheckpointHook = std::function<void(std::uint64_t step, const char* stage)>;
+  // run_dir empty: write nothing (and take no checkpoints).
   Trainer(const TrainConfig& config, const std::string& run_dir);
+  // Before run(): goes on from the run directory's newest whole checkpoint. Returns false, and
+  // the run starts from the beginning, if there is none. Logs the checkpoint it resumes from and
+  // each one it skipped. Throws InvalidInput if the checkpoint is of another configuration.
+  bool resume(const Log& log);
+  void set_checkpoint_hook(CheckpointHook hook) { checkpoint_hook_ = std::move(hook); }
   TrainResult run(const Log& log);
   // Acts with the weights saved in dir (slow.bin, fast.bin, gate.bin), e.g. for a run of 0 steps
   // that only evaluates. Throws InvalidInput for a missing file or a shape that does not match.
@@ -47,6 +58,8 @@ class Trainer {
 
  private:
   ExecutedAction act(const Observation& obs);
+  // At a checkpoint's observation (CheckpointSchedule): everything the run needs to go on.
+  void write_checkpoint(std::uint64_t step, double wall_seconds, const Log& log);
 
   TrainConfig config_;
   Algorithm algorithm_ = Algorithm::kTla;
@@ -59,6 +72,13 @@ class Trainer {
   std::unique_ptr<Policy> slow_policy_;
   std::unique_ptr<Policy> fast_policy_;
   std::unique_ptr<GateChooser> gate_policy_;
+  RunRecorder recorder_;
+  CheckpointSchedule schedule_;
+  std::unique_ptr<CheckpointStore> checkpoints_;
+  CheckpointHook checkpoint_hook_;
+  std::vector<SimEvent> resumed_events_;  // what resume() left to act on
+  bool resumed_ = false;
+  double wall_before_ = 0.0;  // wall seconds the run had taken at the checkpoint it resumed from
 };
 
 }  // namespace tla

@@ -17,6 +17,9 @@
 
 namespace tla {
 
+class ArchiveReader;
+class ArchiveWriter;
+
 struct LearnerConfig {
   Layers layers;  // which agents learn (and keep a replay buffer)
   // TempoRL: the gate learns repeat lengths 1..gate.choices from the RepetitionBuilder's
@@ -44,6 +47,9 @@ struct LearnerStats {
   // Wall time spent in the updates, summed: with a run's wall time it tells the learning from
   // everything around it.
   double update_seconds = 0.0;
+
+  void save(ArchiveWriter& out) const;
+  void restore(ArchiveReader& in);
 };
 
 // Where a span of a run went, for the logs: "21.25 ms per step: updates 20.18 ms each, the rest
@@ -83,6 +89,15 @@ class Learner {
   // optimiser state are not restored). Throws InvalidInput naming a shape that does not match.
   virtual void load(const Mlp& slow_actor, const Mlp& fast_actor, const Mlp& gate) = 0;
   std::uint64_t version() const { return stats().updates; }
+
+  // A checkpoint's part, taken between episodes (throws InvalidInput inside one): everything the
+  // learner needs to go on exactly as it would have, but the replay buffers' transitions, which
+  // the checkpoint store writes beside it from replay(). restore expects a learner just built
+  // from the same config, and throws InvalidInput naming what does not match.
+  virtual void save(ArchiveWriter& out) const = 0;
+  virtual void restore(ArchiveReader& in) = 0;
+  // The replay buffers a checkpoint holds, by name (none for the tabular agents).
+  virtual std::vector<NamedBuffer> replay() { return {}; }
   // Through which version each network above stays as it is now (each >= version()), so that
   // the graph sends a network again only once an update may have changed it. By default every
   // update may change every network.
@@ -99,6 +114,8 @@ class RecordSequence {
   // Throws InvalidInput naming the field if the record does not follow the last accepted one.
   void check(const StepRecord& record) const;
   void accept(const StepRecord& record);
+  void save(ArchiveWriter& out) const;
+  void restore(ArchiveReader& in);
 
  private:
   bool has_last_ = false;
@@ -136,6 +153,10 @@ class TlaLearner final : public Learner {
   const ReplayBuffer& slow_buffer() const { return slow_buffer_; }
   const ReplayBuffer& fast_buffer() const { return fast_buffer_; }
   const ReplayBuffer& gate_buffer() const { return gate_buffer_; }
+  void save(ArchiveWriter& out) const override;
+  void restore(ArchiveReader& in) override;
+  // The buffers of the agents that learn.
+  std::vector<NamedBuffer> replay() override;
 
  private:
   void validate(const StepRecord& record) const;

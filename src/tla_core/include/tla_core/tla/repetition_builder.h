@@ -20,6 +20,8 @@ class RepetitionBuilder {
   void check(const StepRecord& record) const;
   // Records must arrive in step order (check() first).
   std::vector<LearningTransition> add(const StepRecord& record);
+  // No repetition in progress: the last record ended an episode (or none came yet).
+  bool idle() const { return !active_; }
 
  private:
   void flush(bool terminal, std::vector<LearningTransition>& out);

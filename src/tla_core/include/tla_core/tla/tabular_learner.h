@@ -35,6 +35,8 @@ class TabularLearner final : public Learner {
   const Mlp& gate_network() const override { return gate_; }
   void count_rejected() override { ++stats_.rejected; }
   void load(const Mlp& slow_actor, const Mlp& fast_actor, const Mlp& gate) override;
+  void save(ArchiveWriter& out) const override;
+  void restore(ArchiveReader& in) override;
 
  private:
   void validate(const StepRecord& record) const;

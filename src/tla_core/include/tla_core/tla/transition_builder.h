@@ -43,6 +43,8 @@ class TransitionBuilder {
   BuiltTransitions add(const StepRecord& record);
   // Forgets an unfinished window (after a gap in the record stream).
   void drop_window() { window_.active = false; }
+  // No window in progress: the last record ended an episode (or none came yet).
+  bool idle() const { return !window_.active; }
 
  private:
   struct Window {

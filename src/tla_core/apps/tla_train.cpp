@@ -3,8 +3,6 @@
 // Evaluation of a finished run: tla_train --eval-only runs/pendulum [--episodes 100]
 // A run that was stopped goes on from its newest checkpoint: tla_train --resume runs/pendulum
 #include <CLI/CLI.hpp>
-#include <signal.h>
-#include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -13,6 +11,7 @@
 
 #include "tla_core/common/error.h"
 #include "tla_core/common/process.h"
+#include "tla_core/run/crash_point.h"
 #include "tla_core/run/trainer.h"
 
 namespace {
@@ -45,24 +44,6 @@ void print_result(const tla::TrainConfig& config, const tla::TrainResult& result
   }
   std::cout << "wall time " << result.wall_seconds << " s, " << tla::format_step_time(result.learner, result.wall_seconds)
             << "; results in " << run_dir << std::endl;
-}
-
-// --crash-at checkpoint:N:STAGE: the process kills itself (SIGKILL, as a crash would end it)
-// inside the write of the checkpoint at step N, after STAGE ("replay" or "state").
-tla::Trainer::CheckpointHook crash_hook(const std::string& spec) {
-  unsigned long long step = 0;
-  char stage[16] = {0};
-  if (std::sscanf(spec.c_str(), "checkpoint:%llu:%15s", &step, stage) != 2 ||
-      (std::string(stage) != "replay" && std::string(stage) != "state")) {
-    throw tla::InvalidInput("--crash-at: expected checkpoint:<step>:replay or checkpoint:<step>:state, got '" + spec + "'");
-  }
-  const std::string at(stage);
-  return [step, at](std::uint64_t checkpoint_step, const char* done) {
-    if (checkpoint_step == step && at == done) {
-      std::fflush(stdout);
-      ::kill(::getpid(), SIGKILL);
-    }
-  };
 }
 
 }  // namespace
@@ -110,7 +91,7 @@ int main(int argc, char** argv) {
       std::cout << "tla_train: resuming " << resume_dir << " (" << config.env << " algo " << config.algo << " seed "
                 << config.seed << ", " << config.steps << " steps)" << std::endl;
       tla::Trainer trainer(config, resume_dir);
-      if (!crash_at.empty()) trainer.set_checkpoint_hook(crash_hook(crash_at));
+      if (!crash_at.empty()) trainer.set_checkpoint_hook(tla::crash_point(crash_at));
       trainer.resume(log);
       const tla::TrainResult result = trainer.run(log);
       print_result(config, result, resume_dir);
@@ -134,7 +115,7 @@ int main(int argc, char** argv) {
               << config.steps << " steps, config " << (config_file.empty() ? "(defaults)" : config_file)
               << ", run dir " << run_dir << std::endl;
     tla::Trainer trainer(config, run_dir);
-    if (!crash_at.empty()) trainer.set_checkpoint_hook(crash_hook(crash_at));
+    if (!crash_at.empty()) trainer.set_checkpoint_hook(tla::crash_point(crash_at));
     const tla::TrainResult result = trainer.run(log);
     print_result(config, result, run_dir);
   } catch (const tla::InvalidInput& e) {

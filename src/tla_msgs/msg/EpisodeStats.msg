@@ -12,3 +12,4 @@ float64 jerk               # mean abs action change per step (per dim, averaged)
 uint64 macs
 bool terminal
 bool truncated
+uint32 generation       # the observation's (Observation.generation)

@@ -15,3 +15,6 @@ uint64 slow_version
 uint64 fast_version
 uint64 gate_version
 int64 policy_lag        # learner version minus the version that produced the last transition
+uint64 checkpoint_step  # training step of the newest checkpoint written (0: none yet)
+uint32 generation
+bool run_complete       # the final evaluation is recorded and the run's files are written

@@ -16,3 +16,5 @@ bool act               # the policies act on this observation (false when the ep
                        # or while the sim runs an evaluation before continuing from here)
 uint64 total_steps     # training env steps taken in the run so far
 uint64 weights_version # sync mode: policies act only with weights current at this version
+uint32 generation      # times the run has gone back to a checkpoint (a node restarted); a node
+                       # drops what it holds of an older generation and ignores its messages

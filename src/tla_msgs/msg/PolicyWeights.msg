@@ -8,3 +8,5 @@ uint32[] layer_sizes    # e.g. [3, 400, 300, 1]
 string output           # "tanh" (scaled by output_scale) or "linear"
 float32 output_scale
 float32[] parameters    # per layer: weights (out x in, column-major) then biases
+uint32 generation       # the learner's (Observation.generation): weights of a newer generation
+                        # replace any version held, those of an older one are ignored

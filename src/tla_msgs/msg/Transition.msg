@@ -16,3 +16,4 @@ bool truncated
 uint64 slow_version
 uint64 fast_version
 uint64 gate_version
+uint32 generation      # the observation's (Observation.generation)

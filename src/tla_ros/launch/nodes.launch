@@ -9,6 +9,17 @@
   <arg name="weights_dir" default=""/>
   <arg name="wait_for_learner" default="true"/>
   <arg name="worker_threads" default="4"/>
+  <arg name="respawn" default="false" doc="restart the learner if it dies (one process per node only)"/>
+  <arg name="respawn_learner" value="$(eval respawn and not nodelet)"/>
+
+  <!-- Set at each launch, not kept from an earlier run on the same master: a learner that
+       roslaunch restarts finds its count of starts raised, and goes on from a checkpoint. -->
+  <param name="run_complete" value="false"/>
+  <param name="learner/incarnation" value="0"/>
+  <!-- Who publishes each topic (tla_ros/topic_owners.h): in one manager every nodelet publishes
+       under the manager's caller id. Set at each launch, so an earlier launch's stays no longer. -->
+  <rosparam if="$(arg nodelet)" param="publishers">{sim: manager, slow_policy: manager, fast_policy: manager, switch: manager, learner: manager}</rosparam>
+  <rosparam unless="$(arg nodelet)" param="publishers">{sim: sim, slow_policy: slow_policy, fast_policy: fast_policy, switch: switch, learner: learner}</rosparam>
 
   <!-- One manager for the whole graph; each nodelet's callbacks still run one at a time. -->
   <node if="$(arg nodelet)" name="manager" pkg="nodelet" type="nodelet" args="manager" output="screen"
@@ -20,7 +31,8 @@
   <arg name="kind" value="node" unless="$(arg nodelet)"/>
   <include file="$(find tla_ros)/launch/one_node.launch">
     <arg name="name" value="learner"/> <arg name="class" value="LearnerNodelet"/> <arg name="kind" value="$(arg kind)"/>
-    <arg name="required" value="$(arg required)"/>
+    <arg name="required" value="$(eval required and not respawn_learner)"/>
+    <arg name="respawn" value="$(arg respawn_learner)"/>
     <arg name="param_name" value="weights_dir"/> <arg name="param_value" value="$(arg weights_dir)"/>
   </include>
   <include file="$(find tla_ros)/launch/one_node.launch">

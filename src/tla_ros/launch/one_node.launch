@@ -5,6 +5,7 @@
   <arg name="class"/>
   <arg name="kind"/>
   <arg name="required" default="true"/>
+  <arg name="respawn" default="false"/>
   <arg name="param_name" default=""/>
   <arg name="param_value" default=""/>
   <arg name="is_nodelet" value="$(eval kind == 'nodelet')"/>
@@ -14,7 +15,7 @@
     <param if="$(eval param_name != '')" name="$(arg param_name)" value="$(arg param_value)"/>
   </node>
   <node unless="$(arg is_nodelet)" name="$(arg name)" pkg="tla_ros" type="$(arg name)" output="screen"
-        required="$(arg required)">
+        required="$(arg required)" respawn="$(arg respawn)" respawn_delay="1">
     <param if="$(eval param_name != '')" name="$(arg param_name)" value="$(arg param_value)"/>
   </node>
 </launch>

@@ -12,6 +12,9 @@
   <arg name="ns" default="tla" doc="namespace of the actor group"/>
   <arg name="required" default="true" doc="end the launch when a node of the graph stops"/>
   <arg name="nodelet" default="true" doc="run the graph in one nodelet manager (zero-copy messages); false: one process per node"/>
+  <arg name="resume" default="false" doc="go on from the run directory's newest checkpoint (a run without one starts from the beginning)"/>
+  <arg name="respawn" default="true" doc="with nodelet:=false: restart the learner if it dies; it goes on from the newest checkpoint"/>
+  <arg name="stall_timeout" default="5.0" doc="seconds a node waits for its next input before it warns (the sim then sends its observation again)"/>
 
   <group ns="$(arg ns)">
     <param name="config_file" value="$(arg config_file)"/>
@@ -21,6 +24,8 @@
     <param name="steps" type="str" value="$(arg steps)"/>
     <param name="config_overrides" type="str" value="$(arg overrides)"/>
     <param name="run_dir" value="$(arg run_dir)"/>
+    <param name="resume" value="$(arg resume)"/>
+    <param name="stall_timeout" value="$(arg stall_timeout)"/>
     <!-- the nodes the sim waits for before the first observation -->
     <param name="ready_nodes" value="slow_policy fast_policy switch learner recorder" if="$(arg record)"/>
     <param name="ready_nodes" value="slow_policy fast_policy switch learner" unless="$(arg record)"/>
@@ -29,6 +34,7 @@
       <arg name="nodelet" value="$(arg nodelet)"/>
       <arg name="required" value="$(arg required)"/>
       <arg name="record" value="$(arg record)"/>
+      <arg name="respawn" value="$(arg respawn)"/>
     </include>
   </group>
 </launch>

@@ -4,9 +4,9 @@
 
 namespace tla_ros {
 
-WeightsCache::WeightsCache(ros::NodeHandle& nh, const std::string& topic, tla::Mlp shape,
+WeightsCache::WeightsCache(ros::NodeHandle& nh, const std::string& topic, tla::Mlp shape, NodeHealth& health,
                            std::function<void()> on_update)
-    : network_(std::move(shape)), on_update_(std::move(on_update)) {
+    : network_(std::move(shape)), topic_(topic), health_(health), on_update_(std::move(on_update)) {
   subscriber_ = nh.subscribe(topic, 10, &WeightsCache::on_weights, this, ros::TransportHints().tcpNoDelay());
 }
 
@@ -19,17 +19,27 @@ const tla::Mlp& WeightsCache::network() {
   return network_;
 }
 
-void WeightsCache::on_weights(const tla_msgs::PolicyWeights::ConstPtr& msg) {
-  if (received_ && msg->version < version_) return;  // older than what we hold
+void WeightsCache::on_weights(const ros::MessageEvent<const tla_msgs::PolicyWeights>& event) {
+  if (!health_.from_owner(event, Owner::kLearner, topic_.c_str())) return;
+  const tla_msgs::PolicyWeights::ConstPtr msg = event.getMessage();
+  // Older than what we hold: of an earlier generation, or an earlier version of this one. A newer
+  // generation replaces any version (the learner went back to a checkpoint).
+  const bool newer_generation = !received_ || msg->generation > generation_;
+  if (!newer_generation && (msg->generation < generation_ || msg->version < version_)) {
+    health_.count_duplicate();
+    return;
+  }
   try {
     check_weights(*msg, network_);
   } catch (const std::exception& e) {
+    health_.count_malformed();
     ROS_ERROR("rejected weights for '%s' version %lu: %s; keeping version %lu", msg->agent.c_str(),
               static_cast<unsigned long>(msg->version), e.what(), static_cast<unsigned long>(version_));
     return;
   }
   pending_ = msg;
   received_ = true;
+  generation_ = msg->generation;
   version_ = msg->version;
   valid_through_ = current_through(*msg);
   if (on_update_) on_update_();

@@ -88,6 +88,7 @@ void SimDriver::save(ArchiveWriter& out) const {
   out.u64(current_.episode);
   out.u64(next_episode_);  // past the evaluation's episodes when one ran at this step
   out.u64(total_steps_);
+  out.u64(episodes_ended_);
 }
 
 std::vector<SimEvent> SimDriver::resume(ArchiveReader& in) {
@@ -98,6 +99,7 @@ std::vector<SimEvent> SimDriver::resume(ArchiveReader& in) {
   const std::uint64_t episode = in.u64();
   const std::uint64_t next_episode = in.u64();
   const std::uint64_t total_steps = in.u64();
+  const std::uint64_t episodes_ended = in.u64();
   if (next_episode <= episode) in.fail("sim: the next episode comes before the current one");
   if (!seeded) {
     try {
@@ -109,6 +111,7 @@ std::vector<SimEvent> SimDriver::resume(ArchiveReader& in) {
   started_ = !seeded;  // begin_train_episode reseeds for the run's first episode only
   next_episode_ = episode;
   total_steps_ = total_steps;
+  episodes_ended_ = episodes_ended;
   begin_train_episode();
   next_episode_ = next_episode;
   std::vector<SimEvent> out;
@@ -157,6 +160,7 @@ std::vector<SimEvent> SimDriver::on_action(const ExecutedAction& action) {
     summary.terminal = next.terminal;
     summary.truncated = next.truncated;
     out.emplace_back(summary);
+    ++episodes_ended_;
   }
 
   if (evaluating_) {

@@ -1,5 +1,6 @@
-// The latest weights a policy node received for one agent, with their version; sync mode
-// lets a node act only once it holds weights current at the version an observation asks for.
+// The latest weights a policy node received for one agent, with their version and generation;
+// sync mode lets a node act only once it holds weights current at the version an observation
+// asks for. Only the learner's messages count (tla_ros/topic_owners.h).
 #pragma once
 
 #include <ros/ros.h>
@@ -9,30 +10,39 @@
 #include <string>
 
 #include "tla_core/nn/mlp.h"
+#include "tla_ros/node_health.h"
 
 namespace tla_ros {
 
 class WeightsCache {
  public:
   // Subscribes to <topic>; on_update runs after each accepted message.
-  WeightsCache(ros::NodeHandle& nh, const std::string& topic, tla::Mlp shape, std::function<void()> on_update);
+  WeightsCache(ros::NodeHandle& nh, const std::string& topic, tla::Mlp shape, NodeHealth& health,
+               std::function<void()> on_update);
   // The learner sends a network again only once an update may have changed it, so the weights
   // held may be older than `version` and still current for it (PolicyWeights.valid_through).
-  bool ready_for(std::uint64_t version) const { return received_ && version <= valid_through_; }
+  // Weights of another generation are current for none of its versions.
+  bool ready_for(std::uint32_t generation, std::uint64_t version) const {
+    return received_ && generation == generation_ && version <= valid_through_;
+  }
   // The latest accepted weights. They are copied into the network here, on the first call after
   // they arrive, not on arrival: a node may hold a newer message before it acts again (a
   // subscriber joining mid-run, or weights published from elsewhere).
   const tla::Mlp& network();
   std::uint64_t version() const { return version_; }
+  std::uint32_t generation() const { return generation_; }
 
  private:
-  void on_weights(const tla_msgs::PolicyWeights::ConstPtr& msg);
+  void on_weights(const ros::MessageEvent<const tla_msgs::PolicyWeights>& event);
 
   tla::Mlp network_;
   tla_msgs::PolicyWeights::ConstPtr pending_;  // accepted (checked), not yet in network_
   bool received_ = false;
   std::uint64_t version_ = 0;
   std::uint64_t valid_through_ = 0;
+  std::uint32_t generation_ = 0;
+  std::string topic_;
+  NodeHealth& health_;
   std::function<void()> on_update_;
   ros::Subscriber subscriber_;
 };

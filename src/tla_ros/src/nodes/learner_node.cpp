@@ -3,34 +3,46 @@
 // goes out when a policy may act with it at the observation the graph waits at (it watches
 // /tla/observation; each new subscriber gets the latest, tla_ros/latest_publisher.h). It
 // publishes its progress on /tla/learner/status. It collects the evaluations from
-// /tla/episode into the run directory (progress.csv, checkpoints, final weights) and ends the run
-// after the final evaluation.
-// With evaluate_only it loads a run directory's weights instead of learning.
+// /tla/episode into the run directory (the CSV files, weights at each evaluation, final weights)
+// and reports the run complete after the final evaluation. It writes the checkpoints the run
+// resumes from, with the sim's part of each (/tla/sim/checkpoint, run/checkpoint_assembly.h).
+// Started with resume (train.launch resume:=true), or restarted by roslaunch after it died, it
+// goes on from the newest checkpoint and sends the sim back to it (/tla/sim/resume) in a new
+// generation. With weights_dir it evaluates a run directory's weights instead of learning.
 #include <tla_msgs/EpisodeStats.h>
 #include <tla_msgs/LearnerStatus.h>
 #include <tla_msgs/Observation.h>
 #include <tla_msgs/PolicyWeights.h>
+#include <tla_msgs/SimState.h>
 #include <tla_msgs/Transition.h>
 
 #include <cstdio>
 #include <cstdlib>
+#include <deque>
 #include <iterator>
 #include <limits>
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
+#include <tuple>
 #include <vector>
 
+#include "tla_core/common/error.h"
 #include "tla_core/common/worker_thread.h"
+#include "tla_core/run/checkpoint_assembly.h"
+#include "tla_core/run/checkpoint_store.h"
+#include "tla_core/run/components.h"
+#include "tla_core/run/crash_point.h"
 #include "tla_core/run/run_directory.h"
 #include "tla_core/run/run_recorder.h"
-#include "tla_core/run/components.h"
+#include "tla_core/run/run_state.h"
 #include "tla_core/tla/learner.h"
 #include "tla_core/tla/network_use.h"
 #include "tla_ros/conversions.h"
 #include "tla_ros/latest_publisher.h"
-#include "tla_core/common/error.h"
 #include "tla_ros/node_config.h"
+#include "tla_ros/node_health.h"
 
 namespace tla_ros {
 
@@ -38,7 +50,9 @@ class LearnerNode {
  public:
   LearnerNode(ros::NodeHandle& nh, ros::NodeHandle& private_nh)
       : config_(load_node_config(nh)),
+        health_(nh, "learner"),
         learner_(tla::make_learner(config_.train)),
+        assembly_(config_.train.checkpoint_period(), config_.train.steps),
         algorithm_(tla::algorithm_from_string(config_.train.algo)),
         nh_(nh) {
     in_manager_ = ros::this_node::getName() != private_nh.getNamespace();
@@ -52,9 +66,27 @@ class LearnerNode {
     fast_pub_.advertise(nh, "weights/fast", 1);
     gate_pub_.advertise(nh, "weights/gate", 1);
     status_pub_ = nh.advertise<tla_msgs::LearnerStatus>("learner/status", 10);
-    if (weights_dir_.empty()) {
+    // Each start of this node counts (roslaunch keeps the parameter when it restarts the node):
+    // a restart goes on from the newest checkpoint, in the next generation of the run.
+    int incarnation = 0;
+    private_nh.param("incarnation", incarnation, 0);
+    private_nh.setParam("incarnation", incarnation + 1);
+    generation_ = static_cast<std::uint32_t>(incarnation);
+    health_.set_generation(generation_);
+    bool resume = false;
+    nh.param("resume", resume, false);
+    std::string crash_at;  // fault injection for the tests (run/crash_point.h)
+    private_nh.param<std::string>("crash_at", crash_at, "");
+    if (!crash_at.empty()) crash_hook_ = tla::crash_point(crash_at);
+    nh.param("run_complete", run_complete_, false);
+    if (weights_dir_.empty() && run_complete_) {
+      ROS_INFO("learner: the run in %s is complete; nothing to do", config_.run_dir.c_str());
+    } else if (weights_dir_.empty()) {
       run_dir_->write_config(config_.train.to_yaml());
-      publish_weights(learner_->slow_actor(), learner_->fast_actor(), learner_->gate_network(), 0,
+      checkpoints_ = std::make_unique<tla::CheckpointStore>(config_.run_dir);
+      resume_pub_ = nh.advertise<tla_msgs::SimState>("sim/resume", 1, true);
+      if (resume || incarnation > 0) go_back_to_checkpoint();
+      publish_weights(learner_->slow_actor(), learner_->fast_actor(), learner_->gate_network(), learner_->version(),
                       learner_->valid_through(), kEveryNetwork, true);
       // Queue without limit: in sync mode a dropped transition, or an observation the learner
       // must send weights for, would stall the graph.
@@ -62,6 +94,7 @@ class LearnerNode {
                                      ros::TransportHints().tcpNoDelay());
       observation_sub_ = nh.subscribe("observation", 0, &LearnerNode::on_observation, this,
                                       ros::TransportHints().tcpNoDelay());
+      sim_part_sub_ = nh.subscribe("sim/checkpoint", 10, &LearnerNode::on_sim_part, this);
     } else {
       const std::string dir = weights_dir_;
       // Nothing updates these: they stay current through every version.
@@ -80,6 +113,33 @@ class LearnerNode {
 
  private:
   static constexpr tla::NetworkUse kEveryNetwork{true, true, true};
+
+  // Resuming: the learner and the run's files as they were at the newest whole checkpoint, and
+  // the sim sent back there (or to the start, if there is none).
+  void go_back_to_checkpoint() {
+    const auto log = [](const std::string& line) { ROS_WARN("learner: %s", line.c_str()); };
+    const std::optional<tla::Checkpoint> checkpoint = checkpoints_->load_latest(log);
+    tla_msgs::SimState point;
+    point.generation = generation_;
+    if (checkpoint) {
+      const std::string source = checkpoints_->directory() + "/step_" + std::to_string(checkpoint->step) + "/state.bin";
+      const tla::RunStateHeader header =
+          tla::restore_run_state(checkpoint->state, source, config_.train.to_yaml(), *learner_, *recorder_);
+      checkpoints_->restore_replay(*checkpoint, learner_->replay());
+      assembly_.resumed_at(header.step);
+      wall_before_ = header.wall_seconds;
+      point.total_steps = header.step;
+      point.episodes = recorder_->episodes().size();
+      point.state.assign(header.sim_state.begin(), header.sim_state.end());
+      ROS_INFO("learner: generation %u goes on from %s (%lu training steps, %zu evaluations)", generation_,
+               source.c_str(), static_cast<unsigned long>(header.step), recorder_->evaluations().size());
+    } else {
+      ROS_INFO("learner: generation %u: no checkpoint in %s, the run starts from the beginning", generation_,
+               checkpoints_->directory().c_str());
+    }
+    for (const auto& episode : recorder_->episodes()) recorded_episodes_.insert(episode.episode);
+    resume_pub_.publish(point);
+  }
 
   // Sends each wanted network whose last message has run out (or every one, with `all`),
   // stamped with the version through which it stays current.
@@ -103,7 +163,10 @@ class LearnerNode {
     add(wanted.gate, gate, "gate", through.gate, sent_through_.gate, gate_pub_);
     // Copying a network into its message is bound by writing 480 KB (Pendulum's actor) to memory
     // that is not in cache, about 4.5 GB/s a core here: with two or more due, the copier writes one.
-    const auto copy = [version](Due& d) { d.msg = to_msg(d.network, d.agent, version, d.through); };
+    const auto copy = [this, version](Due& d) {
+      d.msg = to_msg(d.network, d.agent, version, d.through);
+      d.msg.generation = generation_;
+    };
     if (due.size() > 1) {
       copier_.run_beside([&] { copy(due.back()); }, [&] {
         for (std::size_t i = 0; i + 1 < due.size(); ++i) copy(due[i]);
@@ -117,16 +180,40 @@ class LearnerNode {
     }
   }
 
-  void on_transition(const tla_msgs::Transition::ConstPtr& msg) {
+  void on_transition(const ros::MessageEvent<const tla_msgs::Transition>& event) {
+    if (!health_.from_owner(event, Owner::kSwitch, "transition")) return;
+    const tla_msgs::Transition::ConstPtr msg = event.getMessage();
+    if (msg->generation != generation_) {
+      health_.count_duplicate();  // of the run before it went back to a checkpoint
+      return;
+    }
+    if (assembly_.holds(msg->total_step)) {
+      held_.push_back(msg);
+      return;
+    }
+    learn(*msg);
+  }
+
+  void learn(const tla_msgs::Transition& msg_ref) {
+    const tla_msgs::Transition* msg = &msg_ref;
+    // Training step t's transition is the t-th: one below the count learned is a repeat.
+    if (msg->total_step < learner_->stats().transitions) {
+      health_.count_duplicate();
+      return;
+    }
     const std::uint64_t before = learner_->version();
+    tla::StepRecord record;
     try {
-      learner_->observe(from_msg(*msg));
+      record = from_msg(*msg);
+      learner_->observe(record);
     } catch (const std::exception& e) {
       learner_->count_rejected();
+      health_.count_malformed();
       ROS_ERROR("learner: rejected transition (episode %lu step %u total_step %lu): %s",
                 static_cast<unsigned long>(msg->episode), msg->step, static_cast<unsigned long>(msg->total_step), e.what());
       return;
     }
+    assembly_.learned(record);
     last_transition_version_ = msg->gate_version;
     last_step_ = StepSeen{msg->episode, static_cast<int>(msg->step), msg->gate != 0};
     if (learner_->version() == before) return;
@@ -137,19 +224,80 @@ class LearnerNode {
       wanted_.erase(wanted_.begin());
     }
     send_current(wanted);
+    try_checkpoint();
   }
+
+  void on_sim_part(const ros::MessageEvent<const tla_msgs::SimState>& event) {
+    if (!health_.from_owner(event, Owner::kSim, "sim/checkpoint")) return;
+    const tla_msgs::SimState& msg = *event.getMessage();
+    if (msg.generation != generation_) {
+      health_.count_duplicate();
+      return;
+    }
+    assembly_.add_sim_part(msg.total_steps, msg.episodes, std::string(msg.state.begin(), msg.state.end()));
+    try_checkpoint();
+  }
+
+  // Writes the pending checkpoint once its parts are in, then learns the transitions that waited.
+  void try_checkpoint() {
+    if (!assembly_.pending()) return;
+    const auto complete = assembly_.complete(recorder_->episodes().size());
+    if (!complete) {
+      health_.wait_for(assembly_.missing(recorder_->episodes().size()), Owner::kSim);
+      return;
+    }
+    health_.stop_waiting();
+    const auto started = ros::SteadyTime::now();
+    const std::uint64_t step = complete->step;
+    try {
+      const std::string state = tla::save_run_state(
+          tla::RunStateHeader{config_.train.to_yaml(), step, run_seconds(), complete->sim_state}, *learner_, *recorder_);
+      recorder_->sync();
+      tla::CheckpointStore::StageHook hook;
+      if (crash_hook_) hook = [this, step](const char* stage) { crash_hook_(step, stage); };
+      checkpoints_->write(step, state, learner_->replay(), hook);
+      checkpoint_step_ = step;
+      ROS_INFO("learner: checkpoint at %lu steps: %s/step_%lu in %.2f s", static_cast<unsigned long>(step),
+               checkpoints_->directory().c_str(), static_cast<unsigned long>(step),
+               (ros::SteadyTime::now() - started).toSec());
+    } catch (const std::exception& e) {
+      // The run goes on; the previous checkpoint stays the one to resume from.
+      ROS_ERROR("learner: could not write the checkpoint at %lu steps: %s", static_cast<unsigned long>(step), e.what());
+    }
+    assembly_.written();
+    while (!held_.empty() && !assembly_.holds(held_.front()->total_step)) {
+      const tla_msgs::Transition::ConstPtr next = held_.front();
+      held_.pop_front();
+      learn(*next);
+    }
+  }
+
+  double run_seconds() const { return wall_before_ + (ros::SteadyTime::now() - started_).toSec(); }
 
   // The policies act on an observation with weights current at its weights_version. Most steps
   // repeat an action and need none (Pendulum's TLA: a window of 6 steps, the fast layer mostly
   // closed), so the learner sends a network an update changed only for an observation that may
   // act with it: at once if the learner has made that version, else after the update that makes it.
-  void on_observation(const tla_msgs::Observation::ConstPtr& msg) {
-    const std::optional<tla::Observation> obs = accepted_observation(*msg, config_.state_dim, "learner");
-    if (!obs) return;
+  void on_observation(const ros::MessageEvent<const tla_msgs::Observation>& event) {
+    if (!health_.from_owner(event, Owner::kSim, "observation")) return;
+    const tla_msgs::Observation& msg = *event.getMessage();
+    if (msg.generation != generation_) return;
+    const std::optional<tla::Observation> obs = accepted_observation(msg, config_.state_dim, "learner");
+    if (!obs) {
+      health_.count_malformed();
+      return;
+    }
+    // The sim sends an observation again after a stall: a network message may have been lost.
+    // (The observation an evaluation interrupts comes twice, first not to act on: no repeat.)
+    const ObservationKey key{msg.episode, msg.step, static_cast<bool>(msg.act)};
+    const bool repeat = last_observation_ == key;
+    last_observation_ = key;
     const tla::NetworkUse use = tla::networks_used_at(algorithm_, config_.train.slow_period, *obs, window_open(*obs));
     if (!use.any()) return;
     if (obs->weights_version <= learner_->version()) {
-      send_current(use);
+      if (repeat) health_.count_resent();
+      publish_weights(learner_->slow_actor(), learner_->fast_actor(), learner_->gate_network(), learner_->version(),
+                      learner_->valid_through(), use, repeat);
       return;
     }
     wanted_[obs->weights_version] |= use;
@@ -173,10 +321,17 @@ class LearnerNode {
                     learner_->valid_through(), wanted, false);
   }
 
-  void on_episode(const tla_msgs::EpisodeStats::ConstPtr& msg) {
-    const tla::EpisodeSummary episode = from_msg(*msg);
-    const double wall = (ros::SteadyTime::now() - started_).toSec();
-    if (!recorder_->add(episode, wall)) return;
+  void on_episode(const ros::MessageEvent<const tla_msgs::EpisodeStats>& event) {
+    if (!health_.from_owner(event, Owner::kSim, "episode")) return;
+    const tla_msgs::EpisodeStats& msg = *event.getMessage();
+    if (msg.generation != generation_ || run_complete_ || !recorded_episodes_.insert(msg.episode).second) {
+      health_.count_duplicate();  // sent again by the sim, or of the run before a rewind
+      return;
+    }
+    const tla::EpisodeSummary episode = from_msg(msg);
+    const bool evaluated = recorder_->add(episode, run_seconds());
+    if (weights_dir_.empty()) try_checkpoint();
+    if (!evaluated) return;
     const tla::EvaluationResult& eval = recorder_->last_evaluation();
     ROS_INFO("learner: evaluation at %lu steps: return %.2f (std %.2f), decisions %.1f, fast steps %.1f",
              static_cast<unsigned long>(eval.total_steps), eval.return_mean, eval.return_std, eval.decisions,
@@ -197,7 +352,7 @@ class LearnerNode {
   }
 
   void finish(const std::string& label, const tla::EvaluationResult& eval) {
-    const double wall = (ros::SteadyTime::now() - started_).toSec();
+    const double wall = run_seconds();
     const std::string table = tla::format_table({label}, {eval});
     ROS_INFO("learner: final evaluation (%d episodes):\n%s", eval.episodes, table.c_str());
     if (weights_dir_.empty()) {
@@ -207,6 +362,11 @@ class LearnerNode {
                static_cast<unsigned long>(stats.transitions), wall, split.c_str(), config_.run_dir.c_str());
     }
     run_dir_->write_text(weights_dir_.empty() ? "final_evaluation.txt" : "evaluation.txt", table);
+    // A restarted learner finds the run complete and leaves it so; the sim ends the launch once
+    // the status says so (one process per node), or this node ends the manager (below).
+    run_complete_ = true;
+    if (weights_dir_.empty()) nh_.setParam("run_complete", true);
+    publish_status();
     // End the run a moment later, not inside this callback: the other nodes (the recorder closing
     // its bag) still handle this last episode, in a nodelet manager on the same thread after us.
     // In a manager the process ends at once (below), dropping what its publishers still queue for
@@ -215,22 +375,21 @@ class LearnerNode {
     shutdown_timer_ = nh_.createWallTimer(ros::WallDuration(delay), [this](const ros::WallTimerEvent&) { end_run(); }, true);
   }
 
-  // A node process shuts ROS down and exits. In a nodelet manager the learner ends the manager
-  // itself: everything of the run is on disk by now (rows and weights are written as they come,
-  // the recorder has closed its bag), and the manager's own teardown of its nodelets at exit
-  // crashes in the nodelet library.
+  // In a nodelet manager the learner ends the manager itself: everything of the run is on disk
+  // by now (rows and weights are written as they come, the recorder has closed its bag), and the
+  // manager's own teardown of its nodelets at exit crashes in the nodelet library. A node process
+  // stays: roslaunch would restart it (respawn); the sim ends the launch.
   void end_run() {
-    if (!in_manager_) {
-      ros::shutdown();
-      return;
-    }
+    if (!in_manager_) return;
     ROS_INFO("learner: run complete, ending the nodelet manager");
     std::fflush(stdout);
     std::fflush(stderr);
     std::_Exit(0);
   }
 
-  void on_status_timer(const ros::WallTimerEvent&) {
+  void on_status_timer(const ros::WallTimerEvent&) { publish_status(); }
+
+  void publish_status() {
     const tla::LearnerStats& stats = learner_->stats();
     const double wall = (ros::SteadyTime::now() - started_).toSec();
     const double rate = (static_cast<double>(stats.updates) - last_updates_) / std::max(1e-9, wall - last_wall_);
@@ -252,8 +411,11 @@ class LearnerNode {
     status.updates_per_second = rate;
     status.slow_version = status.fast_version = status.gate_version = learner_->version();
     status.policy_lag = static_cast<std::int64_t>(learner_->version()) - static_cast<std::int64_t>(last_transition_version_);
+    status.checkpoint_step = checkpoint_step_;
+    status.generation = generation_;
+    status.run_complete = run_complete_;
     publish_shared(status_pub_, status);
-    if (weights_dir_.empty() && wall - last_log_.wall >= 10.0) {
+    if (weights_dir_.empty() && !run_complete_ && wall - last_log_.wall >= 10.0) {
       const double steps_per_s = static_cast<double>(stats.transitions) / std::max(wall, 1e-9);
       const double remaining = static_cast<double>(config_.train.steps) - static_cast<double>(stats.transitions);
       // Since the last line: the learner's share of the time, and the graph's.
@@ -268,7 +430,21 @@ class LearnerNode {
   }
 
   NodeConfig config_;
+  NodeHealth health_;
   std::unique_ptr<tla::Learner> learner_;
+  tla::CheckpointAssembly assembly_;
+  std::unique_ptr<tla::CheckpointStore> checkpoints_;
+  tla::CheckpointStageHook crash_hook_;
+  std::deque<tla_msgs::Transition::ConstPtr> held_;  // waiting for the pending checkpoint
+  std::set<std::uint64_t> recorded_episodes_;          // ids, so a repeat is recorded once
+  std::uint32_t generation_ = 0;
+  std::uint64_t checkpoint_step_ = 0;
+  bool run_complete_ = false;
+  double wall_before_ = 0.0;  // the run's wall seconds at the checkpoint it went on from
+  using ObservationKey = std::tuple<std::uint64_t, std::uint32_t, bool>;  // episode, step, act
+  std::optional<ObservationKey> last_observation_;
+  ros::Publisher resume_pub_;
+  ros::Subscriber sim_part_sub_;
   tla::Algorithm algorithm_;
   std::unique_ptr<tla::RunDirectory> run_dir_;
   std::unique_ptr<tla::RunRecorder> recorder_;

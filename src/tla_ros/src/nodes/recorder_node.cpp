@@ -14,25 +14,26 @@
 #include "tla_ros/conversions.h"
 #include "tla_core/common/error.h"
 #include "tla_ros/node_config.h"
+#include "tla_ros/node_health.h"
 
 namespace tla_ros {
 
 class RecorderNode {
  public:
   RecorderNode(ros::NodeHandle& nh, ros::NodeHandle& private_nh)
-      : config_(load_node_config(nh)), evaluations_(config_.train.eval_episodes, config_.train.return_range()) {
+      : config_(load_node_config(nh)), health_(nh, "recorder"), evaluations_(config_.train.eval_episodes, config_.train.return_range()) {
     if (config_.run_dir.empty()) throw tla::InvalidInput("run_dir: expected a directory for the bag");
     std::filesystem::create_directories(config_.run_dir);
     std::string bag_name;
     private_nh.param<std::string>("bag_name", bag_name, "episodes.bag");  // evaluate.launch: evaluation.bag
     path_ = config_.run_dir + "/" + bag_name;
     bag_.open(path_, rosbag::bagmode::Write);
-    record<tla_msgs::Observation>(nh, "observation");
-    record<tla_msgs::Action>(nh, "slow/action");
-    record<tla_msgs::Action>(nh, "fast/action");
-    record<tla_msgs::Action>(nh, "action");
-    record<tla_msgs::GateState>(nh, "gate");
-    record<tla_msgs::EpisodeStats>(nh, "episode");
+    record<tla_msgs::Observation>(nh, "observation", Owner::kSim);
+    record<tla_msgs::Action>(nh, "slow/action", Owner::kSlowPolicy);
+    record<tla_msgs::Action>(nh, "fast/action", Owner::kFastPolicy);
+    record<tla_msgs::Action>(nh, "action", Owner::kSwitch);
+    record<tla_msgs::GateState>(nh, "gate", Owner::kSwitch);
+    record<tla_msgs::EpisodeStats>(nh, "episode", Owner::kSim);
     ready_ = ReadyAnnouncement(nh, private_nh);
     ROS_INFO("recorder: writing %s", path_.c_str());
   }
@@ -45,14 +46,17 @@ class RecorderNode {
   }
 
  private:
+  // The bag holds the graph's own messages: a topic's owner's only (tla_ros/topic_owners.h).
   template <typename Msg>
-  void record(ros::NodeHandle& nh, const std::string& topic) {
+  void record(ros::NodeHandle& nh, const std::string& topic, Owner owner) {
     const std::string resolved = nh.resolveName(topic);
-    subscribers_.push_back(nh.subscribe<Msg>(topic, 10000, [this, resolved](const typename Msg::ConstPtr& msg) {
-      if (!bag_.isOpen()) return;
-      bag_.write(resolved, ros::Time::now(), *msg);
-      on_message(*msg);
-    }));
+    using Event = ros::MessageEvent<const Msg>;
+    const boost::function<void(const Event&)> callback = [this, resolved, owner](const Event& event) {
+      if (!health_.from_owner(event, owner, resolved.c_str()) || !bag_.isOpen()) return;
+      bag_.write(resolved, ros::Time::now(), *event.getMessage());
+      on_message(*event.getMessage());
+    };
+    subscribers_.push_back(nh.subscribe<Msg>(topic, 10000, callback));
   }
 
   template <typename Msg>
@@ -62,6 +66,7 @@ class RecorderNode {
   }
 
   NodeConfig config_;
+  NodeHealth health_;
   tla::EvaluationCollector evaluations_;
   std::string path_;
   rosbag::Bag bag_;

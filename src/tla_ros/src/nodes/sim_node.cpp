@@ -1,83 +1,173 @@
 // sim: runs the environments. Publishes /tla/observation after every reset and env step,
-// /tla/episode per finished episode and /clock (simulated time); steps on /tla/action.
-// Actions of the wrong length, non-finite, or for another (episode, step) are rejected with an
-// error and the env waits for a valid one.
+// /tla/episode per finished episode and /clock (simulated time); steps on /tla/action from the
+// switch. Actions of the wrong length, non-finite, or for another (episode, step) are rejected
+// with an error and the env waits for a valid one; a repeat of the last step's action changes
+// nothing. When the action has not come within stall_timeout it sends the observation again.
+// At each checkpoint it sends its state to the learner (/tla/sim/checkpoint); the learner's
+// /tla/sim/resume sends it back to a checkpoint (or the start) in a new generation. As a node
+// process it ends the launch (it is required) once the learner reports the run complete.
 #include <rosgraph_msgs/Clock.h>
 #include <std_msgs/String.h>
 #include <tla_msgs/Action.h>
 #include <tla_msgs/EpisodeStats.h>
+#include <tla_msgs/LearnerStatus.h>
 #include <tla_msgs/Observation.h>
+#include <tla_msgs/SimState.h>
 
 #include <algorithm>
 #include <memory>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <string>
+#include <vector>
 
+#include "tla_core/common/archive.h"
 #include "tla_core/envs/registry.h"
+#include "tla_core/run/checkpoint_schedule.h"
 #include "tla_core/run/sim_driver.h"
 #include "tla_ros/conversions.h"
 #include "tla_ros/node_config.h"
+#include "tla_ros/node_health.h"
 #include "tla_ros/queues.h"
 
 namespace tla_ros {
 
 class SimNode {
  public:
-  SimNode(ros::NodeHandle& nh, ros::NodeHandle& /*private_nh*/) : config_(load_node_config(nh)) {
-    auto train_env = tla::make_env(config_.train.env);
-    dt_ = train_env->dt();
-    driver_ = std::make_unique<tla::SimDriver>(std::move(train_env), tla::make_env(config_.train.env),
-                                               config_.train.sim_config());
+  SimNode(ros::NodeHandle& nh, ros::NodeHandle& private_nh)
+      : config_(load_node_config(nh)), health_(nh, "sim"), schedule_(config_.train.checkpoint_period()) {
+    in_manager_ = ros::this_node::getName() != private_nh.getNamespace();
+    dt_ = tla::make_env(config_.train.env)->dt();
+    driver_ = make_driver();
     std::string ready_nodes = "slow_policy fast_policy switch learner";
     nh.param("ready_nodes", ready_nodes, ready_nodes);
     std::istringstream names(ready_nodes);
     for (std::string name; names >> name;) waiting_for_.insert(name);
+    nh.param("resume", wait_for_resume_, false);
     ready_sub_ = nh.subscribe("ready", 100, &SimNode::on_ready, this);
     observation_pub_ = nh.advertise<tla_msgs::Observation>("observation", kPerStepQueue);
     episode_pub_ = nh.advertise<tla_msgs::EpisodeStats>("episode", kPerStepQueue);
+    checkpoint_pub_ = nh.advertise<tla_msgs::SimState>("sim/checkpoint", 10);
     clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
     action_sub_ = nh.subscribe("action", 100, &SimNode::on_action, this, ros::TransportHints().tcpNoDelay());
+    resume_sub_ = nh.subscribe("sim/resume", 10, &SimNode::on_resume, this);
+    status_sub_ = nh.subscribe("learner/status", 10, &SimNode::on_learner_status, this);
+    nh_ = nh;
     nh.setParam("resolved_config", config_.train.to_yaml());
-    ROS_INFO("sim: %s, %lu training steps, seed %lu, %s mode", config_.train.env.c_str(),
+    ROS_INFO("sim: %s, %lu training steps, seed %lu, %s mode%s", config_.train.env.c_str(),
              static_cast<unsigned long>(config_.train.steps), static_cast<unsigned long>(config_.train.seed),
-             config_.train.sync ? "sync" : "async");
+             config_.train.sync ? "sync" : "async", wait_for_resume_ ? ", resuming" : "");
     start_timer_ = nh.createWallTimer(ros::WallDuration(0.05), &SimNode::try_start, this);
   }
 
  private:
+  std::unique_ptr<tla::SimDriver> make_driver() const {
+    return std::make_unique<tla::SimDriver>(tla::make_env(config_.train.env), tla::make_env(config_.train.env),
+                                            config_.train.sim_config());
+  }
+
   void try_start(const ros::WallTimerEvent&) {
     if (started_) return;
-    if (!waiting_for_.empty() || action_sub_.getNumPublishers() == 0 || episode_pub_.getNumSubscribers() == 0) {
+    if (!waiting_for_.empty() || action_sub_.getNumPublishers() == 0 || episode_pub_.getNumSubscribers() == 0 ||
+        (wait_for_resume_ && !resume_)) {
       std::string missing;
       for (const auto& name : waiting_for_) missing += " " + name;
-      ROS_INFO_THROTTLE(5.0, "sim: waiting for the graph (not ready yet:%s; %u action publishers)",
-                        missing.empty() ? " -" : missing.c_str(), action_sub_.getNumPublishers());
+      ROS_INFO_THROTTLE(5.0, "sim: waiting for the graph (not ready yet:%s; %u action publishers%s)",
+                        missing.empty() ? " -" : missing.c_str(), action_sub_.getNumPublishers(),
+                        wait_for_resume_ && !resume_ ? "; the learner's resume point" : "");
       return;
     }
     // Let the remaining connections (gate, weights) settle before the first message.
     if (++settle_ticks_ < 10) return;
     started_ = true;
     start_timer_.stop();
-    ROS_INFO("sim: graph connected, starting");
     started_at_ = ros::WallTime::now();
-    publish(driver_->start());
+    if (resume_) {
+      go_back(*resume_);
+    } else {
+      ROS_INFO("sim: graph connected, starting");
+      publish(driver_->start());
+    }
   }
 
   void on_ready(const std_msgs::String::ConstPtr& msg) { waiting_for_.erase(msg->data); }
 
-  void on_action(const tla_msgs::Action::ConstPtr& msg) {
-    if (!started_ || driver_->finished()) return;
+  // The learner's point to go on from: before the start, the run's (resume:=true); later, a
+  // rewind after the learner restarted (a newer generation).
+  void on_resume(const ros::MessageEvent<const tla_msgs::SimState>& event) {
+    if (!health_.from_owner(event, Owner::kLearner, "sim/resume")) return;
+    const tla_msgs::SimState& msg = *event.getMessage();
+    if (msg.generation <= generation_ && (started_ || resume_)) {
+      health_.count_duplicate();
+      return;
+    }
+    resume_ = msg;
+    if (started_) go_back(msg);
+  }
+
+  void on_learner_status(const ros::MessageEvent<const tla_msgs::LearnerStatus>& event) {
+    if (!health_.from_owner(event, Owner::kLearner, "learner/status")) return;
+    if (!event.getMessage()->run_complete || in_manager_ || end_timer_.isValid()) return;
+    health_.stop_waiting();
+    ROS_INFO("sim: the learner reports the run complete; ending");
+    // A moment later: the recorder and other listeners still take the last messages.
+    end_timer_ = nh_.createWallTimer(ros::WallDuration(0.5), [](const ros::WallTimerEvent&) { ros::shutdown(); }, true);
+  }
+
+  void go_back(const tla_msgs::SimState& point) {
+    auto driver = make_driver();
+    std::vector<tla::SimEvent> events;
     try {
-      publish(driver_->on_action(from_msg(*msg, config_.action_dim)));
+      if (point.state.empty()) {
+        events = driver->start();
+      } else {
+        const std::string bytes(point.state.begin(), point.state.end());
+        tla::ArchiveReader in(bytes, "the learner's resume point");
+        events = driver->resume(in);
+        in.expect_done();
+      }
     } catch (const std::exception& e) {
+      health_.count_malformed();
+      ROS_ERROR("sim: rejected the resume point of generation %u: %s", point.generation, e.what());
+      return;
+    }
+    driver_ = std::move(driver);
+    generation_ = point.generation;
+    health_.set_generation(generation_);
+    schedule_ = tla::CheckpointSchedule(config_.train.checkpoint_period());
+    if (!point.state.empty()) schedule_.taken(point.total_steps);
+    since_checkpoint_.clear();
+    last_stepped_.reset();
+    last_observation_.reset();
+    checkpoint_observation_.reset();
+    ROS_INFO("sim: generation %u, going on from %lu training steps", generation_,
+             static_cast<unsigned long>(driver_->total_steps()));
+    publish(events);
+  }
+
+  void on_action(const ros::MessageEvent<const tla_msgs::Action>& event) {
+    if (!health_.from_owner(event, Owner::kSwitch, "action")) return;
+    const tla_msgs::Action& msg = *event.getMessage();
+    if (!started_ || driver_->finished()) return;
+    if (last_stepped_ && last_stepped_->first == msg.episode && last_stepped_->second == msg.step) {
+      health_.count_duplicate();  // the answer to an observation sent again
+      return;
+    }
+    const tla::Observation before = driver_->current();
+    try {
+      publish(driver_->on_action(from_msg(msg, config_.action_dim)));
+    } catch (const std::exception& e) {
+      health_.count_malformed();
       ROS_ERROR("sim: rejected action (episode %lu step %u): %s; still waiting for episode %lu step %d",
-                static_cast<unsigned long>(msg->episode), msg->step, e.what(),
+                static_cast<unsigned long>(msg.episode), msg.step, e.what(),
                 static_cast<unsigned long>(driver_->current().episode), driver_->current().step);
       return;
     }
+    last_stepped_ = std::make_pair(before.episode, static_cast<std::uint32_t>(before.step));
     ++env_steps_;
     if (driver_->finished()) {
+      health_.stop_waiting();
       const double wall = (ros::WallTime::now() - started_at_).toSec();
       // The graph's speed, evaluation episodes included (scripts/graph_benchmark reads this line).
       ROS_INFO("sim: run finished after %lu training steps; %lu env steps in %.3f s (%.1f env steps/s)",
@@ -89,25 +179,84 @@ class SimNode {
   void publish(const std::vector<tla::SimEvent>& events) {
     for (const auto& event : events) {
       if (const auto* obs = std::get_if<tla::Observation>(&event)) {
-        publish_shared(observation_pub_, to_msg(*obs));
+        if (schedule_.due(*obs)) send_checkpoint(*obs);
+        tla_msgs::Observation msg = to_msg(*obs);
+        msg.generation = generation_;
+        if (obs->act) last_observation_ = msg;
+        publish_shared(observation_pub_, msg);
       } else {
-        publish_shared(episode_pub_, to_msg(std::get<tla::EpisodeSummary>(event)));
+        tla_msgs::EpisodeStats msg = to_msg(std::get<tla::EpisodeSummary>(event));
+        msg.generation = generation_;
+        since_checkpoint_.push_back(msg);
+        publish_shared(episode_pub_, msg);
       }
     }
     rosgraph_msgs::Clock clock;
     clock.clock.fromSec(static_cast<double>(driver_->total_steps()) * dt_);
     publish_shared(clock_pub_, clock);
+    if (!driver_->finished()) {
+      const tla::Observation& waiting = driver_->current();
+      health_.wait_for("the action of episode " + std::to_string(waiting.episode) + " step " +
+                           std::to_string(waiting.step),
+                       Owner::kSwitch, [this] { send_again(); });
+    }
+  }
+
+  // The checkpoint's part the learner cannot know: the driver's state, before the observation
+  // the checkpoint is taken at.
+  void send_checkpoint(const tla::Observation& obs) {
+    tla::ArchiveWriter out;
+    driver_->save(out);
+    tla_msgs::SimState msg;
+    msg.generation = generation_;
+    msg.total_steps = obs.total_steps;
+    msg.episodes = driver_->episodes_ended();
+    msg.state.assign(out.bytes().begin(), out.bytes().end());
+    schedule_.taken(obs.total_steps);
+    last_checkpoint_ = msg;
+    checkpoint_observation_ = std::make_pair(obs.episode, static_cast<std::uint32_t>(obs.step));
+    checkpoint_episodes_ = since_checkpoint_;
+    since_checkpoint_.clear();
+    publish_shared(checkpoint_pub_, msg);
+  }
+
+  // After a stall: the observation the sim waits at again; at a checkpoint's observation, the
+  // checkpoint's part and the episodes since the one before too, in case one of them was lost.
+  void send_again() {
+    if (!last_observation_) return;
+    health_.count_resent();
+    const bool at_checkpoint = checkpoint_observation_ && checkpoint_observation_->first == last_observation_->episode &&
+                               checkpoint_observation_->second == last_observation_->step;
+    if (at_checkpoint && last_checkpoint_) {
+      for (const auto& episode : checkpoint_episodes_) publish_shared(episode_pub_, episode);
+      publish_shared(checkpoint_pub_, *last_checkpoint_);
+    }
+    publish_shared(observation_pub_, *last_observation_);
   }
 
   NodeConfig config_;
+  NodeHealth health_;
+  tla::CheckpointSchedule schedule_;
   std::unique_ptr<tla::SimDriver> driver_;
   double dt_ = 0.0;
   bool started_ = false;
+  bool wait_for_resume_ = false;
+  std::optional<tla_msgs::SimState> resume_;  // the learner's resume point, once received
+  std::uint32_t generation_ = 0;
   ros::WallTime started_at_;
   std::uint64_t env_steps_ = 0;  // training and evaluation
   int settle_ticks_ = 0;
-  ros::Publisher observation_pub_, episode_pub_, clock_pub_;
-  ros::Subscriber action_sub_;
+  std::optional<std::pair<std::uint64_t, std::uint32_t>> last_stepped_;  // (episode, step) of the last action taken
+  std::optional<tla_msgs::Observation> last_observation_;                // the one the sim waits at
+  std::optional<tla_msgs::SimState> last_checkpoint_;
+  std::optional<std::pair<std::uint64_t, std::uint32_t>> checkpoint_observation_;
+  std::vector<tla_msgs::EpisodeStats> since_checkpoint_;     // episodes since the last checkpoint
+  std::vector<tla_msgs::EpisodeStats> checkpoint_episodes_;  // those before the last checkpoint
+  ros::Publisher observation_pub_, episode_pub_, checkpoint_pub_, clock_pub_;
+  ros::Subscriber action_sub_, resume_sub_, status_sub_;
+  ros::NodeHandle nh_;
+  bool in_manager_ = false;  // loaded as a nodelet: the learner ends the manager
+  ros::WallTimer end_timer_;
   ros::Subscriber ready_sub_;
   std::set<std::string> waiting_for_;  // nodes of ready_nodes not announced yet
   ros::WallTimer start_timer_;

@@ -4,7 +4,8 @@
 // the fast action while the gate is open). For TempoRL it is the repetition controller: when a
 // repetition has run out, its /tla/gate asks the fast policy for an action, and its gate network
 // then chooses how many steps to hold it. When the post-step observation arrives it publishes
-// the step's /tla/transition for the learner.
+// the step's /tla/transition for the learner. An observation it has answered already (the sim
+// sends it again after a stall) gets the same gate state, action and transition again.
 #include <tla_msgs/Action.h>
 #include <tla_msgs/GateState.h>
 #include <tla_msgs/Observation.h>
@@ -17,7 +18,9 @@
 #include "tla_core/run/trainer.h"
 #include "tla_core/tla/switch.h"
 #include "tla_ros/conversions.h"
+#include "tla_ros/generation.h"
 #include "tla_ros/node_config.h"
+#include "tla_ros/node_health.h"
 #include "tla_ros/pending_by_step.h"
 #include "tla_ros/queues.h"
 #include "tla_ros/weights_cache.h"
@@ -28,12 +31,13 @@ class SwitchNode {
  public:
   SwitchNode(ros::NodeHandle& nh, ros::NodeHandle& private_nh)
       : config_(load_node_config(nh)),
+        health_(nh, "switch"),
         gate_policy_(tla::make_gate(config_.train)),
         algorithm_(tla::algorithm_from_string(config_.train.algo)),
         layers_(tla::layers_of(algorithm_)),
         repeats_(tla::gate_chooses_repeat(algorithm_)),
         switch_(tla::make_switch(config_.train)),
-        weights_(nh, "weights/gate", gate_shape(config_), [this] { advance(); }) {
+        weights_(nh, "weights/gate", gate_shape(config_), health_, [this] { advance(); }) {
     action_pub_ = nh.advertise<tla_msgs::Action>("action", kPerStepQueue);
     gate_pub_ = nh.advertise<tla_msgs::GateState>("gate", kPerStepQueue);
     transition_pub_ = nh.advertise<tla_msgs::Transition>("transition", kPerStepQueue);
@@ -70,13 +74,46 @@ class SwitchNode {
     ready_ = ReadyAnnouncement(nh, private_nh);
   }
 
-  void on_observation(const tla_msgs::Observation::ConstPtr& msg) {
-    std::optional<tla::Observation> accepted = accepted_observation(*msg, config_.state_dim, "switch");
-    if (!accepted) return;
+  void on_observation(const ros::MessageEvent<const tla_msgs::Observation>& event) {
+    if (!health_.from_owner(event, Owner::kSim, "observation")) return;
+    const tla_msgs::Observation& msg = *event.getMessage();
+    switch (generation_.see(msg.generation)) {
+      case Generation::Seen::kStale:
+        health_.count_duplicate();
+        return;
+      case Generation::Seen::kNewer:
+        // The run went back to a checkpoint, at an episode's start: no window or step is open.
+        switch_ = tla::make_switch(config_.train);
+        gate_policy_ = tla::make_gate(config_.train);  // its random stream starts over
+        current_.reset();
+        last_transition_.reset();
+        executed_.reset();
+        last_seen_.reset();
+        health_.set_generation(generation_.current());
+        break;
+      case Generation::Seen::kCurrent:
+        break;
+    }
+    const StepKey key{msg.episode, msg.step};
+    // The sim publishes the observation an evaluation interrupts twice: first not to act on (it
+    // completes the last step's transition), then, after the evaluation, to act on. Only the same
+    // message again is a repeat.
+    if (last_seen_ && last_seen_->first == key && last_seen_->second == msg.act) {
+      answer_again(key, msg.act);
+      return;
+    }
+    last_seen_ = std::make_pair(key, static_cast<bool>(msg.act));
+    std::optional<tla::Observation> accepted = accepted_observation(msg, config_.state_dim, "switch");
+    if (!accepted) {
+      health_.count_malformed();
+      return;
+    }
     tla::Observation& obs = *accepted;
     if (auto record = switch_.complete(obs)) {
       tla_msgs::Transition transition = to_msg(*record);
       transition.gate_version = weights_.version();
+      transition.generation = generation_.current();
+      last_transition_ = std::make_pair(key, transition);
       publish_shared(transition_pub_, transition);
     }
     if (!obs.act) return;
@@ -85,13 +122,35 @@ class SwitchNode {
     advance();
   }
 
-  void on_slow_action(const tla_msgs::Action::ConstPtr& msg) { store_action(*msg, "slow action", slow_actions_); }
-  void on_fast_action(const tla_msgs::Action::ConstPtr& msg) { store_action(*msg, "fast action", fast_actions_); }
+  // A repeat of the observation handled last: the same answers again (the transition it
+  // completed, the gate state and the action of its step), or, for the step in progress, the gate
+  // state the fast policy may have missed.
+  void answer_again(const StepKey& key, bool act) {
+    health_.count_resent();
+    if (last_transition_ && last_transition_->first == key) publish_shared(transition_pub_, last_transition_->second);
+    if (!act) return;
+    if (executed_ && executed_->key == key) {
+      publish_shared(gate_pub_, executed_->gate);
+      publish_shared(action_pub_, executed_->action);
+    } else if (current_ && gate_published_) {
+      publish_shared(gate_pub_, last_gate_);
+    }
+  }
+
+  void on_slow_action(const ros::MessageEvent<const tla_msgs::Action>& event) {
+    if (!health_.from_owner(event, Owner::kSlowPolicy, "slow/action")) return;
+    store_action(*event.getMessage(), "slow action", slow_actions_);
+  }
+  void on_fast_action(const ros::MessageEvent<const tla_msgs::Action>& event) {
+    if (!health_.from_owner(event, Owner::kFastPolicy, "fast/action")) return;
+    store_action(*event.getMessage(), "fast action", fast_actions_);
+  }
 
   void store_action(const tla_msgs::Action& msg, const char* what, PendingByStep<tla::Vector>& store) {
     try {
       store.put({msg.episode, msg.step}, checked_vector(msg.action, config_.action_dim, what));
     } catch (const std::exception& e) {
+      health_.count_malformed();
       ROS_ERROR("switch: rejected %s (episode %lu step %u): %s", what, static_cast<unsigned long>(msg.episode),
                 msg.step, e.what());
       return;
@@ -115,8 +174,15 @@ class SwitchNode {
         // Without a slow layer the window holds zeros; without a gate its choice is fixed.
         const tla::Vector no_slow_action = tla::Vector::Zero(config_.action_dim);
         const tla::Vector* slow = layers_.slow ? slow_actions_.find(key) : &no_slow_action;
-        if (slow == nullptr) return;
-        if (layers_.gate && obs.mode != tla::ActMode::kWarmup && !weights_.ready_for(obs.weights_version)) return;
+        if (slow == nullptr) {
+          health_.wait_for(step_text("the slow action", obs), Owner::kSlowPolicy);
+          return;
+        }
+        if (layers_.gate && obs.mode != tla::ActMode::kWarmup &&
+            !weights_.ready_for(generation_.current(), obs.weights_version)) {
+          health_.wait_for("gate weights current at version " + std::to_string(obs.weights_version), Owner::kLearner);
+          return;
+        }
         choice = tla::choose_gate(algorithm_, *gate_policy_, weights_.network(), obs, *slow);
         tla::begin_window(algorithm_, switch_, obs, *slow, choice);
         slow_actions_.erase(key);
@@ -132,14 +198,28 @@ class SwitchNode {
     tla::ExecutedAction executed;
     if (switch_.fast_active(obs)) {
       const tla::Vector* fast = fast_actions_.find(key);
-      if (fast == nullptr) return;
+      if (fast == nullptr) {
+        health_.wait_for(step_text("the fast action", obs), Owner::kFastPolicy);
+        return;
+      }
       executed = switch_.execute(obs, fast);
       fast_actions_.erase(key);
     } else {
       executed = switch_.execute(obs, nullptr);
     }
-    publish_shared(action_pub_, to_msg(executed, weights_.version()));
+    publish_action(key, executed);
+  }
+
+  void publish_action(const StepKey& key, const tla::ExecutedAction& executed) {
+    health_.stop_waiting();
+    const tla_msgs::Action msg = to_msg(executed, weights_.version());
+    executed_ = Executed{key, last_gate_, msg};
+    publish_shared(action_pub_, msg);
     current_.reset();
+  }
+
+  static std::string step_text(const char* what, const tla::Observation& obs) {
+    return std::string(what) + " of episode " + std::to_string(obs.episode) + " step " + std::to_string(obs.step);
   }
 
   // TempoRL: at a repetition's start the gate asks the fast policy for the action, then chooses
@@ -152,14 +232,19 @@ class SwitchNode {
     }
     if (window_start) {
       const tla::Vector* action = fast_actions_.find(key);
-      if (action == nullptr) return;
-      if (obs.mode != tla::ActMode::kWarmup && !weights_.ready_for(obs.weights_version)) return;
+      if (action == nullptr) {
+        health_.wait_for(step_text("the fast action", obs), Owner::kFastPolicy);
+        return;
+      }
+      if (obs.mode != tla::ActMode::kWarmup && !weights_.ready_for(generation_.current(), obs.weights_version)) {
+        health_.wait_for("repeat weights current at version " + std::to_string(obs.weights_version), Owner::kLearner);
+        return;
+      }
       const tla::GateChoice choice = tla::choose_gate(algorithm_, *gate_policy_, weights_.network(), obs, *action);
       tla::begin_window(algorithm_, switch_, obs, *action, choice);
       fast_actions_.erase(key);
     }
-    publish_shared(action_pub_, to_msg(switch_.execute(obs, nullptr), weights_.version()));
-    current_.reset();
+    publish_action(key, switch_.execute(obs, nullptr));
   }
 
   void publish_gate(const tla::Observation& obs, bool window_start, bool fast_active, const tla::GateChoice& choice) {
@@ -175,18 +260,31 @@ class SwitchNode {
     gate.slow_steps = static_cast<std::uint32_t>(counts.slow_steps);
     gate.fast_steps = static_cast<std::uint32_t>(counts.fast_steps);
     gate.policy_version = weights_.version();
+    last_gate_ = gate;
     publish_shared(gate_pub_, gate);
   }
 
   NodeConfig config_;
+  NodeHealth health_;
   std::unique_ptr<tla::GateChooser> gate_policy_;
   tla::Algorithm algorithm_;
   tla::Layers layers_;
   bool repeats_;
   tla::TlaSwitch switch_;
   WeightsCache weights_;
+  Generation generation_;
   std::optional<tla::Observation> current_;
   bool gate_published_ = false;
+  tla_msgs::GateState last_gate_;  // the current step's, once published
+  // The answers to the last step executed and the last transition sent, for a repeat.
+  struct Executed {
+    StepKey key;
+    tla_msgs::GateState gate;
+    tla_msgs::Action action;
+  };
+  std::optional<Executed> executed_;
+  std::optional<std::pair<StepKey, tla_msgs::Transition>> last_transition_;
+  std::optional<std::pair<StepKey, bool>> last_seen_;  // the last observation's step and act flag
   PendingByStep<tla::Vector> slow_actions_;
   PendingByStep<tla::Vector> fast_actions_;
   ros::Publisher action_pub_, gate_pub_, transition_pub_;

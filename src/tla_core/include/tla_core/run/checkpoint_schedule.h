@@ -17,8 +17,10 @@ class CheckpointSchedule {
   explicit CheckpointSchedule(std::uint64_t every) : every_(every), next_(every) {}
   // Whether the observation the sim publishes to act on is a checkpoint's (never with every 0).
   bool due(const Observation& obs) const {
-    return every_ > 0 && obs.act && obs.step == 0 && obs.mode != ActMode::kEval && obs.total_steps >= next_;
+    return obs.act && obs.step == 0 && obs.mode != ActMode::kEval && due_at(obs.total_steps);
   }
+  // Whether a training episode that starts after total_steps training steps takes one.
+  bool due_at(std::uint64_t total_steps) const { return every_ > 0 && total_steps >= next_; }
   // After the checkpoint at total_steps: the next falls at the next multiple of every.
   void taken(std::uint64_t total_steps) {
     if (every_ > 0) next_ = (total_steps / every_ + 1) * every_;

@@ -53,6 +53,8 @@ class SimDriver {
   bool evaluating() const { return evaluating_; }
   const Observation& current() const { return current_; }
   std::uint64_t total_steps() const { return total_steps_; }
+  // Episode summaries returned so far (a resumed driver counts those before its checkpoint).
+  std::uint64_t episodes_ended() const { return episodes_ended_; }
   const Env& train_env() const { return *train_env_; }
 
  private:
@@ -68,6 +70,7 @@ class SimDriver {
   SimConfig config_;
   std::uint64_t next_episode_ = 0;
   std::uint64_t total_steps_ = 0;
+  std::uint64_t episodes_ended_ = 0;
   bool started_ = false;
   bool finished_ = false;
   bool evaluating_ = false;

@@ -12,6 +12,7 @@
 #include "tla_core/run/checkpoint_schedule.h"
 #include "tla_core/run/checkpoint_store.h"
 #include "tla_core/run/components.h"
+#include "tla_core/run/crash_point.h"
 #include "tla_core/run/run_directory.h"
 #include "tla_core/run/run_recorder.h"
 #include "tla_core/run/sim_driver.h"
@@ -40,9 +41,8 @@ void begin_window(Algorithm algorithm, TlaSwitch& tla_switch, const Observation&
 class Trainer {
  public:
   using Log = std::function<void(const std::string&)>;
-  // Called between the stages of each checkpoint write, with the checkpoint's step
-  // (CheckpointStore::StageHook), so a fault-injection test can end the process there.
-  using CheckpointHook = std::function<void(std::uint64_t step, const char* stage)>;
+  // Called between the stages of each checkpoint write (run/crash_point.h).
+  using CheckpointHook = CheckpointStageHook;
   // run_dir empty: write nothing (and take no checkpoints).
   Trainer(const TrainConfig& config, const std::string& run_dir);
   // Before run(): goes on from the run directory's newest whole checkpoint. Returns false, and

@@ -112,6 +112,9 @@ target_link_libraries(tla_train tla_core CLI11::CLI11)
 find_package(benchmark REQUIRED)
 add_executable(env_benchmark bench/env_benchmark.cpp)
 target_link_libraries(env_benchmark tla_core mujoco::mujoco benchmark::benchmark)
+add_executable(checkpoint_benchmark bench/checkpoint_benchmark.cpp)
+target_link_libraries(checkpoint_benchmark tla_core CLI11::CLI11)
+target_compile_definitions(checkpoint_benchmark PRIVATE TLA_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../tla_ros/config")
 add_executable(learner_benchmark bench/learner_benchmark.cpp bench/learner_workload.cpp bench/torch_comparison.cpp)
 target_link_libraries(learner_benchmark tla_core benchmark::benchmark)
 # learner_benchmark runs the PyTorch reference of its TD3 update and TLA step from the source
@@ -119,7 +122,7 @@ target_link_libraries(learner_benchmark tla_core benchmark::benchmark)
 target_compile_definitions(learner_benchmark PRIVATE TLA_TORCH_REFERENCE="${CMAKE_CURRENT_SOURCE_DIR}/bench/torch_reference.py")
 catkin_install_python(PROGRAMS bench/torch_reference.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
-install(TARGETS tla_core tla_train pendulum_optimum env_benchmark learner_benchmark
+install(TARGETS tla_core tla_train pendulum_optimum env_benchmark learner_benchmark checkpoint_benchmark
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

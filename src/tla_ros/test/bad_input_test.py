@@ -1,14 +1,15 @@
 #!/usr/bin/env python3
 """Sends malformed, non-finite and stale actions to the sim and malformed transitions to the
-learner of a running graph: each is rejected with an error naming the field, and the graph keeps
-running and learning."""
+learner of a running graph, as one of the switch's publishers (bad_input.test lets it in): each
+malformed one is rejected with an error naming the field, a repeat of a transition learned
+already is ignored, and the graph keeps running and learning."""
 import time
 import unittest
 
 import rospy
 import rostest
 from rosgraph_msgs.msg import Log
-from tla_msgs.msg import Action, LearnerStatus, Observation, Transition
+from tla_msgs.msg import Action, LearnerStatus, NodeStatus, Observation, Transition
 
 
 class BadInput(unittest.TestCase):
@@ -19,6 +20,9 @@ class BadInput(unittest.TestCase):
         rospy.Subscriber('/rosout', Log, lambda m: self.logs.append(m), queue_size=1000)
         rospy.Subscriber('/tla/observation', Observation, self.on_observation, queue_size=1000)
         rospy.Subscriber('/tla/learner/status', LearnerStatus, lambda m: setattr(self, 'status', m), queue_size=10)
+        self.node_status = {}
+        rospy.Subscriber('/tla/node_status', NodeStatus, lambda m: self.node_status.__setitem__(m.node, m),
+                         queue_size=100)
         self.actions = rospy.Publisher('/tla/action', Action, queue_size=10)
         self.transitions = rospy.Publisher('/tla/transition', Transition, queue_size=10)
 
@@ -59,14 +63,17 @@ class BadInput(unittest.TestCase):
         self.assertTrue(self.wait_for(lambda: self.error_from('/tla/sim', 'stale or out of order')))
         self.assertTrue(self.wait_for(lambda: self.error_from('/tla/learner', 'state: expected 3 values, got 4')))
         self.assertTrue(self.wait_for(lambda: self.error_from('/tla/learner', 'reward: expected a finite number')))
-        self.assertTrue(self.wait_for(lambda: self.error_from('/tla/learner', 'stale or duplicate')))
+        # The step-0 transition repeats one learned long ago: ignored, counted, no error.
+        self.assertTrue(self.wait_for(lambda: 'learner' in self.node_status and
+                                      self.node_status['learner'].duplicates >= 1))
+        self.assertFalse(self.error_from('/tla/learner', 'stale or duplicate'))
 
         # Still running and learning; nothing learned was reset.
         updates = self.status.updates
         steps = self.observation.total_steps
         self.assertTrue(self.wait_for(lambda: self.status.updates > updates + 20))
         self.assertGreater(self.observation.total_steps, steps + 20)
-        self.assertEqual(self.status.rejected, 3)
+        self.assertEqual(self.status.rejected, 2)
         self.assertGreaterEqual(self.status.slow_version, updates)
 
 

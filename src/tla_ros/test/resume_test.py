@@ -22,8 +22,32 @@ def launch(run_dir, *extra):
     args = ['roslaunch', 'tla_ros', 'train.launch', 'steps:=6000', 'seed:=5', 'run_dir:=' + run_dir,
             'overrides:=' + OVERRIDES] + list(extra)
     log = open(os.path.join(os.path.dirname(run_dir), os.path.basename(run_dir) + '.log'), 'a')
-    # Its own process group: a SIGKILL to the group ends the launch and every node at once.
-    return subprocess.Popen(args, stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
+    return subprocess.Popen(args, stdout=log, stderr=subprocess.STDOUT)
+
+
+def kill_all(process):
+    """SIGKILL to a launch and every process under it at once (roslaunch starts each node in a
+    session of its own, so its process group does not reach them)."""
+    children = {}
+    for entry in os.listdir('/proc'):
+        if entry.isdigit():
+            try:
+                with open('/proc/%s/stat' % entry) as f:
+                    parent = int(f.read().rsplit(')', 1)[1].split()[1])
+                children.setdefault(parent, []).append(int(entry))
+            except (OSError, ValueError, IndexError):
+                pass
+    doomed, todo = [], [process.pid]
+    while todo:
+        pid = todo.pop()
+        doomed.append(pid)
+        todo.extend(children.get(pid, []))
+    for pid in doomed:
+        try:
+            os.kill(pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+    process.wait()
 
 
 def wait_for(path, process, timeout=240):
@@ -59,8 +83,7 @@ class Resume(unittest.TestCase):
         run_dir = os.path.join(self.root, 'episode')
         first = launch(run_dir)
         self.assertTrue(wait_for(os.path.join(run_dir, 'resume', 'step_1000', 'MANIFEST'), first))
-        os.killpg(first.pid, signal.SIGKILL)
-        first.wait()
+        kill_all(first)
         self.assertFalse(os.path.exists(os.path.join(run_dir, 'final_evaluation.txt')), 'the run ended before the kill')
         self.resume_and_compare(run_dir)
 
@@ -74,11 +97,7 @@ class Resume(unittest.TestCase):
         deadline = time.time() + 240
         while first.poll() is None and time.time() < deadline:
             time.sleep(0.05)
-        try:
-            os.killpg(first.pid, signal.SIGKILL)
-        except ProcessLookupError:
-            pass
-        first.wait()
+        kill_all(first)
         rospy.delete_param('/tla/learner/crash_at')
         self.assertTrue(os.path.exists(os.path.join(run_dir, 'resume', 'step_1600', 'state.bin')))
         self.assertFalse(os.path.exists(os.path.join(run_dir, 'resume', 'step_1600', 'MANIFEST')))

@@ -35,6 +35,8 @@ class SimEnvs(unittest.TestCase):
             overrides += ' algo=tla_tabular'  # the gridworlds take the tabular agents
         rospy.set_param('/%s/config_overrides' % ns, overrides)
         rospy.set_param('/%s/ready_nodes' % ns, 'sim_envs_test')
+        # This test acts as the switch: the sim takes actions only from the switch's caller id.
+        rospy.set_param('/%s/publishers/switch' % ns, rospy.get_name())
         action_pub = rospy.Publisher('/%s/action' % ns, Action, queue_size=10)
         episode_sub = rospy.Subscriber('/%s/episode' % ns, EpisodeStats, lambda m: None)
         obs_sub = rospy.Subscriber('/%s/observation' % ns, Observation, observations.append)

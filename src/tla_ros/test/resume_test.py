@@ -3,7 +3,8 @@
 resume:=true on the same run directory: the run ends on the final weights, episodes.csv and
 progress.csv of tla_train's uninterrupted run on the same config, byte for byte. Once inside an
 episode (just after the checkpoint at 1000 steps of 6000), once inside the write of the checkpoint at 1600
-steps (the learner's crash_at point, as a process killed while writing)."""
+steps (the learner's crash_at point, as a process killed while writing). The learning starts at
+700 steps, so the first checkpoint (at 600) falls in the warm-up, which updates nothing."""
 import filecmp
 import os
 import signal
@@ -14,7 +15,7 @@ import unittest
 import rospy
 import rostest
 
-OVERRIDES = 'start_steps=400 eval_frequency=500 eval_episodes=2 hidden=[64,48] batch_size=64 replay_capacity=20000'
+OVERRIDES = 'start_steps=700 eval_frequency=500 eval_episodes=2 hidden=[64,48] batch_size=64 replay_capacity=20000'
 FILES = ['weights/slow.bin', 'weights/fast.bin', 'weights/gate.bin', 'episodes.csv', 'progress.csv']
 
 
@@ -50,7 +51,7 @@ def kill_all(process):
     process.wait()
 
 
-def wait_for(path, process, timeout=240):
+def wait_for(path, process, timeout=120):
     deadline = time.time() + timeout
     while not os.path.exists(path) and time.time() < deadline and process.poll() is None:
         time.sleep(0.02)
@@ -94,7 +95,7 @@ class Resume(unittest.TestCase):
         # this parameter, so it stays from here.
         rospy.set_param('/tla/learner/crash_at', 'checkpoint:1600:state')
         first = launch(run_dir)
-        deadline = time.time() + 240
+        deadline = time.time() + 120
         while first.poll() is None and time.time() < deadline:
             time.sleep(0.05)
         kill_all(first)

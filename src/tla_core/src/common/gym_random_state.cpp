@@ -5,12 +5,11 @@
 #include <algorithm>
 #include <array>
 #include <cstddef>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-#include "tla_core/common/error.h"
+#include "tla_core/common/engine_state.h"
 
 namespace tla {
 namespace {
@@ -93,18 +92,8 @@ double GymRandomState::uniform() {
 // NumPy rounds twice, and the start states would differ from Gym's in the last bit.
 double GymRandomState::uniform(double low, double high) { return low + (high - low) * uniform(); }
 
-std::string GymRandomState::state() const {
-  std::ostringstream text;
-  text << engine_;
-  return text.str();
-}
+std::string GymRandomState::state() const { return engine_state(engine_); }
 
-void GymRandomState::set_state(const std::string& text) {
-  std::istringstream in(text);
-  std::mt19937 engine;
-  in >> engine;
-  if (in.fail()) throw InvalidInput("random state: expected a mt19937 state");
-  engine_ = engine;
-}
+void GymRandomState::set_state(const std::string& text) { engine_ = engine_from_state<std::mt19937>(text, "mt19937"); }
 
 }  // namespace tla

@@ -1,9 +1,8 @@
 #include "tla_core/common/rng.h"
 
 #include <cmath>
-#include <sstream>
 
-#include "tla_core/common/error.h"
+#include "tla_core/common/engine_state.h"
 
 namespace tla {
 
@@ -36,19 +35,9 @@ Rng& EpisodeRng::of(std::uint64_t episode, bool evaluation) {
   return lane.rng;
 }
 
-std::string Rng::state() const {
-  std::ostringstream text;
-  text << engine_;
-  return text.str();
-}
+std::string Rng::state() const { return engine_state(engine_); }
 
-void Rng::set_state(const std::string& text) {
-  std::istringstream in(text);
-  std::mt19937_64 engine;
-  in >> engine;
-  if (in.fail()) throw InvalidInput("random state: expected a mt19937_64 state");
-  engine_ = engine;
-}
+void Rng::set_state(const std::string& text) { engine_ = engine_from_state<std::mt19937_64>(text, "mt19937_64"); }
 
 std::uint64_t Rng::uniform_int(std::uint64_t n) {
   // Rejection sampling keeps the draw unbiased for any n.

@@ -4,6 +4,9 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
+
+#include "tla_ros/node_health.h"
 
 namespace tla_ros {
 
@@ -17,6 +20,22 @@ class Generation {
     return Seen::kNewer;
   }
   std::uint32_t current() const { return current_; }
+  // For a message of `generation`: false (counted as a repeat) for an older one; for a newer one,
+  // on_newer runs first (the node drops what it holds) and the node's status reports it.
+  bool admit(std::uint32_t generation, NodeHealth& health, const std::function<void()>& on_newer) {
+    switch (see(generation)) {
+      case Seen::kStale:
+        health.count_duplicate();
+        return false;
+      case Seen::kNewer:
+        on_newer();
+        health.set_generation(current_);
+        return true;
+      case Seen::kCurrent:
+        return true;
+    }
+    return true;
+  }
 
  private:
   std::uint32_t current_ = 0;

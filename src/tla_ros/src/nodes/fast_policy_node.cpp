@@ -40,21 +40,14 @@ class FastPolicyNode {
     if (!health_.from_owner(event, Owner::kSim, "observation")) return;
     const tla_msgs::Observation& msg = *event.getMessage();
     if (!msg.act) return;
-    switch (generation_.see(msg.generation)) {
-      case Generation::Seen::kStale:
-        health_.count_duplicate();
-        return;
-      case Generation::Seen::kNewer:
-        // Back at an episode's start it may have been in: its random stream starts over.
-        policy_ = tla::make_policy(config_.train, tla::streams::kFastPolicy);
-        // The gate of the new generation's first step may have come first: it stays.
-        observations_ = PendingByStep<tla::Observation>();
-        answered_.reset();
-        health_.set_generation(generation_.current());
-        break;
-      case Generation::Seen::kCurrent:
-        break;
-    }
+    const bool current = generation_.admit(msg.generation, health_, [this] {
+      // Back at an episode's start it may have been in: its random stream starts over. The gate
+      // of the new generation's first step may have come first: it stays.
+      policy_ = tla::make_policy(config_.train, tla::streams::kFastPolicy);
+      observations_ = PendingByStep<tla::Observation>();
+      answered_.reset();
+    });
+    if (!current) return;
     const StepKey key{msg.episode, msg.step};
     if (answered_ && answered_->first == key) return;  // the gate's repeat gets the answer
     std::optional<tla::Observation> obs = accepted_observation(msg, config_.state_dim, "fast_policy");

@@ -194,36 +194,37 @@ class LearnerNode {
     learn(*msg);
   }
 
-  void learn(const tla_msgs::Transition& msg_ref) {
-    const tla_msgs::Transition* msg = &msg_ref;
+  void learn(const tla_msgs::Transition& msg) {
     // Training step t's transition is the t-th: one below the count learned is a repeat.
-    if (msg->total_step < learner_->stats().transitions) {
+    if (msg.total_step < learner_->stats().transitions) {
       health_.count_duplicate();
       return;
     }
     const std::uint64_t before = learner_->version();
     tla::StepRecord record;
     try {
-      record = from_msg(*msg);
+      record = from_msg(msg);
       learner_->observe(record);
     } catch (const std::exception& e) {
       learner_->count_rejected();
       health_.count_malformed();
       ROS_ERROR("learner: rejected transition (episode %lu step %u total_step %lu): %s",
-                static_cast<unsigned long>(msg->episode), msg->step, static_cast<unsigned long>(msg->total_step), e.what());
+                static_cast<unsigned long>(msg.episode), msg.step, static_cast<unsigned long>(msg.total_step), e.what());
       return;
     }
-    assembly_.learned(record);
-    last_transition_version_ = msg->gate_version;
-    last_step_ = StepSeen{msg->episode, static_cast<int>(msg->step), msg->gate != 0};
-    if (learner_->version() == before) return;
-    // The observations that arrived before the update they wait for.
-    tla::NetworkUse wanted;
-    while (!wanted_.empty() && wanted_.begin()->first <= learner_->version()) {
-      wanted |= wanted_.begin()->second;
-      wanted_.erase(wanted_.begin());
+    last_transition_version_ = msg.gate_version;
+    last_step_ = StepSeen{msg.episode, static_cast<int>(msg.step), msg.gate != 0};
+    if (learner_->version() != before) {
+      // The observations that arrived before the update they wait for.
+      tla::NetworkUse wanted;
+      while (!wanted_.empty() && wanted_.begin()->first <= learner_->version()) {
+        wanted |= wanted_.begin()->second;
+        wanted_.erase(wanted_.begin());
+      }
+      send_current(wanted);
     }
-    send_current(wanted);
+    // Also during the warm-up, which updates nothing: the checkpoint's other parts may be in.
+    assembly_.learned(record);
     try_checkpoint();
   }
 

@@ -41,20 +41,13 @@ class SlowPolicyNode {
     // Without a slow layer (TD3) the node stays in the graph but never acts.
     if (!layers_.slow) return;
     if (!msg.act || !tla::is_window_start(static_cast<int>(msg.step), config_.train.slow_period)) return;
-    switch (generation_.see(msg.generation)) {
-      case Generation::Seen::kStale:
-        health_.count_duplicate();
-        return;
-      case Generation::Seen::kNewer:
-        // Back at an episode's start it may have been in: its random stream starts over.
-        policy_ = tla::make_policy(config_.train, tla::streams::kSlowPolicy);
-        pending_.reset();
-        answered_.reset();
-        health_.set_generation(generation_.current());
-        break;
-      case Generation::Seen::kCurrent:
-        break;
-    }
+    const bool current = generation_.admit(msg.generation, health_, [this] {
+      // Back at an episode's start it may have been in: its random stream starts over.
+      policy_ = tla::make_policy(config_.train, tla::streams::kSlowPolicy);
+      pending_.reset();
+      answered_.reset();
+    });
+    if (!current) return;
     const StepKey key{msg.episode, msg.step};
     if (answered_ && answered_->first == key) {
       publish_shared(publisher_, answered_->second);

@@ -77,23 +77,16 @@ class SwitchNode {
   void on_observation(const ros::MessageEvent<const tla_msgs::Observation>& event) {
     if (!health_.from_owner(event, Owner::kSim, "observation")) return;
     const tla_msgs::Observation& msg = *event.getMessage();
-    switch (generation_.see(msg.generation)) {
-      case Generation::Seen::kStale:
-        health_.count_duplicate();
-        return;
-      case Generation::Seen::kNewer:
-        // The run went back to a checkpoint, at an episode's start: no window or step is open.
-        switch_ = tla::make_switch(config_.train);
-        gate_policy_ = tla::make_gate(config_.train);  // its random stream starts over
-        current_.reset();
-        last_transition_.reset();
-        executed_.reset();
-        last_seen_.reset();
-        health_.set_generation(generation_.current());
-        break;
-      case Generation::Seen::kCurrent:
-        break;
-    }
+    const bool current = generation_.admit(msg.generation, health_, [this] {
+      // The run went back to a checkpoint, at an episode's start: no window or step is open.
+      switch_ = tla::make_switch(config_.train);
+      gate_policy_ = tla::make_gate(config_.train);  // its random stream starts over
+      current_.reset();
+      last_transition_.reset();
+      executed_.reset();
+      last_seen_.reset();
+    });
+    if (!current) return;
     const StepKey key{msg.episode, msg.step};
     // The sim publishes the observation an evaluation interrupts twice: first not to act on (it
     // completes the last step's transition), then, after the evaluation, to act on. Only the same

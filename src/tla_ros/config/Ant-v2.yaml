@@ -10,5 +10,9 @@ start_steps: 20000
 eval_frequency: 5000
 eval_episodes: 10
 exploration_noise: 0.1
+# The paper ran Gym 0.21 on mujoco-py 2.x, whose Ant returns all-zero contact forces (it never
+# computes cfrc_ext): 84 observation entries stay 0 and there is no contact cost. The
+# reproduction runs that way; contact_forces: real is the physical task.
+contact_forces: zero
 gate_epsilon: 0.1
 zero_slow_action_when_fast: true  # multi-dimensional actions: the paper zeroes the slow action under the fast policy

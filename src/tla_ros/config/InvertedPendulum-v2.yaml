@@ -5,6 +5,9 @@ env: InvertedPendulum-v2
 slow_period: 10            # tau
 energy_penalty: 0.5       # p
 consistency_penalty: 0.5  # j
+# Where the paper and the authors' code give different budgets, every config takes the shorter
+# (docs/environments.md, Budgets): here the code's 100,000; the paper's 1,000,000 runs as a
+# labelled experiment. A normalised AUC compares only runs of the same budget.
 steps: 100000          # the authors' code (the paper: 1,000,000)
 start_steps: 1000
 eval_frequency: 5000

@@ -7,12 +7,19 @@ energy_penalty: 1.0       # p
 consistency_penalty: 1.0  # j
 decision_budget: -1       # unbounded
 budget_penalty: 0.0
-steps: 100000             # the paper's (the authors' code ran 500,000)
-start_steps: 10000
-eval_frequency: 2500
+# The run's protocol is the paper's (its tables were measured with it): its length, warm-up and
+# evaluation period. The authors' code used 500,000 steps, 1,000 start steps and evaluation every
+# 5,000.
+steps: 100000             # the paper's
+start_steps: 10000        # the paper's (the code's: 1,000)
+eval_frequency: 2500      # the paper's (the code's: 5,000)
 eval_episodes: 10
-exploration_noise: 0.3    # also the gate's epsilon on this task
-gate_epsilon: 0.3
+# The exploration is the authors' code's: 0.3 action noise and gate epsilon for this task alone.
+# The paper's appendix gives 0.1 for every env; the code's value is the one set for MountainCar,
+# whose reward is found only by exploring up the hill, so it is the more likely source of the
+# paper's MountainCar numbers.
+exploration_noise: 0.3    # the authors' code (the paper's appendix: 0.1)
+gate_epsilon: 0.3         # the authors' code (the paper's appendix: 0.1)
 batch_size: 256
 replay_capacity: 1000000
 discount: 0.99

@@ -26,7 +26,7 @@ NodeConfig load_node_config(const ros::NodeHandle& nh) {
   assignments.insert(assignments.end(), extra.begin(), extra.end());
   NodeConfig config;
   config.train = tla::resolve_config(file, assignments);
-  const auto env = tla::make_env(config.train.env);
+  const auto env = tla::make_env(config.train.env, config.train.env_options());
   config.state_dim = env->observation_spec().size();
   config.action_dim = env->action_spec().size();
   config.max_action = env->action_spec().high[0];

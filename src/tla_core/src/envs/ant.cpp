@@ -12,10 +12,15 @@ double clipped_force(double f) { return std::clamp(f, -1.0, 1.0); }
 
 }  // namespace
 
-Ant::Ant() : MujocoEnv("Ant-v2", "ant.xml", 5, 111) { torso_ = mj_name2id(model(), mjOBJ_BODY, "torso"); }
+Ant::Ant(bool zero_contact_forces)
+    : MujocoEnv("Ant-v2", "ant.xml", 5, 111), zero_contact_forces_(zero_contact_forces) {
+  torso_ = mj_name2id(model(), mjOBJ_BODY, "torso");
+}
 
 // cfrc_ext stays zero after mj_step unless the constraint forces are propagated to the bodies.
-void Ant::after_physics() { mj_rnePostConstraint(model(), mutable_data()); }
+void Ant::after_physics() {
+  if (!zero_contact_forces_) mj_rnePostConstraint(model(), mutable_data());
+}
 
 double Ant::forward_position() const { return data()->xpos[3 * torso_]; }
 

@@ -220,15 +220,19 @@ const StepResult& LunarLander::step(const Vector& action) {
   const double potential = shaping(result.observation);
   result.reward = potential - prev_shaping_ - 0.30 * main_power - 0.03 * side_power;
   prev_shaping_ = potential;
-  if (contacts_->game_over || std::abs(result.observation[0]) >= 1.0) {
-    result.reward = -100.0;
-    result.terminal = true;
-  } else if (!lander_->IsAwake()) {
-    result.reward = 100.0;
+  if (const auto end = terminal_reward(contacts_->game_over, result.observation[0], lander_->IsAwake())) {
+    result.reward = *end;
     result.terminal = true;
   }
   result.truncated = !result.terminal && steps_ >= kMaxSteps;
   return result;
+}
+
+std::optional<double> terminal_reward(bool crashed, double x, bool awake) {
+  std::optional<double> reward;
+  if (crashed || std::abs(x) >= 1.0) reward = -100.0;
+  if (!awake) reward = 100.0;  // checked second, as Gym does: at rest overrides a crash
+  return reward;
 }
 
 }  // namespace tla

@@ -15,7 +15,7 @@ struct EnvFacts {
 };
 
 EnvFacts env_facts(const TrainConfig& config) {
-  const auto env = make_env(config.env);
+  const auto env = make_env(config.env, config.env_options());
   return EnvFacts{env->observation_spec().size(), env->action_spec().size(), env->action_spec().high[0]};
 }
 
@@ -24,7 +24,7 @@ bool tabular(const TrainConfig& config) { return is_tabular(algorithm_from_strin
 }  // namespace
 
 std::unique_ptr<Learner> make_learner(const TrainConfig& config) {
-  if (tabular(config)) return std::make_unique<TabularLearner>(make_env(config.env), config.tabular_config());
+  if (tabular(config)) return std::make_unique<TabularLearner>(make_env(config.env, config.env_options()), config.tabular_config());
   const EnvFacts facts = env_facts(config);
   return std::make_unique<TlaLearner>(facts.state_dim, facts.action_dim, facts.max_action,
                                       config.learner_config(facts.max_action), config.seed);
@@ -33,7 +33,7 @@ std::unique_ptr<Learner> make_learner(const TrainConfig& config) {
 std::unique_ptr<Policy> make_policy(const TrainConfig& config, const char* stream) {
   const EpisodeRng rng(config.seed, stream);
   if (tabular(config)) {
-    return std::make_unique<TabularPolicy>(make_env(config.env), static_cast<float>(config.tabular_epsilon), rng);
+    return std::make_unique<TabularPolicy>(make_env(config.env, config.env_options()), static_cast<float>(config.tabular_epsilon), rng);
   }
   const EnvFacts facts = env_facts(config);
   return std::make_unique<ActorPolicy>(facts.action_dim, facts.max_action, static_cast<float>(config.exploration_noise),
@@ -43,12 +43,12 @@ std::unique_ptr<Policy> make_policy(const TrainConfig& config, const char* strea
 std::unique_ptr<GateChooser> make_gate(const TrainConfig& config) {
   const EpisodeRng rng(config.seed, streams::kSwitch);
   const auto epsilon = static_cast<float>(config.gate_epsilon);
-  if (tabular(config)) return std::make_unique<TabularGatePolicy>(make_env(config.env), epsilon, rng);
+  if (tabular(config)) return std::make_unique<TabularGatePolicy>(make_env(config.env, config.env_options()), epsilon, rng);
   return std::make_unique<GatePolicy>(epsilon, rng, config.gate_choices());
 }
 
 Mlp actor_shape(const TrainConfig& config) {
-  const auto env = make_env(config.env);
+  const auto env = make_env(config.env, config.env_options());
   if (tabular(config)) return make_q_table(env->discrete_states(), env->discrete_actions());
   std::vector<int> sizes{env->observation_spec().size()};
   sizes.insert(sizes.end(), config.hidden.begin(), config.hidden.end());
@@ -57,7 +57,7 @@ Mlp actor_shape(const TrainConfig& config) {
 }
 
 Mlp gate_shape(const TrainConfig& config) {
-  const auto env = make_env(config.env);
+  const auto env = make_env(config.env, config.env_options());
   if (tabular(config)) return make_q_table(env->discrete_states() * env->discrete_actions(), 2);
   std::vector<int> sizes{env->observation_spec().size() + env->action_spec().size()};
   sizes.insert(sizes.end(), config.hidden.begin(), config.hidden.end());

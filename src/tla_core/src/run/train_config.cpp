@@ -105,9 +105,9 @@ const std::map<std::string, Field>& fields() {
       TLA_COUNT(eval_frequency), TLA_INT(eval_episodes), TLA_INT(checkpoint_every), TLA_INT(slow_period), TLA_REAL(energy_penalty),
       TLA_REAL(consistency_penalty), TLA_REAL(exploration_noise), TLA_REAL(gate_epsilon), TLA_INT(batch_size),
       TLA_COUNT(replay_capacity), TLA_REAL(discount), TLA_REAL(polyak), TLA_REAL(policy_noise),
-      TLA_REAL(noise_clip), TLA_INT(policy_frequency), TLA_REAL(learning_rate), TLA_TEXT(gate_target),
+      TLA_REAL(noise_clip), TLA_INT(policy_frequency), TLA_REAL(learning_rate), TLA_TEXT(gate_target), TLA_TEXT(contact_forces),
       TLA_BOOL(zero_slow_action_when_fast), TLA_BOOL(sync),
-      TLA_INT(decision_budget), TLA_REAL(budget_penalty), TLA_BOOL(parallel_updates), TLA_INT(max_repeat),
+      TLA_INT(decision_budget), TLA_REAL(budget_penalty), TLA_BOOL(parallel_updates), TLA_INT(max_repeat), TLA_REAL(repeat_learning_rate),
       TLA_REAL(tabular_learning_rate), TLA_REAL(tabular_epsilon), TLA_REAL(return_min), TLA_REAL(return_max),
       {"hidden", {[](TrainConfig& c, const std::string& k, const std::string& v) { c.hidden = parse_sizes(k, v); },
                   [](const TrainConfig& c) { return join_sizes(c.hidden); }}},
@@ -230,6 +230,7 @@ void TrainConfig::validate() const {
   require(discount >= 0 && discount <= 1, "discount: expected a number in [0, 1], got " + real_text(discount));
   require(polyak > 0 && polyak <= 1, "polyak: expected a number in (0, 1], got " + real_text(polyak));
   require(learning_rate > 0, "learning_rate: expected > 0, got " + real_text(learning_rate));
+  require(repeat_learning_rate > 0, "repeat_learning_rate: expected > 0, got " + real_text(repeat_learning_rate));
   require(policy_noise >= 0, "policy_noise: expected >= 0, got " + real_text(policy_noise));
   require(noise_clip >= 0, "noise_clip: expected >= 0, got " + real_text(noise_clip));
   require(return_max >= return_min, "return_max: expected >= return_min (" + real_text(return_min) + "), got " +
@@ -240,6 +241,8 @@ void TrainConfig::validate() const {
           "tabular_epsilon: expected a probability in [0, 1], got " + real_text(tabular_epsilon));
   for (const int size : hidden) require(size >= 1, "hidden: expected layer sizes >= 1, got " + std::to_string(size));
   gate_target_from_string(gate_target);
+  require(contact_forces == "real" || contact_forces == "zero",
+          "contact_forces: expected real or zero, got '" + contact_forces + "'");
 }
 
 std::uint64_t TrainConfig::checkpoint_period() const {
@@ -293,7 +296,7 @@ LearnerConfig TrainConfig::learner_config(float max_action) const {
   c.td3.noise_clip = static_cast<float>(noise_clip);
   c.td3.policy_frequency = policy_frequency;
   c.gate.hidden = hidden;
-  c.gate.learning_rate = static_cast<float>(learning_rate);
+  c.gate.learning_rate = static_cast<float>(gate_chooses_repeat(algorithm) ? repeat_learning_rate : learning_rate);
   c.gate.discount = static_cast<float>(discount);
   c.gate.polyak = static_cast<float>(polyak);
   c.gate.target = gate_target_from_string(gate_target);

@@ -33,8 +33,8 @@ Trainer::Trainer(const TrainConfig& config, const std::string& run_dir)
       recorder_(config.eval_episodes, config.return_range(), run_dir),
       schedule_(run_dir.empty() ? 0 : config.checkpoint_period()) {
   config_.validate();
-  auto train_env = make_env(config_.env);
-  auto eval_env = make_env(config_.env);
+  auto train_env = make_env(config_.env, config_.env_options());
+  auto eval_env = make_env(config_.env, config_.env_options());
   algorithm_ = algorithm_from_string(config_.algo);
   layers_ = layers_of(algorithm_);
   action_dim_ = train_env->action_spec().size();

@@ -1,6 +1,7 @@
 #include "tla_core/envs/ant.h"
 
 #include "mujoco_env_checks.h"
+#include "tla_core/envs/registry.h"
 
 namespace tla {
 namespace {
@@ -36,6 +37,30 @@ TEST(Ant, ContactForcesAreRealWhenTheLegsTouchTheFloor) {
   double force = 0.0;
   for (int i = 27; i < 111; ++i) force += std::abs(r.observation[i]);
   EXPECT_GT(force, 0.1);
+}
+
+// As Gym 0.21 on mujoco-py 2.x gave them (the paper's likely Ant): zero in the observation and
+// no contact cost, the same motion otherwise.
+TEST(Ant, ZeroContactForcesStayZeroAndCostNothing) {
+  Ant real;
+  Ant zero(true);
+  real.reset(0);
+  zero.reset(0);
+  StepResult a, b;
+  for (int i = 0; i < 20; ++i) {
+    a = real.step(zero_action(real));
+    b = zero.step(zero_action(zero));
+  }
+  for (int i = 27; i < 111; ++i) EXPECT_EQ(b.observation[i], 0.0f) << i;
+  EXPECT_EQ(b.observation.head(27), a.observation.head(27));  // the forces only show, they push nothing
+  double contact = 0.0;
+  for (int i = 27; i < 111; ++i) contact += static_cast<double>(a.observation[i]) * a.observation[i];
+  EXPECT_GT(contact, 0.0);
+  EXPECT_NEAR(b.reward - a.reward, 0.5e-3 * contact, 1e-6);
+  const auto from_config = make_env("Ant-v2", EnvOptions{true});
+  from_config->reset(0);
+  for (int i = 0; i < 20; ++i) b = from_config->step(zero_action(*from_config));
+  for (int i = 27; i < 111; ++i) EXPECT_EQ(b.observation[i], 0.0f) << i;
 }
 
 TEST(Ant, RewardFollowsItsTerms) {

@@ -127,4 +127,15 @@ TEST(LunarLander, SeededAndRejectsBadActions) {
 }
 
 }  // namespace
+// Gym checks "at rest, +100" after "crashed or off screen, -100": a step that both crashes and
+// comes to rest ends with +100.
+TEST(LunarLander, ComingToRestOverridesACrashAsInGym) {
+  EXPECT_EQ(terminal_reward(true, 0.0, false), 100.0);
+  EXPECT_EQ(terminal_reward(false, 1.5, false), 100.0);
+  EXPECT_EQ(terminal_reward(true, 0.0, true), -100.0);
+  EXPECT_EQ(terminal_reward(false, -1.0, true), -100.0);
+  EXPECT_EQ(terminal_reward(false, 0.3, false), 100.0);
+  EXPECT_FALSE(terminal_reward(false, 0.3, true));
+}
+
 }  // namespace tla

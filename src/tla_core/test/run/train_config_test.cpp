@@ -77,4 +77,18 @@ TEST(TrainConfig, SplitsOverrideText) {
   EXPECT_EQ(split_overrides(" a=1  b=[2,3];c=4 "), (std::vector<std::string>{"a=1", "b=[2,3]", "c=4"}));
 }
 
+// TempoRL's repeat network learns at Adam's default step, as in both original implementations;
+// TLA's gate and every TD3 at learning_rate.
+TEST(TrainConfig, TempoRlsRepeatNetworkLearnsAtAdamsDefault) {
+  TrainConfig temporl;
+  temporl.algo = "temporl";
+  const LearnerConfig repeat = temporl.learner_config(2.0f);
+  EXPECT_FLOAT_EQ(repeat.gate.learning_rate, 1e-3f);
+  EXPECT_FLOAT_EQ(repeat.td3.learning_rate, 3e-4f);
+  TrainConfig tla;
+  EXPECT_FLOAT_EQ(tla.learner_config(2.0f).gate.learning_rate, 3e-4f);
+  temporl.apply_override("repeat_learning_rate=0");
+  EXPECT_THROW(temporl.validate(), InvalidInput);
+}
+
 }  // namespace tla

@@ -106,6 +106,7 @@ class LearnerNode {
     episode_sub_ = nh.subscribe("episode", 1000, &LearnerNode::on_episode, this);
     status_timer_ = nh.createWallTimer(ros::WallDuration(1.0), &LearnerNode::on_status_timer, this);
     started_ = ros::SteadyTime::now();
+    first_transitions_ = learner_->stats().transitions;
     ready_ = ReadyAnnouncement(nh, private_nh);
     ROS_INFO("learner: %s, batch %d, start learning after %lu steps, run dir %s", config_.train.env.c_str(),
              config_.train.batch_size, static_cast<unsigned long>(config_.train.start_steps), config_.run_dir.c_str());
@@ -417,7 +418,9 @@ class LearnerNode {
     status.run_complete = run_complete_;
     publish_shared(status_pub_, status);
     if (weights_dir_.empty() && !run_complete_ && wall - last_log_.wall >= 10.0) {
-      const double steps_per_s = static_cast<double>(stats.transitions) / std::max(wall, 1e-9);
+      // This process's rate: a resumed run's learner holds the transitions before its checkpoint.
+      const double steps_per_s =
+          static_cast<double>(stats.transitions - first_transitions_) / std::max(wall, 1e-9);
       const double remaining = static_cast<double>(config_.train.steps) - static_cast<double>(stats.transitions);
       // Since the last line: the learner's share of the time, and the graph's.
       const std::string recent = tla::format_step_time(stats, wall - last_log_.wall, last_log_.stats);
@@ -442,6 +445,7 @@ class LearnerNode {
   std::uint64_t checkpoint_step_ = 0;
   bool run_complete_ = false;
   double wall_before_ = 0.0;  // the run's wall seconds at the checkpoint it went on from
+  std::uint64_t first_transitions_ = 0;  // learned when this process started (a resume's)
   using ObservationKey = std::tuple<std::uint64_t, std::uint32_t, bool>;  // episode, step, act
   std::optional<ObservationKey> last_observation_;
   ros::Publisher resume_pub_;

@@ -38,7 +38,7 @@ class SimNode {
   SimNode(ros::NodeHandle& nh, ros::NodeHandle& private_nh)
       : config_(load_node_config(nh)), health_(nh, "sim"), schedule_(config_.train.checkpoint_period()) {
     in_manager_ = ros::this_node::getName() != private_nh.getNamespace();
-    dt_ = tla::make_env(config_.train.env)->dt();
+    dt_ = tla::make_env(config_.train.env, config_.train.env_options())->dt();
     driver_ = make_driver();
     std::string ready_nodes = "slow_policy fast_policy switch learner";
     nh.param("ready_nodes", ready_nodes, ready_nodes);
@@ -63,7 +63,7 @@ class SimNode {
 
  private:
   std::unique_ptr<tla::SimDriver> make_driver() const {
-    return std::make_unique<tla::SimDriver>(tla::make_env(config_.train.env), tla::make_env(config_.train.env),
+    return std::make_unique<tla::SimDriver>(tla::make_env(config_.train.env, config_.train.env_options()), tla::make_env(config_.train.env, config_.train.env_options()),
                                             config_.train.sim_config());
   }
 
@@ -150,18 +150,29 @@ class SimNode {
     if (!health_.from_owner(event, Owner::kSwitch, "action")) return;
     const tla_msgs::Action& msg = *event.getMessage();
     if (!started_ || driver_->finished()) return;
+    const tla::Observation before = driver_->current();
+    const auto reject = [&](const std::exception& e) {
+      health_.count_malformed();
+      ROS_ERROR("sim: rejected action (episode %lu step %u): %s; still waiting for episode %lu step %d",
+                static_cast<unsigned long>(msg.episode), msg.step, e.what(), static_cast<unsigned long>(before.episode),
+                before.step);
+    };
+    // Content first, so a malformed action is reported as such whatever its ids.
+    tla::ExecutedAction action;
+    try {
+      action = from_msg(msg, config_.action_dim);
+    } catch (const std::exception& e) {
+      reject(e);
+      return;
+    }
     if (last_stepped_ && last_stepped_->first == msg.episode && last_stepped_->second == msg.step) {
       health_.count_duplicate();  // the answer to an observation sent again
       return;
     }
-    const tla::Observation before = driver_->current();
     try {
-      publish(driver_->on_action(from_msg(msg, config_.action_dim)));
+      publish(driver_->on_action(action));
     } catch (const std::exception& e) {
-      health_.count_malformed();
-      ROS_ERROR("sim: rejected action (episode %lu step %u): %s; still waiting for episode %lu step %d",
-                static_cast<unsigned long>(msg.episode), msg.step, e.what(),
-                static_cast<unsigned long>(driver_->current().episode), driver_->current().step);
+      reject(e);
       return;
     }
     last_stepped_ = std::make_pair(before.episode, static_cast<std::uint32_t>(before.step));

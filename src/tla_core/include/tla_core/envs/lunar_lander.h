@@ -7,6 +7,7 @@
 
 #include <array>
 #include <memory>
+#include <optional>
 
 #include "tla_core/common/rng.h"
 #include "tla_core/envs/env.h"
@@ -15,6 +16,11 @@ class b2World;
 class b2Body;
 
 namespace tla {
+
+// The reward that ends an episode, as Gym's LunarLander orders its checks: a crash (the body
+// touched the ground) or leaving the screen (|x| >= 1) gives -100, then coming to rest gives +100,
+// so a step that does both gives +100. None while the episode goes on.
+std::optional<double> terminal_reward(bool crashed, double x, bool awake);
 
 class LunarLander final : public Env {
  public:

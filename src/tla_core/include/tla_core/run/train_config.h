@@ -7,10 +7,11 @@
 #include <string>
 #include <vector>
 
+#include "tla_core/envs/registry.h"
 #include "tla_core/metrics/evaluation.h"
+#include "tla_core/run/sim_driver.h"
 #include "tla_core/tla/learner.h"
 #include "tla_core/tla/tabular_learner.h"
-#include "tla_core/run/sim_driver.h"
 
 namespace tla {
 
@@ -46,8 +47,14 @@ struct TrainConfig {
   int decision_budget = -1;  // Decision-Bounded MDP: decisions per episode (-1: unbounded)
   double budget_penalty = 0.0;
   int max_repeat = 0;  // TempoRL's longest repetition J (0: slow_period)
+  // TempoRL's repeat network's Adam step size: Adam's default, as both original TempoRL
+  // implementations leave it (the TD3 networks keep learning_rate).
+  double repeat_learning_rate = 1e-3;
   double tabular_learning_rate = 0.1;  // the tabular agents' alpha
   double tabular_epsilon = 0.1;        // the tabular agents' exploration (the gate's: gate_epsilon)
+  // Ant-v2's contact forces: "real" (computed after each step) or "zero" (as Gym 0.21 on
+  // mujoco-py 2.x returned them; envs/ant.h).
+  std::string contact_forces = "real";
   // The env's return range for the normalised AUC (none if return_max <= return_min).
   double return_min = 0.0;
   double return_max = 0.0;
@@ -72,6 +79,7 @@ struct TrainConfig {
   int repeat_limit() const;
   int gate_choices() const;
   SimConfig sim_config() const;
+  EnvOptions env_options() const { return EnvOptions{contact_forces == "zero"}; }
   // checkpoint_every resolved: training steps between checkpoints, 0 for none.
   std::uint64_t checkpoint_period() const;
 };

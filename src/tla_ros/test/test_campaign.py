@@ -1,0 +1,91 @@
+#!/usr/bin/env python3
+"""scripts/campaign on a spec of four short runs (the tabular agent on a gridworld and TLA on
+Pendulum), two at a time: every run finishes and its small files reach the results directory; a
+campaign killed mid-run (SIGKILL, its runs with it) and started again skips what finished, goes on
+with the rest from their checkpoints, and ends on the same files as the campaign never stopped;
+a bad spec ends with exit status 2. No ROS master needed."""
+import filecmp
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+import unittest
+
+SCRIPT = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'scripts', 'campaign')
+SPEC = '''name: test
+groups:
+  - envs: [Gridworld-Slalom]
+    algos: [tla_tabular]
+    seeds: 2
+    overrides: {steps: 6000, eval_frequency: 1000}
+  - envs: [Pendulum-v1]
+    algos: [tla]
+    seeds: [3, 4]
+    overrides: {steps: 3000, start_steps: 300, eval_frequency: 500, eval_episodes: 2, hidden: [64, 64], batch_size: 64}
+'''
+RUNS = ['Gridworld-Slalom/tla_tabular/seed0', 'Gridworld-Slalom/tla_tabular/seed1', 'Pendulum-v1/tla/seed3',
+        'Pendulum-v1/tla/seed4']
+FILES = ['config.yaml', 'progress.csv', 'final_evaluation.txt', 'episodes.csv']
+
+
+class Campaign(unittest.TestCase):
+    def setUp(self):
+        self.root = tempfile.mkdtemp(prefix='tla_campaign_test_')
+        self.spec = os.path.join(self.root, 'spec.yaml')
+        with open(self.spec, 'w') as f:
+            f.write(SPEC)
+
+    def tearDown(self):
+        shutil.rmtree(self.root, ignore_errors=True)
+
+    def campaign(self, name, *extra):
+        return subprocess.Popen([sys.executable, SCRIPT, self.spec, '--runs-dir', os.path.join(self.root, name, 'runs'),
+                                 '--results-dir', os.path.join(self.root, name, 'results')] + list(extra),
+                                stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+
+    def test_runs_stops_and_goes_on(self):
+        straight = self.campaign('straight')
+        out = straight.communicate(timeout=600)[0]
+        self.assertEqual(straight.returncode, 0, out)
+        for run in RUNS:
+            for name in FILES:
+                self.assertTrue(os.path.exists(os.path.join(self.root, 'straight', 'results', run, name)), run + name)
+            self.assertFalse(os.path.exists(os.path.join(self.root, 'straight', 'results', run, 'weights')))
+
+        stopped = self.campaign('stopped')
+        first = os.path.join(self.root, 'stopped', 'runs', 'Pendulum-v1', 'tla', 'seed3', 'resume', 'step_1000',
+                             'MANIFEST')
+        deadline = time.time() + 300
+        while not os.path.exists(first) and time.time() < deadline:
+            time.sleep(0.02)
+        self.assertTrue(os.path.exists(first), 'the Pendulum run made no checkpoint')
+        stopped.send_signal(signal.SIGKILL)
+        stopped.wait()
+        stopped.stdout.close()
+        self.assertFalse(os.path.exists(os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(first))),
+                                                     'final_evaluation.txt')), 'the run ended before the kill')
+        time.sleep(1.0)  # its runs end with it (SIGTERM when the campaign's process ends)
+        again = self.campaign('stopped')
+        out = again.communicate(timeout=600)[0]
+        self.assertEqual(again.returncode, 0, out)
+        self.assertIn('2 finished, 2 to run', out)
+        for run in RUNS:
+            for name in FILES:
+                a = os.path.join(self.root, 'straight', 'results', run, name)
+                b = os.path.join(self.root, 'stopped', 'results', run, name)
+                self.assertTrue(filecmp.cmp(a, b, shallow=False), run + '/' + name + ' differs')
+
+    def test_a_bad_spec_is_refused(self):
+        with open(self.spec, 'w') as f:
+            f.write('groups:\n  - envs: [Pendulum-v1]\n    algos: [tla]\n    seeds: -1\n')
+        bad = self.campaign('bad')
+        out = bad.communicate(timeout=60)[0]
+        self.assertEqual(bad.returncode, 2, out)
+        self.assertIn('seeds: expected a count >= 1', out)
+
+
+if __name__ == '__main__':
+    unittest.main()

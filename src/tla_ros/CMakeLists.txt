@@ -33,7 +33,7 @@ install(TARGETS tla_nodelets LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATIO
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-catkin_install_python(PROGRAMS scripts/plot_run scripts/graph_benchmark scripts/campaign DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+catkin_install_python(PROGRAMS scripts/plot_run scripts/graph_benchmark scripts/campaign scripts/campaign_report DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)

@@ -15,6 +15,7 @@ import time
 import unittest
 
 SCRIPT = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'scripts', 'campaign')
+REPORT = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'scripts', 'campaign_report')
 SPEC = '''name: test
 groups:
   - envs: [Gridworld-Slalom]
@@ -54,6 +55,7 @@ class Campaign(unittest.TestCase):
             for name in FILES:
                 self.assertTrue(os.path.exists(os.path.join(self.root, 'straight', 'results', run, name)), run + name)
             self.assertFalse(os.path.exists(os.path.join(self.root, 'straight', 'results', run, 'weights')))
+        self.check_report(os.path.join(self.root, 'straight', 'results'))
 
         stopped = self.campaign('stopped')
         first = os.path.join(self.root, 'stopped', 'runs', 'Pendulum-v1', 'tla', 'seed3', 'resume', 'step_1000',
@@ -77,6 +79,24 @@ class Campaign(unittest.TestCase):
                 a = os.path.join(self.root, 'straight', 'results', run, name)
                 b = os.path.join(self.root, 'stopped', 'results', run, name)
                 self.assertTrue(filecmp.cmp(a, b, shallow=False), run + '/' + name + ' differs')
+
+    def check_report(self, results):
+        """campaign_report from the results alone: a row per env and algorithm with its seeds, the
+        paper's value beside Pendulum's TLA, the same bytes when made again."""
+        texts = []
+        for name in ('a.md', 'b.md'):
+            out = os.path.join(self.root, name)
+            done = subprocess.run([sys.executable, REPORT, '--results-dir', results, '--out', out,
+                                   '--plots', os.path.join(self.root, 'plots')], capture_output=True, text=True)
+            self.assertEqual(done.returncode, 0, done.stdout + done.stderr)
+            with open(out) as f:
+                texts.append(f.read())
+        self.assertEqual(texts[0], texts[1])
+        self.assertIn('## Gridworld-Slalom', texts[0])
+        self.assertIn('| `tla_tabular` | 0 1 |', texts[0])
+        self.assertIn('| `tla` | 3 4 |', texts[0])
+        self.assertIn('-154.92', texts[0])  # the paper's Pendulum TLA return
+        self.assertTrue(os.path.exists(os.path.join(self.root, 'plots', 'Pendulum-v1.png')))
 
     def test_a_bad_spec_is_refused(self):
         with open(self.spec, 'w') as f:

@@ -12,17 +12,21 @@
   <arg name="ns" default="tla" doc="namespace of the actor group"/>
   <arg name="required" default="true" doc="end the launch when a node of the graph stops"/>
   <arg name="nodelet" default="true" doc="run the graph in one nodelet manager (zero-copy messages); false: one process per node"/>
-  <arg name="resume" default="false" doc="go on from the run directory's newest checkpoint (a run without one starts from the beginning)"/>
+  <arg name="resume" default="false" doc="go on from run_dir's newest checkpoint, with the run's own config.yaml (the config arguments are not used); a run without a checkpoint starts from the beginning"/>
   <arg name="respawn" default="true" doc="with nodelet:=false: restart the learner if it dies; it goes on from the newest checkpoint"/>
   <arg name="stall_timeout" default="5.0" doc="seconds a node waits for its next input before it warns (the sim then sends its observation again)"/>
 
   <group ns="$(arg ns)">
-    <param name="config_file" value="$(arg config_file)"/>
-    <param name="env" type="str" value="$(arg env)"/>
-    <param name="algo" type="str" value="$(arg algo)"/>
-    <param name="seed" type="str" value="$(arg seed)"/>
-    <param name="steps" type="str" value="$(arg steps)"/>
-    <param name="config_overrides" type="str" value="$(arg overrides)"/>
+    <!-- A resumed run takes its own resolved config, whatever the other arguments say. -->
+    <param name="config_file" value="$(arg config_file)" unless="$(arg resume)"/>
+    <param name="config_file" value="$(arg run_dir)/config.yaml" if="$(arg resume)"/>
+    <group unless="$(arg resume)">
+      <param name="env" type="str" value="$(arg env)"/>
+      <param name="algo" type="str" value="$(arg algo)"/>
+      <param name="seed" type="str" value="$(arg seed)"/>
+      <param name="steps" type="str" value="$(arg steps)"/>
+      <param name="config_overrides" type="str" value="$(arg overrides)"/>
+    </group>
     <param name="run_dir" value="$(arg run_dir)"/>
     <param name="resume" value="$(arg resume)"/>
     <param name="stall_timeout" value="$(arg stall_timeout)"/>

@@ -13,4 +13,9 @@ namespace tla_ros {
 // behind, so only a slow listener costs memory.
 constexpr std::uint32_t kPerStepQueue = 10000;
 
+// The weights topics: a listener in another process that falls behind (graph_test, with the
+// machine's cores busy elsewhere, missed slow weights versions 34-49 with a queue of 1) gets the
+// last 50 networks sent, at most 75 MB for Pendulum's 1.5 MB of three networks a step.
+constexpr std::uint32_t kWeightsQueue = 50;
+
 }  // namespace tla_ros

@@ -43,6 +43,7 @@
 #include "tla_ros/latest_publisher.h"
 #include "tla_ros/node_config.h"
 #include "tla_ros/node_health.h"
+#include "tla_ros/queues.h"
 
 namespace tla_ros {
 
@@ -62,9 +63,9 @@ class LearnerNode {
     // Evaluating saved weights records nothing of the training run's files.
     recorder_ = std::make_unique<tla::RunRecorder>(config_.train.eval_episodes, config_.train.return_range(),
                                                    weights_dir_.empty() ? config_.run_dir : std::string());
-    slow_pub_.advertise(nh, "weights/slow", 1);
-    fast_pub_.advertise(nh, "weights/fast", 1);
-    gate_pub_.advertise(nh, "weights/gate", 1);
+    slow_pub_.advertise(nh, "weights/slow", kWeightsQueue);
+    fast_pub_.advertise(nh, "weights/fast", kWeightsQueue);
+    gate_pub_.advertise(nh, "weights/gate", kWeightsQueue);
     status_pub_ = nh.advertise<tla_msgs::LearnerStatus>("learner/status", 10);
     // Each start of this node counts (roslaunch keeps the parameter when it restarts the node):
     // a restart goes on from the newest checkpoint, in the next generation of the run.

@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
 # Installs the Debian packages the workspace needs to build, run and test.
 # Idempotent: it installs only what is missing, so a second run does nothing.
+#   install.sh         what the workspace needs to build and run
+#   install.sh tests   that, and what only the tests use (a single-node Slurm for the campaign's
+#                      Slurm backend)
 set -euo pipefail
 
 packages=(
@@ -12,6 +15,12 @@ packages=(
   libmujoco-dev libqhull-dev libgl-dev libbox2d-dev
   python3-numpy python3-matplotlib python3-torch
 )
+if [ "${1:-}" = tests ]; then
+  packages+=(slurmctld slurmd slurm-client munge)
+elif [ -n "${1:-}" ]; then
+  echo "install.sh: unknown argument '$1'; expected nothing or 'tests'" >&2
+  exit 2
+fi
 
 missing=()
 for package in "${packages[@]}"; do

@@ -33,7 +33,7 @@ install(TARGETS tla_nodelets LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATIO
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-catkin_install_python(PROGRAMS scripts/plot_run scripts/graph_benchmark scripts/campaign scripts/campaign_report DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+catkin_install_python(PROGRAMS scripts/plot_run scripts/graph_benchmark scripts/campaign DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
@@ -62,4 +62,5 @@ if(CATKIN_ENABLE_TESTING)
   # plain unittest, no ROS master (catkin_add_nosetests would be skipped: nosetests is not installed)
   add_test(NAME plot_run_test COMMAND ${CATKIN_ENV} ${PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test/test_plot_run.py)
   add_test(NAME campaign_test COMMAND ${CATKIN_ENV} ${PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test/test_campaign.py)
+  add_test(NAME campaign_slurm_test COMMAND ${CATKIN_ENV} ${PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test/test_campaign_slurm.py)
 endif()

@@ -11,8 +11,8 @@ steps: 3000000          # 75-step paths; about 9 s
 start_steps: 0            # Q-values start at 0; epsilon-greedy from the first step
 eval_frequency: 100000
 eval_episodes: 1          # the env and the greedy policies are deterministic
-tabular_learning_rate: 0.05  # alpha (see docs/results.md for the sweep)
-tabular_epsilon: 0.1        # more exploration than the small grids (see docs/results.md for the sweep)
+tabular_learning_rate: 0.05  # alpha (see docs/experiments.md for the sweep)
+tabular_epsilon: 0.1        # more exploration than the small grids (see docs/experiments.md for the sweep)
 gate_epsilon: 0.1
 discount: 0.99
 # Normalised AUC range (worst: 60 slow windows of 4 steps and the budget penalty; best: the optimal path)

@@ -11,9 +11,9 @@ steps: 100000
 start_steps: 0            # Q-values start at 0; epsilon-greedy from the first step
 eval_frequency: 2000
 eval_episodes: 1          # the env and the greedy policies are deterministic
-tabular_learning_rate: 0.05  # alpha (see docs/results.md for the sweep)
+tabular_learning_rate: 0.05  # alpha (see docs/experiments.md for the sweep)
 tabular_epsilon: 0.0        # greedy: values start at 0 and every step costs 1, so untried actions
-                          # stay best (ties broken at random); see docs/results.md for the sweep
+                          # stay best (ties broken at random); see docs/experiments.md for the sweep
 gate_epsilon: 0.0
 discount: 0.99
 # Normalised AUC range (worst: 15 slow windows of 4 steps and the budget penalty; best: the optimal path)

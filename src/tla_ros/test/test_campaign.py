@@ -15,7 +15,6 @@ import time
 import unittest
 
 SCRIPT = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'scripts', 'campaign')
-REPORT = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'scripts', 'campaign_report')
 SPEC = '''name: test
 groups:
   - envs: [Gridworld-Slalom]
@@ -81,12 +80,12 @@ class Campaign(unittest.TestCase):
                 self.assertTrue(filecmp.cmp(a, b, shallow=False), run + '/' + name + ' differs')
 
     def check_report(self, results):
-        """campaign_report from the results alone: a row per env and algorithm with its seeds, the
+        """campaign report from the results alone: a row per env and algorithm with its seeds, the
         paper's value beside Pendulum's TLA, the same bytes when made again."""
         texts = []
         for name in ('a.md', 'b.md'):
             out = os.path.join(self.root, name)
-            done = subprocess.run([sys.executable, REPORT, '--results-dir', results, '--out', out,
+            done = subprocess.run([sys.executable, SCRIPT, 'report', '--results-dir', results, '--out', out,
                                    '--plots', os.path.join(self.root, 'plots')], capture_output=True, text=True)
             self.assertEqual(done.returncode, 0, done.stdout + done.stderr)
             with open(out) as f:
@@ -97,6 +96,32 @@ class Campaign(unittest.TestCase):
         self.assertIn('| `tla` | 3 4 |', texts[0])
         self.assertIn('-154.92', texts[0])  # the paper's Pendulum TLA return
         self.assertTrue(os.path.exists(os.path.join(self.root, 'plots', 'Pendulum-v1.png')))
+
+    def test_spot_check_compares_the_graph_with_tla_train(self):
+        """spot-check: the graph and tla_train agree on a short Pendulum run; when tla_train's
+        episodes are altered (a wrapper changes one return), it says so and exits with 1."""
+        with open(self.spec, 'w') as f:
+            f.write(SPEC.split('  - envs: [Pendulum-v1]')[0].split('groups:')[0] + 'groups:\n  - envs: [Pendulum-v1]'
+                    + SPEC.split('  - envs: [Pendulum-v1]')[1])
+        command = [sys.executable, SCRIPT, 'spot-check', self.spec, '--steps', '1200']
+        done = subprocess.run(command + ['--work-dir', os.path.join(self.root, 'same')], capture_output=True,
+                              text=True, timeout=600)
+        self.assertEqual(done.returncode, 0, done.stdout + done.stderr)
+        self.assertIn('Pendulum-v1/tla/seed3, 1200 steps: the graph and tla_train agree bit for bit', done.stdout)
+        altered = os.path.join(self.root, 'altered_tla_train')
+        with open(altered, 'w') as f:
+            f.write('#!/bin/sh\nset -e\n"%s" "$@"\nwhile [ $# -gt 0 ]; do [ "$1" = --run-dir ] && dir="$2"; shift; done\n'
+                    'sed -i "3s/,-/,-1/" "$dir/episodes.csv"\n' % self.tla_train())
+        os.chmod(altered, 0o755)
+        done = subprocess.run(command + ['--work-dir', os.path.join(self.root, 'altered'), '--tla-train', altered],
+                              capture_output=True, text=True, timeout=600)
+        self.assertEqual(done.returncode, 1, done.stdout + done.stderr)
+        self.assertIn('DIFFERS: episodes.csv', done.stdout)
+        self.assertIn('line 3 differs', done.stdout)
+
+    def tla_train(self):
+        found = shutil.which('tla_train')
+        return found or os.path.join(os.path.dirname(SCRIPT), '..', '..', '..', 'devel', 'lib', 'tla_core', 'tla_train')
 
     def test_a_bad_spec_is_refused(self):
         with open(self.spec, 'w') as f:

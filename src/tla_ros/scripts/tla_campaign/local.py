@@ -1,0 +1,83 @@
+"""The local backend: the runs of a campaign on this machine, --jobs at a time, with progress and
+an ETA every 30 s. SIGINT or SIGTERM stops the runs, which go on from their newest checkpoint
+when the campaign starts again."""
+import os
+import signal
+import time
+
+from .process import RunProcess
+
+PROG = 'campaign'
+REPORT_SECONDS = 30.0
+
+
+def eta_text(steps_made, elapsed, steps_left):
+    """The time left at this invocation's own rate (steps resumed from a checkpoint were made
+    earlier, and do not count)."""
+    if steps_made <= 0 or elapsed <= 0:
+        return 'not yet known'
+    return '%.1f h' % (steps_left / (steps_made / elapsed) / 3600.0)
+
+
+def run_local(runs, todo, runs_dir, results_dir, jobs, tla_train, env, commit):
+    # Two runs at a time share the two cores best on one thread each (docs/benchmarks.md).
+    one_thread = jobs > 1
+    active, failed, stopping = [], [], []
+
+    def stop(signum, frame):
+        stopping.append(signum)
+    signal.signal(signal.SIGINT, stop)
+    signal.signal(signal.SIGTERM, stop)
+
+    started = time.time()
+    steps_made = 0  # by the processes of this invocation that ended
+    last_report = 0.0
+    pending = list(todo)
+    finished_count = len(runs) - len(todo)
+    while (pending or active) and not stopping:
+        while pending and len(active) < jobs:
+            run = pending.pop(0)
+            process = RunProcess.start(run, os.path.join(runs_dir, run.name), os.path.join(results_dir, run.name),
+                                       tla_train, env, commit, 'local', one_thread)
+            if process is None:
+                print('%s: %s is running in another process; skipped' % (PROG, run.name), flush=True)
+                failed.append(run.name)
+                continue
+            active.append(process)
+            print('%s: started %s%s' % (PROG, run.name, ' from step %d' % process.history.from_step
+                                        if process.history.from_step else ''), flush=True)
+        time.sleep(1.0)
+        for process in [p for p in active if p.popen.poll() is not None]:
+            active.remove(process)
+            steps_made += process.steps_this_time()
+            if process.finish():
+                finished_count += 1
+                print('%s: finished %s' % (PROG, process.run.name), flush=True)
+            else:
+                failed.append(process.run.name)
+                print('%s: %s failed (exit %s): see %s' % (PROG, process.run.name, process.popen.returncode,
+                                                        os.path.join(process.run_dir, 'campaign.log')), flush=True)
+        if time.time() - last_report >= REPORT_SECONDS and active:
+            last_report = time.time()
+            current, running_made, left = [], 0, 0
+            for process in active:
+                total, step = process.steps()
+                current.append('%s %s/%s' % (process.run.name, step, total or '?'))
+                running_made += process.steps_this_time()
+                left += (total or 0) - step
+            left += sum(run.steps or 0 for run in pending)
+            print('%s: %d of %d runs done; running: %s; ETA %s' % (
+                PROG, finished_count, len(runs), ', '.join(current),
+                eta_text(steps_made + running_made, time.time() - started, left)), flush=True)
+    if stopping:
+        for process in active:
+            process.popen.terminate()
+        for process in active:
+            process.popen.wait()
+            process.finish()
+        print('%s: stopped; %d runs were going, each goes on from its newest checkpoint next time' %
+              (PROG, len(active)), flush=True)
+        return 0
+    print('%s: all runs done%s' % (PROG, (', %d failed: %s' % (len(failed), ', '.join(failed))) if failed else ''),
+          flush=True)
+    return 1 if failed else 0

@@ -1,0 +1,59 @@
+"""One run's tla_train process: it holds the run's lock, appends its output to campaign.log, and
+when it ends it adds a row to the run's history and copies a finished run's small files to the
+results directory."""
+import ctypes
+import os
+import signal
+import subprocess
+
+from . import run_dir as rd
+
+
+def end_with_parent():
+    """In the run's process: SIGTERM when the campaign's process ends, however it ends."""
+    ctypes.CDLL('libc.so.6', use_errno=True).prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG
+
+
+class RunProcess:
+    def __init__(self, run, run_dir, results_dir, popen, log, history, log_offset):
+        self.run, self.run_dir, self.results_dir = run, run_dir, results_dir
+        self.popen, self.log, self.history = popen, log, history
+        self.log_offset = log_offset
+
+    @classmethod
+    def start(cls, run, run_dir, results_dir, tla_train, env, commit, backend, one_thread):
+        """The run's process, or None when another process holds the run's lock."""
+        os.makedirs(run_dir, exist_ok=True)
+        lock = rd.take_lock(run_dir)
+        if lock is None:
+            return None
+        command = run.command(run_dir, tla_train)
+        if one_thread and '--resume' not in command:
+            command += ['--set', 'parallel_updates=false']
+        history = rd.History(run_dir, commit, backend)
+        log = open(os.path.join(run_dir, 'campaign.log'), 'a')
+        log.write('$ %s\n# commit %s, from step %d\n' % (' '.join(command), commit, history.from_step))
+        log.flush()
+        log_offset = log.tell()
+        popen = subprocess.Popen(command, stdout=log, stderr=subprocess.STDOUT, pass_fds=[lock], env=env,
+                                 preexec_fn=end_with_parent)
+        os.close(lock)  # the run's process holds it now
+        return cls(run, run_dir, results_dir, popen, log, history, log_offset)
+
+    def finish(self):
+        """After the process ended: True when the run is complete (its results copied)."""
+        self.log.close()
+        self.history.end(self.popen.returncode)
+        complete = self.popen.returncode == 0 and rd.finished(self.run_dir)
+        if complete:
+            rd.copy_results(self.run_dir, self.results_dir)
+        return complete
+
+    def steps_this_time(self):
+        """Steps the process has made since it started (a resumed run started at its checkpoint)."""
+        return max(0, self.steps()[1] - self.history.from_step)
+
+    def steps(self):
+        """(the run's length, the step its process reached: at least the checkpoint it started from)."""
+        total, step = rd.run_steps(self.run_dir, self.log_offset)
+        return total, max(step, self.history.from_step)

@@ -1,0 +1,156 @@
+"""A campaign run's directory: whether it finished, how far it is, its lock, its history of
+processes (which commit, which machine, how long), and the small files that go to results/."""
+import csv
+import datetime
+import fcntl
+import os
+import platform
+import re
+import shutil
+import subprocess
+
+RESULT_FILES = ['config.yaml', 'progress.csv', 'final_evaluation.txt', 'episodes.csv', 'campaign_history.csv']
+HISTORY = 'campaign_history.csv'
+HISTORY_COLUMNS = ['started_utc', 'seconds', 'exit_status', 'from_step', 'commit', 'host', 'cpu', 'isa',
+                   'openblas_coretype', 'backend']
+STEP_LINE = re.compile(r'step (\d+)/(\d+)')
+CHECKPOINT = re.compile(r'^step_(\d+)$')
+
+
+def finished(run_dir):
+    return os.path.exists(os.path.join(run_dir, 'final_evaluation.txt'))
+
+
+def started(run_dir):
+    return os.path.exists(os.path.join(run_dir, 'config.yaml'))
+
+
+def copy_results(run_dir, results_dir):
+    os.makedirs(results_dir, exist_ok=True)
+    for name in RESULT_FILES:
+        source = os.path.join(run_dir, name)
+        if os.path.exists(source):
+            shutil.copyfile(source, os.path.join(results_dir, name))
+
+
+def checkpoint_step(run_dir):
+    """The step of the run's newest complete checkpoint (where a resume goes on from), 0 if none."""
+    steps = [0]
+    resume = os.path.join(run_dir, 'resume')
+    if os.path.isdir(resume):
+        for name in os.listdir(resume):
+            match = CHECKPOINT.match(name)
+            if match and os.path.exists(os.path.join(resume, name, 'MANIFEST')):
+                steps.append(int(match.group(1)))
+    return max(steps)
+
+
+def run_steps(run_dir, log_offset=0):
+    """The run's length and the last step its log reported after log_offset (where the log of
+    the current process starts)."""
+    total, done = None, 0
+    try:
+        with open(os.path.join(run_dir, 'config.yaml')) as f:
+            for line in f:
+                if line.startswith('steps:'):
+                    total = int(line.split(':')[1])
+        with open(os.path.join(run_dir, 'campaign.log'), 'rb') as f:
+            f.seek(0, os.SEEK_END)
+            f.seek(max(log_offset, f.tell() - 4096))
+            matches = STEP_LINE.findall(f.read().decode(errors='replace'))
+            if matches:
+                done = int(matches[-1][0])
+    except (OSError, ValueError):
+        pass
+    return total, done
+
+
+def take_lock(run_dir):
+    """The run's lock, or None if a process holds it (a run left by a campaign that was killed
+    goes on alone until it ends: it must not run twice). The run's process inherits it."""
+    fd = os.open(os.path.join(run_dir, 'campaign.lock'), os.O_RDWR | os.O_CREAT, 0o644)
+    try:
+        fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except OSError:
+        os.close(fd)
+        return None
+    return fd
+
+
+def machine():
+    """(host, cpu model, widest vector ISA, OPENBLAS_CORETYPE) of this machine."""
+    cpu, flags = platform.processor() or 'unknown', set()
+    try:
+        with open('/proc/cpuinfo') as f:
+            for line in f:
+                key, _, value = line.partition(':')
+                if key.strip() == 'model name':
+                    cpu = value.strip()
+                elif key.strip() == 'flags':
+                    flags = set(value.split())
+                    break
+    except OSError:
+        pass
+    isa = 'avx512' if 'avx512f' in flags else 'avx2' if 'avx2' in flags else 'sse'
+    return platform.node(), cpu, isa, os.environ.get('OPENBLAS_CORETYPE', '')
+
+
+def commit_of(path):
+    """The git commit of the checkout that holds path (with -dirty when it has changes)."""
+    try:
+        out = subprocess.run(['git', '-C', path, 'describe', '--always', '--dirty', '--abbrev=12'],
+                             capture_output=True, text=True, timeout=30)
+        return out.stdout.strip() or 'unknown'
+    except (OSError, subprocess.SubprocessError):
+        return 'unknown'
+
+
+class History:
+    """One row of campaign_history.csv per process that ran the run: with the rows, the report
+    says what the campaign cost, on which machines and commits."""
+
+    def __init__(self, run_dir, commit, backend):
+        self.path = os.path.join(run_dir, HISTORY)
+        self.commit, self.backend = commit, backend
+        self.from_step = checkpoint_step(run_dir)
+        self.start = datetime.datetime.now(datetime.timezone.utc)
+
+    def end(self, exit_status):
+        host, cpu, isa, coretype = machine()
+        seconds = (datetime.datetime.now(datetime.timezone.utc) - self.start).total_seconds()
+        new = not os.path.exists(self.path)
+        with open(self.path, 'a', newline='') as f:
+            writer = csv.writer(f)
+            if new:
+                writer.writerow(HISTORY_COLUMNS)
+            writer.writerow([self.start.strftime('%Y-%m-%dT%H:%M:%SZ'), '%.1f' % seconds, exit_status, self.from_step,
+                             self.commit, host, cpu, isa, coretype, self.backend])
+
+
+def read_history(run_dir):
+    path = os.path.join(run_dir, HISTORY)
+    if not os.path.exists(path):
+        return []
+    with open(path) as f:
+        return list(csv.DictReader(f))
+
+
+def snapshot_binaries(tla_train, bin_dir):
+    """Copies tla_train and the tla_core library beside it into bin_dir, so that a rebuild while
+    the campaign runs does not change the code its runs are made with. Returns (tla_train's copy,
+    the environment that makes it load the library's copy)."""
+    os.makedirs(bin_dir, exist_ok=True)
+    libraries = []
+    try:
+        out = subprocess.run(['ldd', tla_train], capture_output=True, text=True, timeout=30).stdout
+        libraries = [m.group(1) for m in re.finditer(r'libtla_\S+ => (\S+)', out)]
+    except (OSError, subprocess.SubprocessError):
+        pass
+    for source in [tla_train] + libraries:
+        target = os.path.join(bin_dir, os.path.basename(source))
+        temporary = target + '.new'
+        shutil.copy2(source, temporary)
+        os.replace(temporary, target)  # a running process keeps the file it started with
+    env = dict(os.environ)
+    env['LD_LIBRARY_PATH'] = bin_dir + (':' + env['LD_LIBRARY_PATH'] if env.get('LD_LIBRARY_PATH') else '')
+    return os.path.join(bin_dir, os.path.basename(tla_train)), env

@@ -103,11 +103,14 @@ class Campaign(unittest.TestCase):
         with open(self.spec, 'w') as f:
             f.write(SPEC.split('  - envs: [Pendulum-v1]')[0].split('groups:')[0] + 'groups:\n  - envs: [Pendulum-v1]'
                     + SPEC.split('  - envs: [Pendulum-v1]')[1])
-        command = [sys.executable, SCRIPT, 'spot-check', self.spec, '--steps', '1200']
+        command = [sys.executable, SCRIPT, 'spot-check', self.spec, '--steps', '1200', '--results-dir',
+                   os.path.join(self.root, 'results')]
         done = subprocess.run(command + ['--work-dir', os.path.join(self.root, 'same')], capture_output=True,
                               text=True, timeout=600)
         self.assertEqual(done.returncode, 0, done.stdout + done.stderr)
         self.assertIn('Pendulum-v1/tla/seed3, 1200 steps: the graph and tla_train agree bit for bit', done.stdout)
+        with open(os.path.join(self.root, 'results', 'Pendulum-v1', 'spot_check.txt')) as f:
+            self.assertIn('same episodes and final weights, bit for bit', f.read())
         altered = os.path.join(self.root, 'altered_tla_train')
         with open(altered, 'w') as f:
             f.write('#!/bin/sh\nset -e\n"%s" "$@"\nwhile [ $# -gt 0 ]; do [ "$1" = --run-dir ] && dir="$2"; shift; done\n'
@@ -118,6 +121,8 @@ class Campaign(unittest.TestCase):
         self.assertEqual(done.returncode, 1, done.stdout + done.stderr)
         self.assertIn('DIFFERS: episodes.csv', done.stdout)
         self.assertIn('line 3 differs', done.stdout)
+        with open(os.path.join(self.root, 'results', 'Pendulum-v1', 'spot_check.txt')) as f:
+            self.assertIn('they differ: episodes.csv', f.read())
 
     def tla_train(self):
         found = shutil.which('tla_train')

@@ -130,6 +130,10 @@ def env_section(env, algos, paper, results_dir, plots_dir, out_dir):
         lines.append('| ' + ' | '.join(row) + ' |')
     if outside:
         lines += ['', 'More than one of the paper\'s std from its mean: ' + '; '.join(outside) + '.']
+    spot_check = os.path.join(results_dir, env, 'spot_check.txt')
+    if os.path.exists(spot_check):
+        with open(spot_check) as f:
+            lines += ['', 'Graph spot-check (`campaign spot-check`): ' + f.read().strip()]
     reading = os.path.join(results_dir, env, READING)
     if os.path.exists(reading):
         with open(reading) as f:

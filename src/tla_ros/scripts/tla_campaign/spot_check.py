@@ -11,7 +11,10 @@ import time
 
 import yaml
 
+from . import run_dir as rd
+
 PROG = 'campaign spot-check'
+RECORD = 'spot_check.txt'  # in results/<env>/: the report's line on the env's spot-check
 
 
 def free_port():
@@ -88,13 +91,26 @@ def check(run, work_dir, tla_train, steps, timeout):
     return differences
 
 
-def main(runs, work_root, tla_train, steps, timeout):
+def record(results_dir, run, steps, differences, commit):
+    """results/<env>/spot_check.txt: what was checked, where, and the verdict."""
+    host, cpu, isa, coretype = rd.machine()
+    os.makedirs(os.path.join(results_dir, run.cell), exist_ok=True)
+    with open(os.path.join(results_dir, run.cell, RECORD), 'w') as f:
+        f.write('%s, %d steps, commit %s, %s (%s, OPENBLAS_CORETYPE=%s): %s\n' % (
+            run.name, steps, commit, cpu, isa, coretype or 'unset',
+            'the graph and tla_train gave the same episodes and final weights, bit for bit' if not differences
+            else 'they differ: ' + '; '.join(differences)))
+
+
+def main(runs, work_root, tla_train, steps, timeout, results_dir, commit):
     failed = 0
     for run in first_runs(runs):
         length = spot_steps(run, steps)
         work_dir = os.path.join(work_root, run.name)
         started = time.time()
         differences = check(run, work_dir, tla_train, length, timeout)
+        if results_dir:
+            record(results_dir, run, length, differences, commit)
         if differences:
             failed += 1
             print('%s: %s, %d steps: DIFFERS: %s' % (PROG, run.name, length, '; '.join(differences)), flush=True)

@@ -29,7 +29,6 @@ NodeConfig load_node_config(const ros::NodeHandle& nh) {
   const auto env = tla::make_env(config.train.env, config.train.env_options());
   config.state_dim = env->observation_spec().size();
   config.action_dim = env->action_spec().size();
-  config.max_action = env->action_spec().high[0];
   nh.param<std::string>("run_dir", config.run_dir, "");
   return config;
 }

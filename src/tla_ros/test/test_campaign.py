@@ -128,6 +128,20 @@ class Campaign(unittest.TestCase):
         found = shutil.which('tla_train')
         return found or os.path.join(os.path.dirname(SCRIPT), '..', '..', '..', 'devel', 'lib', 'tla_core', 'tla_train')
 
+    def test_the_committed_results_md_is_the_report_of_results(self):
+        """docs/results.md is what `campaign report` makes of the committed results/, byte for byte
+        (so a commit of new results comes with the regenerated file)."""
+        workspace = os.path.normpath(os.path.join(os.path.dirname(SCRIPT), '..', '..', '..'))
+        out = os.path.join(self.root, 'docs', 'results.md')
+        os.makedirs(os.path.dirname(out))
+        done = subprocess.run([sys.executable, SCRIPT, 'report', '--results-dir', os.path.join(workspace, 'results'),
+                               '--out', out, '--plots', os.path.join(self.root, 'docs', 'plots', 'results')],
+                              capture_output=True, text=True, timeout=300)
+        self.assertEqual(done.returncode, 0, done.stdout + done.stderr)
+        with open(out) as f, open(os.path.join(workspace, 'docs', 'results.md')) as g:
+            self.assertEqual(f.read(), g.read(), 'docs/results.md is not the report of results/: '
+                             'run `rosrun tla_ros campaign report`')
+
     def test_a_bad_spec_is_refused(self):
         with open(self.spec, 'w') as f:
             f.write('groups:\n  - envs: [Pendulum-v1]\n    algos: [tla]\n    seeds: -1\n')

@@ -2,10 +2,12 @@
 
 #include <chrono>
 #include <cstdio>
+
 #include "tla_core/common/archive.h"
 #include "tla_core/common/error.h"
 #include "tla_core/envs/registry.h"
 #include "tla_core/metrics/evaluation.h"
+#include "tla_core/run/progress_line.h"
 #include "tla_core/run/run_state.h"
 
 namespace tla {
@@ -129,9 +131,7 @@ TrainResult Trainer::run(const Log& log) {
   const auto run_seconds = [&] { return wall_before_ + seconds_since(started); };
   TrainResult result;
   Observation to_act;
-  auto last_report = started;
-  const std::uint64_t first_step = sim_->total_steps();
-  LearnerStats reported = learner_->stats();  // the learner's at the last progress line
+  ProgressLine progress(sim_->total_steps(), config_.steps);
 
   const auto handle = [&](std::vector<SimEvent> events) {
     for (auto& event : events) {
@@ -160,21 +160,10 @@ TrainResult Trainer::run(const Log& log) {
   handle(resumed_ ? std::move(resumed_events_) : sim_->start());
   while (!sim_->finished()) {
     handle(sim_->on_action(act(to_act)));
-    const double since_report = seconds_since(last_report);
-    if (since_report >= 10.0) {
-      last_report = Clock::now();
-      const double rate = static_cast<double>(sim_->total_steps() - first_step) / seconds_since(started);
-      const double eta = rate > 0 ? static_cast<double>(config_.steps - sim_->total_steps()) / rate : 0.0;
-      const LearnerStats& stats = learner_->stats();
-      const std::string recent = format_step_time(stats, since_report, reported);
-      reported = stats;
-      const std::string last_eval =
-          recorder_.evaluations().empty() ? "-" : std::to_string(recorder_.last_evaluation().return_mean);
-      char line[384];
-      std::snprintf(line, sizeof(line), "step %llu/%llu  %.1f steps/s  last eval %s  ETA %.0f s  (%s)",
-                    static_cast<unsigned long long>(sim_->total_steps()), static_cast<unsigned long long>(config_.steps),
-                    rate, last_eval.c_str(), eta, recent.c_str());
-      log(line);
+    const std::optional<double> last_eval =
+        recorder_.evaluations().empty() ? std::nullopt : std::optional<double>(recorder_.last_evaluation().return_mean);
+    if (auto line = progress.update(seconds_since(started), sim_->total_steps(), learner_->stats(), last_eval)) {
+      log(*line);
     }
   }
   result.evaluations = recorder_.evaluations();

@@ -14,11 +14,10 @@ void TransitionBuilder::flush(const Vector& next_state, bool done, BuiltTransiti
                     ? Vector::Zero(window_.slow_action.size())
                     : window_.slow_action;
   slow.next_state = next_state;
-  slow.reward = static_cast<float>(window_.slow_reward);
+  slow.reward = static_cast<float>(window_.reward);
   slow.done = done;
   LearningTransition gate = slow;
   gate.action = window_.slow_action;  // the gate learns over the slow action it saw
-  gate.reward = static_cast<float>(window_.gate_reward);
   gate.choice = window_.open ? 1 : 0;
   out.slow.push_back(std::move(slow));
   out.gate.push_back(std::move(gate));
@@ -35,8 +34,7 @@ BuiltTransitions TransitionBuilder::add(const StepRecord& record) {
     window_.slow_action = record.slow_action;
     window_.open = record.gate;
     const double energy = record.gate ? -config_.energy_penalty * config_.slow_period : 0.0;
-    window_.slow_reward = energy;
-    window_.gate_reward = energy;
+    window_.reward = energy;
   }
   double penalty = 0.0;
   if (record.gate) {
@@ -44,8 +42,7 @@ BuiltTransitions TransitionBuilder::add(const StepRecord& record) {
     penalty = config_.consistency_penalty * mean_abs / config_.max_action;
   }
   const double shaped = record.reward - penalty;
-  window_.slow_reward += shaped;
-  window_.gate_reward += shaped;
+  window_.reward += shaped;
 
   out.fast.state = record.state;
   out.fast.action = record.action;

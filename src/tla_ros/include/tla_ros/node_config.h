@@ -20,7 +20,6 @@ struct NodeConfig {
   tla::TrainConfig train;
   int state_dim = 0;
   int action_dim = 0;
-  float max_action = 1.0f;
   std::string run_dir;
 };
 

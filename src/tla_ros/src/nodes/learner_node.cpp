@@ -34,6 +34,7 @@
 #include "tla_core/run/checkpoint_store.h"
 #include "tla_core/run/components.h"
 #include "tla_core/run/crash_point.h"
+#include "tla_core/run/progress_line.h"
 #include "tla_core/run/run_directory.h"
 #include "tla_core/run/run_recorder.h"
 #include "tla_core/run/run_state.h"
@@ -107,7 +108,8 @@ class LearnerNode {
     episode_sub_ = nh.subscribe("episode", 1000, &LearnerNode::on_episode, this);
     status_timer_ = nh.createWallTimer(ros::WallDuration(1.0), &LearnerNode::on_status_timer, this);
     started_ = ros::SteadyTime::now();
-    first_transitions_ = learner_->stats().transitions;
+    // This process's rate: a resumed run's learner holds the transitions before its checkpoint.
+    progress_.emplace(learner_->stats().transitions, config_.train.steps);
     ready_ = ReadyAnnouncement(nh, private_nh);
     ROS_INFO("learner: %s, batch %d, start learning after %lu steps, run dir %s", config_.train.env.c_str(),
              config_.train.batch_size, static_cast<unsigned long>(config_.train.start_steps), config_.run_dir.c_str());
@@ -418,19 +420,13 @@ class LearnerNode {
     status.generation = generation_;
     status.run_complete = run_complete_;
     publish_shared(status_pub_, status);
-    if (weights_dir_.empty() && !run_complete_ && wall - last_log_.wall >= 10.0) {
-      // This process's rate: a resumed run's learner holds the transitions before its checkpoint.
-      const double steps_per_s =
-          static_cast<double>(stats.transitions - first_transitions_) / std::max(wall, 1e-9);
-      const double remaining = static_cast<double>(config_.train.steps) - static_cast<double>(stats.transitions);
-      // Since the last line: the learner's share of the time, and the graph's.
-      const std::string recent = tla::format_step_time(stats, wall - last_log_.wall, last_log_.stats);
-      const std::string last_eval =
-          recorder_->evaluations().empty() ? "-" : std::to_string(recorder_->last_evaluation().return_mean);
-      ROS_INFO("learner: step %lu/%lu  %.1f steps/s  last eval %s  ETA %.0f s  (%s)",
-               static_cast<unsigned long>(stats.transitions), static_cast<unsigned long>(config_.train.steps),
-               steps_per_s, last_eval.c_str(), steps_per_s > 0 ? remaining / steps_per_s : 0.0, recent.c_str());
-      last_log_ = {wall, stats};
+    if (weights_dir_.empty() && !run_complete_ && progress_) {
+      const std::optional<double> last_eval = recorder_->evaluations().empty()
+                                                  ? std::nullopt
+                                                  : std::optional<double>(recorder_->last_evaluation().return_mean);
+      if (auto line = progress_->update(wall, stats.transitions, stats, last_eval)) {
+        ROS_INFO("learner: %s", line->c_str());
+      }
     }
   }
 
@@ -446,7 +442,7 @@ class LearnerNode {
   std::uint64_t checkpoint_step_ = 0;
   bool run_complete_ = false;
   double wall_before_ = 0.0;  // the run's wall seconds at the checkpoint it went on from
-  std::uint64_t first_transitions_ = 0;  // learned when this process started (a resume's)
+  std::optional<tla::ProgressLine> progress_;
   using ObservationKey = std::tuple<std::uint64_t, std::uint32_t, bool>;  // episode, step, act
   std::optional<ObservationKey> last_observation_;
   ros::Publisher resume_pub_;
@@ -476,10 +472,6 @@ class LearnerNode {
   ros::SteadyTime started_;  // the clock of LearnerStats.update_seconds
   double last_updates_ = 0.0;
   double last_wall_ = 0.0;
-  struct LogPoint {
-    double wall = 0.0;
-    tla::LearnerStats stats;
-  } last_log_;  // the last progress line's
 };
 
 }  // namespace tla_ros

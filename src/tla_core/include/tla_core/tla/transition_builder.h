@@ -41,8 +41,6 @@ class TransitionBuilder {
   explicit TransitionBuilder(RewardConfig config);
   // Records must arrive in step order; a record at step 0 starts a new episode.
   BuiltTransitions add(const StepRecord& record);
-  // Forgets an unfinished window (after a gap in the record stream).
-  void drop_window() { window_.active = false; }
   // No window in progress: the last record ended an episode (or none came yet).
   bool idle() const { return !window_.active; }
 
@@ -52,8 +50,8 @@ class TransitionBuilder {
     Vector state;
     Vector slow_action;
     bool open = false;
-    double slow_reward = 0.0;
-    double gate_reward = 0.0;
+    // The window's shaped reward: the slow layer and the gate learn from the same one.
+    double reward = 0.0;
   };
   void flush(const Vector& next_state, bool done, BuiltTransitions& out);
 

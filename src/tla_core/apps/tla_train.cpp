@@ -28,7 +28,7 @@ int evaluate_run(const std::string& dir, int episodes, std::vector<std::string> 
   const tla::TrainResult result = trainer.run([](const std::string&) {});
   tla::EvaluationResult eval = result.evaluations.back();
   eval.auc = tla::run_auc(dir);
-  const std::string table = tla::format_table({config.env + " " + config.algo + " seed " + std::to_string(config.seed)}, {eval});
+  const std::string table = tla::format_table({config.env + " " + tla::to_string(config.algo) + " seed " + std::to_string(config.seed)}, {eval});
   std::cout << table;
   const double env_steps = eval.length * eval.episodes;
   std::printf("%.0f env steps in %.3f s (%.1f env steps/s)\n", env_steps, result.wall_seconds,
@@ -88,7 +88,7 @@ int main(int argc, char** argv) {
     const auto log = [](const std::string& line) { std::cout << line << std::endl; };
     if (!resume_dir.empty()) {
       const tla::TrainConfig config = tla::resolve_config(resume_dir + "/config.yaml", {});
-      std::cout << "tla_train: resuming " << resume_dir << " (" << config.env << " algo " << config.algo << " seed "
+      std::cout << "tla_train: resuming " << resume_dir << " (" << config.env << " algo " << tla::to_string(config.algo) << " seed "
                 << config.seed << ", " << config.steps << " steps)" << std::endl;
       tla::Trainer trainer(config, resume_dir);
       if (!crash_at.empty()) trainer.set_checkpoint_hook(tla::crash_point(crash_at));
@@ -110,8 +110,8 @@ int main(int argc, char** argv) {
     if (app.count("--steps")) all.push_back("steps=" + std::to_string(steps));
     all.insert(all.end(), overrides.begin(), overrides.end());
     const tla::TrainConfig config = tla::resolve_config(config_file, all);
-    if (run_dir.empty()) run_dir = "runs/" + config.env + "-" + config.algo + "-seed" + std::to_string(config.seed);
-    std::cout << "tla_train: " << config.env << " algo " << config.algo << " seed " << config.seed << ", "
+    if (run_dir.empty()) run_dir = "runs/" + config.env + "-" + tla::to_string(config.algo) + "-seed" + std::to_string(config.seed);
+    std::cout << "tla_train: " << config.env << " algo " << tla::to_string(config.algo) << " seed " << config.seed << ", "
               << config.steps << " steps, config " << (config_file.empty() ? "(defaults)" : config_file)
               << ", run dir " << run_dir << std::endl;
     tla::Trainer trainer(config, run_dir);

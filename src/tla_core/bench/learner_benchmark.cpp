@@ -35,7 +35,7 @@
 #include "tla_core/nn/gemm.h"
 #include "tla_core/nn/mlp.h"
 #include "tla_core/run/train_config.h"
-#include "tla_core/tla/learner.h"
+#include "tla_core/tla/tla_learner.h"
 
 #include "learner_workload.h"
 #include "torch_comparison.h"

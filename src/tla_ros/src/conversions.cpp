@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "tla_core/common/error.h"
+#include "tla_core/common/vector_check.h"
 
 namespace tla_ros {
 
@@ -16,16 +17,7 @@ tla::Vector to_vector(const std::vector<float>& values) {
 std::vector<float> to_floats(const tla::Vector& v) { return std::vector<float>(v.data(), v.data() + v.size()); }
 
 tla::Vector checked_vector(const std::vector<float>& values, int expected, const std::string& field) {
-  if (static_cast<int>(values.size()) != expected) {
-    throw tla::InvalidInput(field + ": expected " + std::to_string(expected) + " values, got " +
-                            std::to_string(values.size()));
-  }
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    if (!std::isfinite(values[i])) {
-      throw tla::InvalidInput(field + "[" + std::to_string(i) + "]: expected a finite number, got " +
-                              std::to_string(values[i]));
-    }
-  }
+  tla::check_values(values.data(), values.size(), expected, field);
   return to_vector(values);
 }
 
@@ -196,9 +188,8 @@ namespace {
 void check_layer_sizes(const tla_msgs::PolicyWeights& msg, const tla::Mlp& network) {
   const std::vector<int> sizes(msg.layer_sizes.begin(), msg.layer_sizes.end());
   if (sizes != network.layer_sizes()) {
-    std::string expected;
-    for (const int s : network.layer_sizes()) expected += (expected.empty() ? "" : "x") + std::to_string(s);
-    throw tla::InvalidInput("layer_sizes: expected " + expected + " for agent '" + msg.agent + "'");
+    throw tla::InvalidInput("layer_sizes: expected " + tla::layer_sizes_text(network.layer_sizes()) + " for agent '" +
+                            msg.agent + "'");
   }
 }
 

@@ -4,6 +4,7 @@
 
 #include "tla_core/envs/registry.h"
 #include "tla_core/run/components.h"
+#include "tla_ros/queues.h"
 
 namespace tla_ros {
 
@@ -34,7 +35,7 @@ NodeConfig load_node_config(const ros::NodeHandle& nh) {
 }
 
 ReadyAnnouncement::ReadyAnnouncement(ros::NodeHandle& nh, const ros::NodeHandle& private_nh)
-    : publisher_(nh.advertise<std_msgs::String>("ready", 10, true)) {
+    : publisher_(nh.advertise<std_msgs::String>("ready", kControlQueue, true)) {
   const std::string& ns = private_nh.getNamespace();
   std_msgs::String name;
   name.data = ns.substr(ns.find_last_of('/') + 1);

@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "tla_core/common/error.h"
+#include "tla_ros/queues.h"
 
 namespace tla_ros {
 
@@ -14,7 +15,7 @@ NodeHealth::NodeHealth(ros::NodeHandle& group, std::string node) : node_(std::mo
     throw tla::InvalidInput(group.resolveName("stall_timeout") + ": expected seconds > 0, got " +
                             std::to_string(stall_timeout_));
   }
-  status_pub_ = group.advertise<tla_msgs::NodeStatus>("node_status", 10);
+  status_pub_ = group.advertise<tla_msgs::NodeStatus>("node_status", kControlQueue);
   last_status_ = ros::WallTime::now();
   timer_ = group.createWallTimer(ros::WallDuration(0.25), &NodeHealth::on_timer, this);
 }

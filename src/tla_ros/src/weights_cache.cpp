@@ -1,13 +1,14 @@
 #include "tla_ros/weights_cache.h"
 
 #include "tla_ros/conversions.h"
+#include "tla_ros/queues.h"
 
 namespace tla_ros {
 
 WeightsCache::WeightsCache(ros::NodeHandle& nh, const std::string& topic, tla::Mlp shape, NodeHealth& health,
                            std::function<void()> on_update)
     : network_(std::move(shape)), topic_(topic), health_(health), on_update_(std::move(on_update)) {
-  subscriber_ = nh.subscribe(topic, 10, &WeightsCache::on_weights, this, ros::TransportHints().tcpNoDelay());
+  subscriber_ = nh.subscribe(topic, kWeightsSubscriberQueue, &WeightsCache::on_weights, this, ros::TransportHints().tcpNoDelay());
 }
 
 const tla::Mlp& WeightsCache::network() {

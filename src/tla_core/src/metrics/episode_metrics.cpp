@@ -7,9 +7,7 @@ void EpisodeMetrics::reset() { *this = EpisodeMetrics(); }
 void EpisodeMetrics::add_step(const ExecutedAction& executed, double reward) {
   return_ += reward;
   ++length_;
-  decisions_ += executed.decision ? 1 : 0;
-  slow_steps_ += executed.window_start ? 1 : 0;
-  fast_steps_ += executed.fast ? 1 : 0;
+  counts_.add(executed);
   macs_ += executed.macs;
   const Vector& a = executed.action;
   if (previous_.size() == a.size() && a.size() > 0) {
@@ -24,9 +22,9 @@ EpisodeSummary EpisodeMetrics::summary() const {
   EpisodeSummary s;
   s.episode_return = return_;
   s.length = length_;
-  s.decisions = decisions_;
-  s.slow_steps = slow_steps_;
-  s.fast_steps = fast_steps_;
+  s.decisions = counts_.decisions;
+  s.slow_steps = counts_.slow_steps;
+  s.fast_steps = counts_.fast_steps;
   s.macs = macs_;
   if (length_ > 0) {
     s.action_repetition = 100.0 * repeated_ / length_;

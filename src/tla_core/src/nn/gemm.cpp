@@ -42,22 +42,21 @@ struct RowMajorProduct {
 #if defined(__AVX512F__)
 // An output of this few rows (columns in the row-major terms) is an output layer's forward
 // product or weight gradient, or a small input's gradient: with AVX-512, OpenBLAS runs most of
-// those 1.2-5x faster than oneDNN, and the rest within 15 % (a 1-output layer's weight gradient).
+// those faster than oneDNN, and the rest about as fast (docs/benchmarks.md, products by library).
 constexpr dnnl::memory::dim kNarrow = 8;
 #endif
 
 GemmLibrary library_for([[maybe_unused]] const RowMajorProduct& p) {
 #if defined(__AVX512F__)
   if (p.n <= kNarrow) return GemmLibrary::kOpenBlas;
-  // The input gradient, dX = dY · W: oneDNN's matmul (its brgemm kernels) runs it 1.3x faster
-  // than its own sgemm. On the forward and weight-gradient products sgemm is the faster.
+  // The input gradient, dX = dY · W: oneDNN's matmul (its brgemm kernels) runs it faster than
+  // its own sgemm. On the forward and weight-gradient products sgemm is the faster.
   if (!p.transpose_a && p.transpose_b) return GemmLibrary::kOneDnnMatmul;
   return GemmLibrary::kOneDnnSgemm;
 #else
-  // Without AVX-512 (measured on an AMD EPYC, Zen 2), oneDNN's sgemm is the fastest or within
-  // 15 % on every product but a 2-output layer's weight gradient (OpenBLAS 23.5 µs, sgemm 28.5),
-  // and up to 5x faster than OpenBLAS on narrow ones; its matmul runs on the same kernels, the
-  // same bits. So it takes them all.
+  // Without AVX-512, oneDNN's sgemm is the fastest or close to it on every product but a
+  // 2-output layer's weight gradient, and far faster than OpenBLAS on narrow ones; its matmul
+  // runs on the same kernels, the same bits. So it takes them all (docs/benchmarks.md).
   return GemmLibrary::kOneDnnSgemm;
 #endif
 }

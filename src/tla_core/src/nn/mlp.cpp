@@ -209,4 +209,18 @@ MlpGradients Mlp::zero_gradients() const {
   return grads;
 }
 
+std::string layer_sizes_text(const std::vector<int>& sizes) {
+  std::string text;
+  for (const int s : sizes) text += (text.empty() ? "" : "x") + std::to_string(s);
+  return text;
+}
+
+void copy_parameters(const Mlp& source, Mlp& target, const char* agent) {
+  if (source.layer_sizes() != target.layer_sizes()) {
+    throw InvalidInput(std::string(agent) + " weights: expected layer sizes " + layer_sizes_text(target.layer_sizes()));
+  }
+  const std::vector<float> values = source.parameters();
+  target.set_parameters(values.data(), values.size());
+}
+
 }  // namespace tla

@@ -4,6 +4,7 @@
 #include "tla_core/agents/tabular_policy.h"
 #include "tla_core/envs/registry.h"
 #include "tla_core/tla/tabular_learner.h"
+#include "tla_core/tla/tla_learner.h"
 
 namespace tla {
 namespace {
@@ -19,7 +20,7 @@ EnvFacts env_facts(const TrainConfig& config) {
   return EnvFacts{env->observation_spec().size(), env->action_spec().size(), env->action_spec().high[0]};
 }
 
-bool tabular(const TrainConfig& config) { return is_tabular(algorithm_from_string(config.algo)); }
+bool tabular(const TrainConfig& config) { return is_tabular(config.algo); }
 
 }  // namespace
 
@@ -66,7 +67,7 @@ Mlp gate_shape(const TrainConfig& config) {
 }
 
 MacCosts mac_costs(const TrainConfig& config) {
-  const Algorithm algorithm = algorithm_from_string(config.algo);
+  const Algorithm algorithm = config.algo;
   if (is_tabular(algorithm)) return MacCosts{};
   const std::uint64_t actor = actor_shape(config).macs_per_sample();
   const std::uint64_t gate = gate_shape(config).macs_per_sample();
@@ -76,7 +77,7 @@ MacCosts mac_costs(const TrainConfig& config) {
 }
 
 TlaSwitch make_switch(const TrainConfig& config) {
-  const Algorithm algorithm = algorithm_from_string(config.algo);
+  const Algorithm algorithm = config.algo;
   return TlaSwitch(window_period(algorithm, config.slow_period), mac_costs(config), gate_chooses_repeat(algorithm));
 }
 

@@ -4,6 +4,7 @@
 
 #include "tla_core/common/archive.h"
 #include "tla_core/common/error.h"
+#include "tla_core/metrics/evaluation.h"
 #include "tla_core/tla/learner.h"
 
 namespace tla {
@@ -171,7 +172,7 @@ std::vector<SimEvent> SimDriver::on_action(const ExecutedAction& action) {
       return out;
     }
     evaluating_ = false;
-    if (total_steps_ >= config_.total_steps) {
+    if (ends_run(total_steps_, config_.total_steps)) {
       finished_ = true;
       return out;
     }

@@ -101,7 +101,7 @@ std::string real_text(double v) {
 
 const std::map<std::string, Field>& fields() {
   static const std::map<std::string, Field> table = {
-      TLA_TEXT(env), TLA_TEXT(algo), TLA_COUNT(seed), TLA_COUNT(steps), TLA_COUNT(start_steps),
+      TLA_TEXT(env), TLA_COUNT(seed), TLA_COUNT(steps), TLA_COUNT(start_steps),
       TLA_COUNT(eval_frequency), TLA_INT(eval_episodes), TLA_INT(checkpoint_every), TLA_INT(slow_period), TLA_REAL(energy_penalty),
       TLA_REAL(consistency_penalty), TLA_REAL(exploration_noise), TLA_REAL(gate_epsilon), TLA_INT(batch_size),
       TLA_COUNT(replay_capacity), TLA_REAL(discount), TLA_REAL(polyak), TLA_REAL(policy_noise),
@@ -109,6 +109,8 @@ const std::map<std::string, Field>& fields() {
       TLA_BOOL(zero_slow_action_when_fast), TLA_BOOL(sync),
       TLA_INT(decision_budget), TLA_REAL(budget_penalty), TLA_BOOL(parallel_updates), TLA_INT(max_repeat), TLA_REAL(repeat_learning_rate),
       TLA_REAL(tabular_learning_rate), TLA_REAL(tabular_epsilon), TLA_REAL(return_min), TLA_REAL(return_max),
+      {"algo", {[](TrainConfig& c, const std::string&, const std::string& v) { c.algo = algorithm_from_string(v); },
+                [](const TrainConfig& c) { return to_string(c.algo); }}},
       {"hidden", {[](TrainConfig& c, const std::string& k, const std::string& v) { c.hidden = parse_sizes(k, v); },
                   [](const TrainConfig& c) { return join_sizes(c.hidden); }}},
   };
@@ -195,13 +197,13 @@ void TrainConfig::load_yaml_file(const std::string& path) {
 
 void TrainConfig::validate() const {
   const auto task = make_env(env);  // throws with the list of known envs
-  const bool tabular = is_tabular(algorithm_from_string(algo));  // throws listing the known algorithms
+  const bool tabular = is_tabular(algo);
   if (task->discrete_actions() > 0 && !tabular) {
-    throw InvalidInput("algo: '" + algo + "' expects a continuous action space, but env '" + env + "' has " +
+    throw InvalidInput("algo: '" + to_string(algo) + "' expects a continuous action space, but env '" + env + "' has " +
                        std::to_string(task->discrete_actions()) + " discrete actions; expected q, q_ea or tla_tabular");
   }
   if (tabular && task->discrete_states() == 0) {
-    throw InvalidInput("algo: '" + algo + "' is tabular and needs a gridworld, but env '" + env +
+    throw InvalidInput("algo: '" + to_string(algo) + "' is tabular and needs a gridworld, but env '" + env +
                        "' has continuous states; expected tla, td3, td3_ea or temporl");
   }
   const auto require = [](bool ok, const std::string& message) {
@@ -210,7 +212,7 @@ void TrainConfig::validate() const {
   require(slow_period >= 1, "slow_period: expected an integer >= 1, got " + std::to_string(slow_period));
   require(max_repeat >= 0 && max_repeat != 1,
           "max_repeat: expected 0 (slow_period) or an integer >= 2, got " + std::to_string(max_repeat));
-  require(algo != "temporl" || repeat_limit() >= 2,
+  require(algo != Algorithm::kTempoRl || repeat_limit() >= 2,
           "slow_period: expected >= 2 for temporl (its longest repetition, unless max_repeat is set), got " +
               std::to_string(slow_period));
   require(decision_budget >= -1 && decision_budget != 0,
@@ -256,7 +258,7 @@ std::string TrainConfig::to_yaml() const {
 }
 
 RewardConfig TrainConfig::reward_config(float max_action) const {
-  const Algorithm algorithm = algorithm_from_string(algo);
+  const Algorithm algorithm = algo;
   RewardConfig c;
   // The decision penalties belong to TLA's gate: the other algorithms learn from the env reward alone.
   const bool penalised = layers_of(algorithm).gate && !gate_chooses_repeat(algorithm);
@@ -270,7 +272,7 @@ RewardConfig TrainConfig::reward_config(float max_action) const {
 
 TabularConfig TrainConfig::tabular_config() const {
   TabularConfig c;
-  c.layers = layers_of(algorithm_from_string(algo));
+  c.layers = layers_of(algo);
   c.rewards = reward_config(1.0f);
   c.learning_rate = static_cast<float>(tabular_learning_rate);
   c.discount = static_cast<float>(discount);
@@ -281,12 +283,12 @@ TabularConfig TrainConfig::tabular_config() const {
 int TrainConfig::repeat_limit() const { return max_repeat > 0 ? max_repeat : slow_period; }
 
 int TrainConfig::gate_choices() const {
-  return gate_chooses_repeat(algorithm_from_string(algo)) ? repeat_limit() : 2;
+  return gate_chooses_repeat(algo) ? repeat_limit() : 2;
 }
 
 LearnerConfig TrainConfig::learner_config(float max_action) const {
   LearnerConfig c;
-  const Algorithm algorithm = algorithm_from_string(algo);
+  const Algorithm algorithm = algo;
   c.layers = layers_of(algorithm);
   c.td3.hidden = hidden;
   c.td3.learning_rate = static_cast<float>(learning_rate);

@@ -12,33 +12,14 @@
 
 namespace tla {
 
-GateChoice choose_gate(Algorithm algorithm, GateChooser& gate_policy, const Mlp& gate, const Observation& obs,
-                       const Vector& held_action) {
-  if (layers_of(algorithm).gate) return gate_policy.choose(gate, obs, held_action);
-  GateChoice fixed;
-  fixed.open = fixed_gate(algorithm);
-  fixed.choice = fixed.open ? 1 : 0;
-  return fixed;
-}
-
-void begin_window(Algorithm algorithm, TlaSwitch& tla_switch, const Observation& obs, const Vector& held_action,
-                  const GateChoice& gate) {
-  if (gate_chooses_repeat(algorithm)) {
-    tla_switch.begin_window(obs, held_action, false, gate.choice + 1);
-  } else {
-    tla_switch.begin_window(obs, held_action, gate.open);
-  }
-}
-
 Trainer::Trainer(const TrainConfig& config, const std::string& run_dir)
     : config_(config),
+      window_rule_(config.algo),
       recorder_(config.eval_episodes, config.return_range(), run_dir),
       schedule_(run_dir.empty() ? 0 : config.checkpoint_period()) {
   config_.validate();
   auto train_env = make_env(config_.env, config_.env_options());
   auto eval_env = make_env(config_.env, config_.env_options());
-  algorithm_ = algorithm_from_string(config_.algo);
-  layers_ = layers_of(algorithm_);
   action_dim_ = train_env->action_spec().size();
   learner_ = make_learner(config_);
   switch_ = std::make_unique<TlaSwitch>(make_switch(config_));
@@ -102,18 +83,19 @@ void Trainer::load_weights(const std::string& dir) {
 
 ExecutedAction Trainer::act(const Observation& obs) {
   if (switch_->window_due(obs)) {
-    // TempoRL holds the fast policy's action. Without a slow layer (TD3) the window holds zeros:
-    // they anchor nothing, no penalty applies.
     Vector held_action;
-    if (gate_chooses_repeat(algorithm_)) {
-      held_action = fast_policy_->act(learner_->fast_actor(), obs);
-    } else if (layers_.slow) {
-      held_action = slow_policy_->act(learner_->slow_actor(), obs);
-    } else {
-      held_action = Vector::Zero(action_dim_);
+    switch (window_rule_.held_action()) {
+      case HeldAction::kFastPolicy:
+        held_action = fast_policy_->act(learner_->fast_actor(), obs);
+        break;
+      case HeldAction::kSlowPolicy:
+        held_action = slow_policy_->act(learner_->slow_actor(), obs);
+        break;
+      case HeldAction::kZeros:
+        held_action = Vector::Zero(action_dim_);
+        break;
     }
-    const GateChoice gate = choose_gate(algorithm_, *gate_policy_, learner_->gate_network(), obs, held_action);
-    begin_window(algorithm_, *switch_, obs, held_action, gate);
+    window_rule_.begin(*switch_, *gate_policy_, learner_->gate_network(), obs, held_action);
   }
   if (switch_->fast_active(obs)) {
     const Vector fast_action = fast_policy_->act(learner_->fast_actor(), obs);

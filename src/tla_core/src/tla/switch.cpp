@@ -63,9 +63,7 @@ ExecutedAction TlaSwitch::execute(const Observation& obs, const Vector* fast_act
   // One decision per window the held action is kept for; one per step the fast policy acts.
   executed.decision = l.open || executed.window_start;
   executed.repeat = l.open ? 1 : (executed.window_start ? l.window_length : 0);
-  l.counts.decisions += executed.decision ? 1 : 0;
-  l.counts.slow_steps += executed.window_start ? 1 : 0;
-  l.counts.fast_steps += executed.fast ? 1 : 0;
+  l.counts.add(executed);
 
   if (obs.mode != ActMode::kEval) {
     StepRecord record;

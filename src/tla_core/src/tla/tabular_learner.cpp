@@ -7,6 +7,7 @@
 #include "tla_core/agents/tabular_policy.h"
 #include "tla_core/common/archive.h"
 #include "tla_core/common/error.h"
+#include "tla_core/common/vector_check.h"
 
 namespace tla {
 

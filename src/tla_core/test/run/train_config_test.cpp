@@ -81,7 +81,7 @@ TEST(TrainConfig, SplitsOverrideText) {
 // TLA's gate and every TD3 at learning_rate.
 TEST(TrainConfig, TempoRlsRepeatNetworkLearnsAtAdamsDefault) {
   TrainConfig temporl;
-  temporl.algo = "temporl";
+  temporl.algo = Algorithm::kTempoRl;
   const LearnerConfig repeat = temporl.learner_config(2.0f);
   EXPECT_FLOAT_EQ(repeat.gate.learning_rate, 1e-3f);
   EXPECT_FLOAT_EQ(repeat.td3.learning_rate, 3e-4f);

@@ -1,4 +1,4 @@
-#include "tla_core/tla/learner.h"
+#include "tla_core/tla/tla_learner.h"
 
 #include <gtest/gtest.h>
 

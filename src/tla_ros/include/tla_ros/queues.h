@@ -18,4 +18,20 @@ constexpr std::uint32_t kPerStepQueue = 10000;
 // last 50 networks sent, at most 75 MB for Pendulum's 1.5 MB of three networks a step.
 constexpr std::uint32_t kWeightsQueue = 50;
 
+// Subscribers. In sync mode one message of each per-step topic is in flight at a time; the
+// queues are headroom for a node that was busy (a checkpoint write, a slow first update).
+constexpr std::uint32_t kPerStepSubscriberQueue = 1000;  // observations, gate states, episodes
+constexpr std::uint32_t kActionSubscriberQueue = 100;    // the policies' and the switch's actions
+constexpr std::uint32_t kWeightsSubscriberQueue = 10;    // a policy keeps the newest network only
+// The learner must see every transition and observation: a dropped one would change the run.
+// (0 is roscpp's unbounded queue.)
+constexpr std::uint32_t kEveryMessageQueue = 0;
+
+// Control topics: a message per evaluation, checkpoint or status second.
+constexpr std::uint32_t kControlQueue = 10;
+// The ready announcements: one per node, of any number of actor groups.
+constexpr std::uint32_t kReadyQueue = 100;
+// A latched resume request: the newest is the only one that counts.
+constexpr std::uint32_t kLatestOnlyQueue = 1;
+
 }  // namespace tla_ros

@@ -28,9 +28,9 @@ class FastPolicyNode {
         policy_(tla::make_policy(config_.train, tla::streams::kFastPolicy)),
         weights_(nh, "weights/fast", actor_shape(config_), health_, [this] { try_act(); }) {
     publisher_ = nh.advertise<tla_msgs::Action>("fast/action", kPerStepQueue);
-    observation_sub_ = nh.subscribe("observation", 1000, &FastPolicyNode::on_observation, this,
+    observation_sub_ = nh.subscribe("observation", kPerStepSubscriberQueue, &FastPolicyNode::on_observation, this,
                                  ros::TransportHints().tcpNoDelay());
-    gate_sub_ = nh.subscribe("gate", 1000, &FastPolicyNode::on_gate, this, ros::TransportHints().tcpNoDelay());
+    gate_sub_ = nh.subscribe("gate", kPerStepSubscriberQueue, &FastPolicyNode::on_gate, this, ros::TransportHints().tcpNoDelay());
     ready_ = ReadyAnnouncement(nh, private_nh);
     ROS_INFO("fast_policy: %s, acts while the gate is open", config_.train.env.c_str());
   }

@@ -55,7 +55,7 @@ class LearnerNode {
         health_(nh, "learner"),
         learner_(tla::make_learner(config_.train)),
         assembly_(config_.train.checkpoint_period(), config_.train.steps),
-        algorithm_(tla::algorithm_from_string(config_.train.algo)),
+        algorithm_(config_.train.algo),
         nh_(nh) {
     in_manager_ = ros::this_node::getName() != private_nh.getNamespace();
     private_nh.param<std::string>("weights_dir", weights_dir_, "");  // private: evaluate.launch sets it on the node
@@ -67,7 +67,7 @@ class LearnerNode {
     slow_pub_.advertise(nh, "weights/slow", kWeightsQueue);
     fast_pub_.advertise(nh, "weights/fast", kWeightsQueue);
     gate_pub_.advertise(nh, "weights/gate", kWeightsQueue);
-    status_pub_ = nh.advertise<tla_msgs::LearnerStatus>("learner/status", 10);
+    status_pub_ = nh.advertise<tla_msgs::LearnerStatus>("learner/status", kControlQueue);
     // Each start of this node counts (roslaunch keeps the parameter when it restarts the node):
     // a restart goes on from the newest checkpoint, in the next generation of the run.
     int incarnation = 0;
@@ -86,17 +86,17 @@ class LearnerNode {
     } else if (weights_dir_.empty()) {
       run_dir_->write_config(config_.train.to_yaml());
       checkpoints_ = std::make_unique<tla::CheckpointStore>(config_.run_dir);
-      resume_pub_ = nh.advertise<tla_msgs::SimState>("sim/resume", 1, true);
+      resume_pub_ = nh.advertise<tla_msgs::SimState>("sim/resume", kLatestOnlyQueue, true);
       if (resume || incarnation > 0) go_back_to_checkpoint();
       publish_weights(learner_->slow_actor(), learner_->fast_actor(), learner_->gate_network(), learner_->version(),
                       learner_->valid_through(), kEveryNetwork, true);
       // Queue without limit: in sync mode a dropped transition, or an observation the learner
       // must send weights for, would stall the graph.
-      transition_sub_ = nh.subscribe("transition", 0, &LearnerNode::on_transition, this,
+      transition_sub_ = nh.subscribe("transition", kEveryMessageQueue, &LearnerNode::on_transition, this,
                                      ros::TransportHints().tcpNoDelay());
-      observation_sub_ = nh.subscribe("observation", 0, &LearnerNode::on_observation, this,
+      observation_sub_ = nh.subscribe("observation", kEveryMessageQueue, &LearnerNode::on_observation, this,
                                       ros::TransportHints().tcpNoDelay());
-      sim_part_sub_ = nh.subscribe("sim/checkpoint", 10, &LearnerNode::on_sim_part, this);
+      sim_part_sub_ = nh.subscribe("sim/checkpoint", kControlQueue, &LearnerNode::on_sim_part, this);
     } else {
       const std::string dir = weights_dir_;
       // Nothing updates these: they stay current through every version.
@@ -105,7 +105,7 @@ class LearnerNode {
                       tla::load_network(dir + "/gate.bin"), 0, {kForever, kForever, kForever}, kEveryNetwork, true);
       ROS_INFO("learner: evaluating the weights in %s", dir.c_str());
     }
-    episode_sub_ = nh.subscribe("episode", 1000, &LearnerNode::on_episode, this);
+    episode_sub_ = nh.subscribe("episode", kPerStepSubscriberQueue, &LearnerNode::on_episode, this);
     status_timer_ = nh.createWallTimer(ros::WallDuration(1.0), &LearnerNode::on_status_timer, this);
     started_ = ros::SteadyTime::now();
     // This process's rate: a resumed run's learner holds the transitions before its checkpoint.
@@ -350,7 +350,7 @@ class LearnerNode {
     }
     run_dir_->save_weights(learner_->slow_actor(), learner_->fast_actor(), learner_->gate_network(),
                            "checkpoints/step_" + std::to_string(eval.total_steps));
-    if (eval.total_steps >= config_.train.steps) {
+    if (tla::ends_run(eval.total_steps, config_.train.steps)) {
       run_dir_->save_weights(learner_->slow_actor(), learner_->fast_actor(), learner_->gate_network(), "weights");
       finish(config_.train.env + " seed " + std::to_string(config_.train.seed), eval);
     }

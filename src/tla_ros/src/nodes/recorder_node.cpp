@@ -10,11 +10,12 @@
 #include <filesystem>
 #include <vector>
 
+#include "tla_core/common/error.h"
 #include "tla_core/metrics/evaluation.h"
 #include "tla_ros/conversions.h"
-#include "tla_core/common/error.h"
 #include "tla_ros/node_config.h"
 #include "tla_ros/node_health.h"
+#include "tla_ros/queues.h"
 
 namespace tla_ros {
 
@@ -56,13 +57,13 @@ class RecorderNode {
       bag_.write(resolved, ros::Time::now(), *event.getMessage());
       on_message(*event.getMessage());
     };
-    subscribers_.push_back(nh.subscribe<Msg>(topic, 10000, callback));
+    subscribers_.push_back(nh.subscribe<Msg>(topic, kPerStepQueue, callback));  // a bag keeps every message
   }
 
   template <typename Msg>
   void on_message(const Msg&) {}
   void on_message(const tla_msgs::EpisodeStats& msg) {
-    if (evaluations_.add(from_msg(msg)) && evaluations_.result().total_steps >= config_.train.steps) close();
+    if (evaluations_.add(from_msg(msg)) && tla::ends_run(evaluations_.result().total_steps, config_.train.steps)) close();
   }
 
   NodeConfig config_;

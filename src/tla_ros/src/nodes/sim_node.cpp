@@ -45,14 +45,14 @@ class SimNode {
     std::istringstream names(ready_nodes);
     for (std::string name; names >> name;) waiting_for_.insert(name);
     nh.param("resume", wait_for_resume_, false);
-    ready_sub_ = nh.subscribe("ready", 100, &SimNode::on_ready, this);
+    ready_sub_ = nh.subscribe("ready", kReadyQueue, &SimNode::on_ready, this);
     observation_pub_ = nh.advertise<tla_msgs::Observation>("observation", kPerStepQueue);
     episode_pub_ = nh.advertise<tla_msgs::EpisodeStats>("episode", kPerStepQueue);
-    checkpoint_pub_ = nh.advertise<tla_msgs::SimState>("sim/checkpoint", 10);
-    clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
-    action_sub_ = nh.subscribe("action", 100, &SimNode::on_action, this, ros::TransportHints().tcpNoDelay());
-    resume_sub_ = nh.subscribe("sim/resume", 10, &SimNode::on_resume, this);
-    status_sub_ = nh.subscribe("learner/status", 10, &SimNode::on_learner_status, this);
+    checkpoint_pub_ = nh.advertise<tla_msgs::SimState>("sim/checkpoint", kControlQueue);
+    clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", kControlQueue);
+    action_sub_ = nh.subscribe("action", kActionSubscriberQueue, &SimNode::on_action, this, ros::TransportHints().tcpNoDelay());
+    resume_sub_ = nh.subscribe("sim/resume", kControlQueue, &SimNode::on_resume, this);
+    status_sub_ = nh.subscribe("learner/status", kControlQueue, &SimNode::on_learner_status, this);
     nh_ = nh;
     nh.setParam("resolved_config", config_.train.to_yaml());
     ROS_INFO("sim: %s, %lu training steps, seed %lu, %s mode%s", config_.train.env.c_str(),

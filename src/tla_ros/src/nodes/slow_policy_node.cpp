@@ -28,7 +28,7 @@ class SlowPolicyNode {
         policy_(tla::make_policy(config_.train, tla::streams::kSlowPolicy)),
         weights_(nh, "weights/slow", actor_shape(config_), health_, [this] { try_act(); }) {
     publisher_ = nh.advertise<tla_msgs::Action>("slow/action", kPerStepQueue);
-    subscriber_ = nh.subscribe("observation", 1000, &SlowPolicyNode::on_observation, this,
+    subscriber_ = nh.subscribe("observation", kPerStepSubscriberQueue, &SlowPolicyNode::on_observation, this,
                                ros::TransportHints().tcpNoDelay());
     ready_ = ReadyAnnouncement(nh, private_nh);
     ROS_INFO("slow_policy: %s, acts every %d steps", config_.train.env.c_str(), config_.train.slow_period);
@@ -83,7 +83,7 @@ class SlowPolicyNode {
 
   NodeConfig config_;
   NodeHealth health_;
-  tla::Layers layers_ = tla::layers_of(tla::algorithm_from_string(config_.train.algo));
+  tla::Layers layers_ = tla::layers_of(config_.train.algo);
   std::unique_ptr<tla::Policy> policy_;
   WeightsCache weights_;
   Generation generation_;

@@ -15,8 +15,9 @@
 #include <utility>
 
 #include "tla_core/agents/actor_policy.h"
-#include "tla_core/run/trainer.h"
+#include "tla_core/run/components.h"
 #include "tla_core/tla/switch.h"
+#include "tla_core/tla/window_rule.h"
 #include "tla_ros/conversions.h"
 #include "tla_ros/generation.h"
 #include "tla_ros/node_config.h"
@@ -33,16 +34,17 @@ class SwitchNode {
       : config_(load_node_config(nh)),
         health_(nh, "switch"),
         gate_policy_(tla::make_gate(config_.train)),
-        algorithm_(tla::algorithm_from_string(config_.train.algo)),
-        layers_(tla::layers_of(algorithm_)),
-        repeats_(tla::gate_chooses_repeat(algorithm_)),
+        window_rule_(config_.train.algo),
+        layers_(tla::layers_of(config_.train.algo)),
+        repeats_(tla::gate_chooses_repeat(config_.train.algo)),
+        zeros_(tla::Vector::Zero(config_.action_dim)),
         switch_(tla::make_switch(config_.train)),
         weights_(nh, "weights/gate", gate_shape(config_), health_, [this] { advance(); }) {
     action_pub_ = nh.advertise<tla_msgs::Action>("action", kPerStepQueue);
     gate_pub_ = nh.advertise<tla_msgs::GateState>("gate", kPerStepQueue);
     transition_pub_ = nh.advertise<tla_msgs::Transition>("transition", kPerStepQueue);
-    slow_sub_ = nh.subscribe("slow/action", 100, &SwitchNode::on_slow_action, this, ros::TransportHints().tcpNoDelay());
-    fast_sub_ = nh.subscribe("fast/action", 100, &SwitchNode::on_fast_action, this, ros::TransportHints().tcpNoDelay());
+    slow_sub_ = nh.subscribe("slow/action", kActionSubscriberQueue, &SwitchNode::on_slow_action, this, ros::TransportHints().tcpNoDelay());
+    fast_sub_ = nh.subscribe("fast/action", kActionSubscriberQueue, &SwitchNode::on_fast_action, this, ros::TransportHints().tcpNoDelay());
     // Transitions must not be lost: wait for the learner before taking observations. A timer, not
     // a loop: in a nodelet manager the learner may only be loaded after this constructor returns.
     bool wait_for_learner = true;
@@ -60,17 +62,17 @@ class SwitchNode {
       subscribe_observations(nh, private_nh);
     }
     if (repeats_) {
-      ROS_INFO("switch: %s repetition controller, repeats 1..%d, epsilon %.2f", config_.train.algo.c_str(),
+      ROS_INFO("switch: %s repetition controller, repeats 1..%d, epsilon %.2f", tla::to_string(config_.train.algo).c_str(),
                config_.train.repeat_limit(), config_.train.gate_epsilon);
     } else {
-      ROS_INFO("switch: %s, slow period %d, gate epsilon %.2f", config_.train.algo.c_str(), config_.train.slow_period,
+      ROS_INFO("switch: %s, slow period %d, gate epsilon %.2f", tla::to_string(config_.train.algo).c_str(), config_.train.slow_period,
                config_.train.gate_epsilon);
     }
   }
 
  private:
   void subscribe_observations(ros::NodeHandle& nh, const ros::NodeHandle& private_nh) {
-    obs_sub_ = nh.subscribe("observation", 1000, &SwitchNode::on_observation, this, ros::TransportHints().tcpNoDelay());
+    obs_sub_ = nh.subscribe("observation", kPerStepSubscriberQueue, &SwitchNode::on_observation, this, ros::TransportHints().tcpNoDelay());
     ready_ = ReadyAnnouncement(nh, private_nh);
   }
 
@@ -164,21 +166,15 @@ class SwitchNode {
       tla::GateChoice choice;
       const bool window_start = switch_.window_due(obs);
       if (window_start) {
-        // Without a slow layer the window holds zeros; without a gate its choice is fixed.
-        const tla::Vector no_slow_action = tla::Vector::Zero(config_.action_dim);
-        const tla::Vector* slow = layers_.slow ? slow_actions_.find(key) : &no_slow_action;
-        if (slow == nullptr) {
-          health_.wait_for(step_text("the slow action", obs), Owner::kSlowPolicy);
-          return;
-        }
+        const tla::Vector* held = held_action(obs, key);
+        if (held == nullptr) return;
         if (layers_.gate && obs.mode != tla::ActMode::kWarmup &&
             !weights_.ready_for(generation_.current(), obs.weights_version)) {
           health_.wait_for("gate weights current at version " + std::to_string(obs.weights_version), Owner::kLearner);
           return;
         }
-        choice = tla::choose_gate(algorithm_, *gate_policy_, weights_.network(), obs, *slow);
-        tla::begin_window(algorithm_, switch_, obs, *slow, choice);
-        slow_actions_.erase(key);
+        choice = window_rule_.begin(switch_, *gate_policy_, weights_.network(), obs, *held);
+        forget_held_action(key);
       } else if (!switch_.has_window(obs)) {
         ROS_ERROR_THROTTLE(1.0, "switch: episode %lu step %u has no slow window (missed window start); skipping",
                            static_cast<unsigned long>(obs.episode), obs.step);
@@ -211,6 +207,29 @@ class SwitchNode {
     current_.reset();
   }
 
+  // The action the window starting at this step holds (tla/window_rule.h), or null, waiting
+  // for it, until its policy's message has come.
+  const tla::Vector* held_action(const tla::Observation& obs, const StepKey& key) {
+    switch (window_rule_.held_action()) {
+      case tla::HeldAction::kZeros:
+        return &zeros_;
+      case tla::HeldAction::kSlowPolicy:
+        if (const tla::Vector* slow = slow_actions_.find(key)) return slow;
+        health_.wait_for(step_text("the slow action", obs), Owner::kSlowPolicy);
+        return nullptr;
+      case tla::HeldAction::kFastPolicy:
+        if (const tla::Vector* fast = fast_actions_.find(key)) return fast;
+        health_.wait_for(step_text("the fast action", obs), Owner::kFastPolicy);
+        return nullptr;
+    }
+    return nullptr;
+  }
+  // Once the window has begun (a TLA window's fast action, if it opens, is still to come).
+  void forget_held_action(const StepKey& key) {
+    if (window_rule_.held_action() == tla::HeldAction::kSlowPolicy) slow_actions_.erase(key);
+    if (window_rule_.held_action() == tla::HeldAction::kFastPolicy) fast_actions_.erase(key);
+  }
+
   static std::string step_text(const char* what, const tla::Observation& obs) {
     return std::string(what) + " of episode " + std::to_string(obs.episode) + " step " + std::to_string(obs.step);
   }
@@ -224,18 +243,14 @@ class SwitchNode {
       gate_published_ = true;
     }
     if (window_start) {
-      const tla::Vector* action = fast_actions_.find(key);
-      if (action == nullptr) {
-        health_.wait_for(step_text("the fast action", obs), Owner::kFastPolicy);
-        return;
-      }
+      const tla::Vector* held = held_action(obs, key);
+      if (held == nullptr) return;
       if (obs.mode != tla::ActMode::kWarmup && !weights_.ready_for(generation_.current(), obs.weights_version)) {
         health_.wait_for("repeat weights current at version " + std::to_string(obs.weights_version), Owner::kLearner);
         return;
       }
-      const tla::GateChoice choice = tla::choose_gate(algorithm_, *gate_policy_, weights_.network(), obs, *action);
-      tla::begin_window(algorithm_, switch_, obs, *action, choice);
-      fast_actions_.erase(key);
+      window_rule_.begin(switch_, *gate_policy_, weights_.network(), obs, *held);
+      forget_held_action(key);
     }
     publish_action(key, switch_.execute(obs, nullptr));
   }
@@ -260,9 +275,10 @@ class SwitchNode {
   NodeConfig config_;
   NodeHealth health_;
   std::unique_ptr<tla::GateChooser> gate_policy_;
-  tla::Algorithm algorithm_;
+  tla::WindowRule window_rule_;
   tla::Layers layers_;
   bool repeats_;
+  const tla::Vector zeros_;  // the window's action without a slow layer (TD3)
   tla::TlaSwitch switch_;
   WeightsCache weights_;
   Generation generation_;

@@ -5,7 +5,7 @@
 //    taking CPU from the other nodes of the graph.
 //  - A heap that keeps freed memory: each update frees and reallocates its temporaries; when
 //    glibc returned them to the OS, every update page-faulted and zeroed fresh pages, which took
-//    half of a TLA step (learner_benchmark: 39.7 ms -> 21.1 ms per Pendulum step).
+//    about half of a TLA step (docs/benchmarks.md, design decisions).
 #pragma once
 
 namespace tla {

@@ -1,6 +1,6 @@
 // A thread kept alive to run its owner's tasks one at a time. The training step hands half of
-// its updates to one every step; starting and joining a thread per step cost 1.3-1.9 ms of a
-// 17-19 ms step here (learner_benchmark, two threads).
+// its updates to one every step: starting and joining a thread per step costs a measurable part
+// of the step (docs/benchmarks.md, design decisions; learner_benchmark measures it).
 #pragma once
 
 #include <condition_variable>

@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "tla_core/common/observation.h"
+#include "tla_core/metrics/decisions.h"
 
 namespace tla {
 
@@ -35,9 +36,7 @@ class EpisodeMetrics {
  private:
   double return_ = 0.0;
   int length_ = 0;
-  int decisions_ = 0;
-  int slow_steps_ = 0;
-  int fast_steps_ = 0;
+  EpisodeCounts counts_;
   std::uint64_t macs_ = 0;
   double repeated_ = 0.0;    // sum over steps of the share of dimensions repeated
   double abs_change_ = 0.0;  // sum over steps of the mean abs change over dimensions

@@ -41,6 +41,10 @@ double normalised_auc(const std::vector<EvaluationResult>& curve, const ReturnRa
 
 EvaluationResult summarize_evaluation(const std::vector<EpisodeSummary>& episodes);
 
+// Whether the evaluation made after `evaluated_at` training steps is the run's last: the one
+// rule the sim, the learner and the recorder end a run by.
+inline bool ends_run(std::uint64_t evaluated_at, std::uint64_t steps) { return evaluated_at >= steps; }
+
 // Collects evaluation episodes and reports each evaluation when its last episode arrives.
 class EvaluationCollector {
  public:

@@ -118,4 +118,10 @@ class Mlp {
   PackedCache packed_;
 };
 
+// "400x300x1": layer sizes as the error messages name them.
+std::string layer_sizes_text(const std::vector<int>& sizes);
+// Copies source's parameters into target; throws InvalidInput (naming `agent`) unless the layer
+// sizes match.
+void copy_parameters(const Mlp& source, Mlp& target, const char* agent);
+
 }  // namespace tla

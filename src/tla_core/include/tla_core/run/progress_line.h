@@ -7,7 +7,7 @@
 #include <optional>
 #include <string>
 
-#include "tla_core/tla/learner.h"
+#include "tla_core/tla/learner_stats.h"
 
 namespace tla {
 

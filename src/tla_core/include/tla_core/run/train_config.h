@@ -10,14 +10,15 @@
 #include "tla_core/envs/registry.h"
 #include "tla_core/metrics/evaluation.h"
 #include "tla_core/run/sim_driver.h"
-#include "tla_core/tla/learner.h"
+#include "tla_core/tla/algorithm.h"
+#include "tla_core/tla/learner_config.h"
 #include "tla_core/tla/tabular_learner.h"
 
 namespace tla {
 
 struct TrainConfig {
   std::string env = "Pendulum-v1";
-  std::string algo = "tla";
+  Algorithm algo = Algorithm::kTla;  // parsed once, from its name (tla/algorithm.h)
   std::uint64_t seed = 0;
   std::uint64_t steps = 30000;
   std::uint64_t start_steps = 1000;

@@ -19,6 +19,7 @@
 #include "tla_core/run/train_config.h"
 #include "tla_core/tla/learner.h"
 #include "tla_core/tla/switch.h"
+#include "tla_core/tla/window_rule.h"
 
 namespace tla {
 
@@ -28,15 +29,6 @@ struct TrainResult {
   LearnerStats learner;
   double wall_seconds = 0.0;  // a resumed run's includes the time before its checkpoint
 };
-
-// The gate of a window: the gate policy's choice, or the algorithm's fixed one when it has no gate
-// (which draws no random number). Shared by the trainer and the switch node.
-GateChoice choose_gate(Algorithm algorithm, GateChooser& gate_policy, const Mlp& gate, const Observation& obs,
-                       const Vector& held_action);
-// The window a gate choice starts: TempoRL holds the action for choice + 1 steps, the others
-// for slow_period steps with the fast layer open or closed.
-void begin_window(Algorithm algorithm, TlaSwitch& tla_switch, const Observation& obs, const Vector& held_action,
-                  const GateChoice& gate);
 
 class Trainer {
  public:
@@ -62,8 +54,7 @@ class Trainer {
   void write_checkpoint(std::uint64_t step, double wall_seconds, const Log& log);
 
   TrainConfig config_;
-  Algorithm algorithm_ = Algorithm::kTla;
-  Layers layers_;
+  WindowRule window_rule_;
   int action_dim_ = 0;
   std::unique_ptr<RunDirectory> run_dir_;
   std::unique_ptr<SimDriver> sim_;

@@ -11,6 +11,7 @@
 #include <optional>
 
 #include "tla_core/common/observation.h"
+#include "tla_core/metrics/decisions.h"
 
 namespace tla {
 
@@ -21,12 +22,6 @@ inline bool is_window_start(int episode_step, int slow_period) { return episode_
 struct MacCosts {
   std::uint64_t window_start = 0;
   std::uint64_t fast_step = 0;
-};
-
-struct EpisodeCounts {
-  int decisions = 0;
-  int slow_steps = 0;
-  int fast_steps = 0;
 };
 
 class TlaSwitch {

@@ -11,6 +11,7 @@
 
 #include "tla_core/envs/env.h"
 #include "tla_core/tla/learner.h"
+#include "tla_core/tla/record_sequence.h"
 
 namespace tla {
 

@@ -31,13 +31,11 @@
 #include "tla_core/common/error.h"
 #include "tla_core/common/worker_thread.h"
 #include "tla_core/run/checkpoint_assembly.h"
-#include "tla_core/run/checkpoint_store.h"
 #include "tla_core/run/components.h"
 #include "tla_core/run/crash_point.h"
 #include "tla_core/run/progress_line.h"
 #include "tla_core/run/run_directory.h"
-#include "tla_core/run/run_recorder.h"
-#include "tla_core/run/run_state.h"
+#include "tla_core/run/run_journal.h"
 #include "tla_core/tla/learner.h"
 #include "tla_core/tla/network_use.h"
 #include "tla_ros/conversions.h"
@@ -60,10 +58,8 @@ class LearnerNode {
     in_manager_ = ros::this_node::getName() != private_nh.getNamespace();
     private_nh.param<std::string>("weights_dir", weights_dir_, "");  // private: evaluate.launch sets it on the node
     if (config_.run_dir.empty()) throw tla::InvalidInput("run_dir: expected a directory for the run's results");
-    run_dir_ = std::make_unique<tla::RunDirectory>(config_.run_dir);
     // Evaluating saved weights records nothing of the training run's files.
-    recorder_ = std::make_unique<tla::RunRecorder>(config_.train.eval_episodes, config_.train.return_range(),
-                                                   weights_dir_.empty() ? config_.run_dir : std::string());
+    journal_ = std::make_unique<tla::RunJournal>(config_.train, weights_dir_.empty() ? config_.run_dir : std::string());
     slow_pub_.advertise(nh, "weights/slow", kWeightsQueue);
     fast_pub_.advertise(nh, "weights/fast", kWeightsQueue);
     gate_pub_.advertise(nh, "weights/gate", kWeightsQueue);
@@ -84,8 +80,6 @@ class LearnerNode {
     if (weights_dir_.empty() && run_complete_) {
       ROS_INFO("learner: the run in %s is complete; nothing to do", config_.run_dir.c_str());
     } else if (weights_dir_.empty()) {
-      run_dir_->write_config(config_.train.to_yaml());
-      checkpoints_ = std::make_unique<tla::CheckpointStore>(config_.run_dir);
       resume_pub_ = nh.advertise<tla_msgs::SimState>("sim/resume", kLatestOnlyQueue, true);
       if (resume || incarnation > 0) go_back_to_checkpoint();
       publish_weights(learner_->slow_actor(), learner_->fast_actor(), learner_->gate_network(), learner_->version(),
@@ -122,26 +116,24 @@ class LearnerNode {
   // the sim sent back there (or to the start, if there is none).
   void go_back_to_checkpoint() {
     const auto log = [](const std::string& line) { ROS_WARN("learner: %s", line.c_str()); };
-    const std::optional<tla::Checkpoint> checkpoint = checkpoints_->load_latest(log);
+    const std::optional<tla::RunStateHeader> header = journal_->resume(*learner_, log);
     tla_msgs::SimState point;
     point.generation = generation_;
-    if (checkpoint) {
-      const std::string source = checkpoints_->directory() + "/step_" + std::to_string(checkpoint->step) + "/state.bin";
-      const tla::RunStateHeader header =
-          tla::restore_run_state(checkpoint->state, source, config_.train.to_yaml(), *learner_, *recorder_);
-      checkpoints_->restore_replay(*checkpoint, learner_->replay());
-      assembly_.resumed_at(header.step);
-      wall_before_ = header.wall_seconds;
-      point.total_steps = header.step;
-      point.episodes = recorder_->episodes().size();
-      point.state.assign(header.sim_state.begin(), header.sim_state.end());
-      ROS_INFO("learner: generation %u goes on from %s (%lu training steps, %zu evaluations)", generation_,
-               source.c_str(), static_cast<unsigned long>(header.step), recorder_->evaluations().size());
+    const tla::RunRecorder& recorder = journal_->recorder();
+    if (header) {
+      assembly_.resumed_at(header->step);
+      wall_before_ = header->wall_seconds;
+      point.total_steps = header->step;
+      point.episodes = recorder.episodes().size();
+      point.state.assign(header->sim_state.begin(), header->sim_state.end());
+      ROS_INFO("learner: generation %u goes on from %s/step_%lu (%lu training steps, %zu evaluations)", generation_,
+               journal_->checkpoint_directory().c_str(), static_cast<unsigned long>(header->step),
+               static_cast<unsigned long>(header->step), recorder.evaluations().size());
     } else {
       ROS_INFO("learner: generation %u: no checkpoint in %s, the run starts from the beginning", generation_,
-               checkpoints_->directory().c_str());
+               journal_->checkpoint_directory().c_str());
     }
-    for (const auto& episode : recorder_->episodes()) recorded_episodes_.insert(episode.episode);
+    for (const auto& episode : recorder.episodes()) recorded_episodes_.insert(episode.episode);
     resume_pub_.publish(point);
   }
 
@@ -246,25 +238,18 @@ class LearnerNode {
   // Writes the pending checkpoint once its parts are in, then learns the transitions that waited.
   void try_checkpoint() {
     if (!assembly_.pending()) return;
-    const auto complete = assembly_.complete(recorder_->episodes().size());
+    const std::size_t episodes = journal_->recorder().episodes().size();
+    const auto complete = assembly_.complete(episodes);
     if (!complete) {
-      health_.wait_for(assembly_.missing(recorder_->episodes().size()), Owner::kSim);
+      health_.wait_for(assembly_.missing(episodes), Owner::kSim);
       return;
     }
     health_.stop_waiting();
-    const auto started = ros::SteadyTime::now();
     const std::uint64_t step = complete->step;
     try {
-      const std::string state = tla::save_run_state(
-          tla::RunStateHeader{config_.train.to_yaml(), step, run_seconds(), complete->sim_state}, *learner_, *recorder_);
-      recorder_->sync();
-      tla::CheckpointStore::StageHook hook;
-      if (crash_hook_) hook = [this, step](const char* stage) { crash_hook_(step, stage); };
-      checkpoints_->write(step, state, learner_->replay(), hook);
+      ROS_INFO("learner: %s",
+               journal_->write_checkpoint(step, run_seconds(), complete->sim_state, *learner_, crash_hook_).c_str());
       checkpoint_step_ = step;
-      ROS_INFO("learner: checkpoint at %lu steps: %s/step_%lu in %.2f s", static_cast<unsigned long>(step),
-               checkpoints_->directory().c_str(), static_cast<unsigned long>(step),
-               (ros::SteadyTime::now() - started).toSec());
     } catch (const std::exception& e) {
       // The run goes on; the previous checkpoint stays the one to resume from.
       ROS_ERROR("learner: could not write the checkpoint at %lu steps: %s", static_cast<unsigned long>(step), e.what());
@@ -333,40 +318,31 @@ class LearnerNode {
       health_.count_duplicate();  // sent again by the sim, or of the run before a rewind
       return;
     }
-    const tla::EpisodeSummary episode = from_msg(msg);
-    const bool evaluated = recorder_->add(episode, run_seconds());
+    const std::optional<std::string> evaluated = journal_->add_episode(from_msg(msg), run_seconds(), *learner_);
     if (weights_dir_.empty()) try_checkpoint();
     if (!evaluated) return;
-    const tla::EvaluationResult& eval = recorder_->last_evaluation();
-    ROS_INFO("learner: evaluation at %lu steps: return %.2f (std %.2f), decisions %.1f, fast steps %.1f",
-             static_cast<unsigned long>(eval.total_steps), eval.return_mean, eval.return_std, eval.decisions,
-             eval.fast_steps);
+    ROS_INFO("learner: %s", evaluated->c_str());
     if (!weights_dir_.empty()) {
       // Evaluating saved weights: the AUC is the training run's, from its progress.csv.
-      tla::EvaluationResult evaluated = eval;
-      evaluated.auc = tla::run_auc(config_.run_dir);
-      finish("evaluation of " + weights_dir_, evaluated);
-      return;
-    }
-    run_dir_->save_weights(learner_->slow_actor(), learner_->fast_actor(), learner_->gate_network(),
-                           "checkpoints/step_" + std::to_string(eval.total_steps));
-    if (tla::ends_run(eval.total_steps, config_.train.steps)) {
-      run_dir_->save_weights(learner_->slow_actor(), learner_->fast_actor(), learner_->gate_network(), "weights");
-      finish(config_.train.env + " seed " + std::to_string(config_.train.seed), eval);
+      tla::EvaluationResult eval = journal_->recorder().last_evaluation();
+      eval.auc = tla::run_auc(config_.run_dir);
+      const std::string table = tla::format_table({"evaluation of " + weights_dir_}, {eval});
+      ROS_INFO("learner: evaluation (%d episodes):\n%s", eval.episodes, table.c_str());
+      tla::RunDirectory(config_.run_dir).write_text("evaluation.txt", table);
+      end_run_soon();
+    } else if (journal_->ended()) {
+      const std::string table = journal_->finish(*learner_);
+      ROS_INFO("learner: final evaluation (%d episodes):\n%s", journal_->recorder().last_evaluation().episodes,
+               table.c_str());
+      const tla::LearnerStats& stats = learner_->stats();
+      ROS_INFO("learner: %lu training steps in %.1f s (%s); results in %s",
+               static_cast<unsigned long>(stats.transitions), run_seconds(),
+               tla::format_step_time(stats, run_seconds()).c_str(), config_.run_dir.c_str());
+      end_run_soon();
     }
   }
 
-  void finish(const std::string& label, const tla::EvaluationResult& eval) {
-    const double wall = run_seconds();
-    const std::string table = tla::format_table({label}, {eval});
-    ROS_INFO("learner: final evaluation (%d episodes):\n%s", eval.episodes, table.c_str());
-    if (weights_dir_.empty()) {
-      const tla::LearnerStats& stats = learner_->stats();
-      const std::string split = tla::format_step_time(stats, wall);
-      ROS_INFO("learner: %lu training steps in %.1f s (%s); results in %s",
-               static_cast<unsigned long>(stats.transitions), wall, split.c_str(), config_.run_dir.c_str());
-    }
-    run_dir_->write_text(weights_dir_.empty() ? "final_evaluation.txt" : "evaluation.txt", table);
+  void end_run_soon() {
     // A restarted learner finds the run complete and leaves it so; the sim ends the launch once
     // the status says so (one process per node), or this node ends the manager (below).
     run_complete_ = true;
@@ -421,9 +397,9 @@ class LearnerNode {
     status.run_complete = run_complete_;
     publish_shared(status_pub_, status);
     if (weights_dir_.empty() && !run_complete_ && progress_) {
-      const std::optional<double> last_eval = recorder_->evaluations().empty()
-                                                  ? std::nullopt
-                                                  : std::optional<double>(recorder_->last_evaluation().return_mean);
+      const tla::RunRecorder& recorder = journal_->recorder();
+      const std::optional<double> last_eval =
+          recorder.evaluations().empty() ? std::nullopt : std::optional<double>(recorder.last_evaluation().return_mean);
       if (auto line = progress_->update(wall, stats.transitions, stats, last_eval)) {
         ROS_INFO("learner: %s", line->c_str());
       }
@@ -434,7 +410,6 @@ class LearnerNode {
   NodeHealth health_;
   std::unique_ptr<tla::Learner> learner_;
   tla::CheckpointAssembly assembly_;
-  std::unique_ptr<tla::CheckpointStore> checkpoints_;
   tla::CheckpointStageHook crash_hook_;
   std::deque<tla_msgs::Transition::ConstPtr> held_;  // waiting for the pending checkpoint
   std::set<std::uint64_t> recorded_episodes_;          // ids, so a repeat is recorded once
@@ -448,8 +423,7 @@ class LearnerNode {
   ros::Publisher resume_pub_;
   ros::Subscriber sim_part_sub_;
   tla::Algorithm algorithm_;
-  std::unique_ptr<tla::RunDirectory> run_dir_;
-  std::unique_ptr<tla::RunRecorder> recorder_;
+  std::unique_ptr<tla::RunJournal> journal_;
   std::string weights_dir_;
   std::uint64_t last_transition_version_ = 0;
   LatestPublisher<tla_msgs::PolicyWeights> slow_pub_, fast_pub_, gate_pub_;  // the latest to each new subscriber

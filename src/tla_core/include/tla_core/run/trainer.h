@@ -14,7 +14,7 @@
 #include "tla_core/run/components.h"
 #include "tla_core/run/crash_point.h"
 #include "tla_core/run/run_directory.h"
-#include "tla_core/run/run_recorder.h"
+#include "tla_core/run/run_journal.h"
 #include "tla_core/run/sim_driver.h"
 #include "tla_core/run/train_config.h"
 #include "tla_core/tla/learner.h"
@@ -56,16 +56,14 @@ class Trainer {
   TrainConfig config_;
   WindowRule window_rule_;
   int action_dim_ = 0;
-  std::unique_ptr<RunDirectory> run_dir_;
   std::unique_ptr<SimDriver> sim_;
   std::unique_ptr<Learner> learner_;
   std::unique_ptr<TlaSwitch> switch_;
   std::unique_ptr<Policy> slow_policy_;
   std::unique_ptr<Policy> fast_policy_;
   std::unique_ptr<GateChooser> gate_policy_;
-  RunRecorder recorder_;
+  RunJournal journal_;
   CheckpointSchedule schedule_;
-  std::unique_ptr<CheckpointStore> checkpoints_;
   CheckpointHook checkpoint_hook_;
   std::vector<SimEvent> resumed_events_;  // what resume() left to act on
   bool resumed_ = false;

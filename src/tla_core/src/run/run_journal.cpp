@@ -1,0 +1,82 @@
+#include "tla_core/run/run_journal.h"
+
+#include <chrono>
+#include <cstdio>
+
+#include "tla_core/common/error.h"
+
+namespace tla {
+
+std::string evaluation_line(const EvaluationResult& eval) {
+  char line[256];
+  std::snprintf(line, sizeof(line), "evaluation at %llu steps: return %.2f (std %.2f), decisions %.1f, fast steps %.1f",
+                static_cast<unsigned long long>(eval.total_steps), eval.return_mean, eval.return_std, eval.decisions,
+                eval.fast_steps);
+  return line;
+}
+
+RunJournal::RunJournal(const TrainConfig& config, const std::string& run_dir)
+    : config_yaml_(config.to_yaml()),
+      label_(config.env + " seed " + std::to_string(config.seed)),
+      steps_(config.steps),
+      recorder_(config.eval_episodes, config.return_range(), run_dir) {
+  if (run_dir.empty()) return;
+  dir_ = std::make_unique<RunDirectory>(run_dir);
+  dir_->write_config(config_yaml_);
+  checkpoints_ = std::make_unique<CheckpointStore>(run_dir);
+}
+
+std::optional<std::string> RunJournal::add_episode(const EpisodeSummary& episode, double wall_seconds,
+                                                   const Learner& learner) {
+  if (!recorder_.add(episode, wall_seconds)) return std::nullopt;
+  const EvaluationResult& eval = recorder_.last_evaluation();
+  if (dir_) {
+    dir_->save_weights(learner.slow_actor(), learner.fast_actor(), learner.gate_network(),
+                       "checkpoints/step_" + std::to_string(eval.total_steps));
+  }
+  return evaluation_line(eval);
+}
+
+bool RunJournal::ended() const {
+  return !recorder_.evaluations().empty() && ends_run(recorder_.last_evaluation().total_steps, steps_);
+}
+
+std::string RunJournal::finish(const Learner& learner) {
+  if (dir_) dir_->save_weights(learner.slow_actor(), learner.fast_actor(), learner.gate_network(), "weights");
+  if (recorder_.evaluations().empty()) return "";
+  const std::string table = format_table({label_}, {recorder_.evaluations().back()});
+  if (dir_) dir_->write_text("final_evaluation.txt", table);
+  return table;
+}
+
+std::string RunJournal::write_checkpoint(std::uint64_t step, double wall_seconds, const std::string& sim_state,
+                                         Learner& learner, const CheckpointStageHook& hook) {
+  if (!checkpoints_) throw InvalidInput("checkpoint: the run has no run directory");
+  const auto started = std::chrono::steady_clock::now();
+  const std::string state = save_run_state(RunStateHeader{config_yaml_, step, wall_seconds, sim_state}, learner, recorder_);
+  recorder_.sync();
+  CheckpointStore::StageHook stage_hook;
+  if (hook) stage_hook = [&hook, step](const char* stage) { hook(step, stage); };
+  checkpoints_->write(step, state, learner.replay(), stage_hook);
+  char line[192];
+  std::snprintf(line, sizeof(line), "checkpoint at %llu steps: %s/step_%llu (state %.1f MB) in %.2f s",
+                static_cast<unsigned long long>(step), checkpoints_->directory().c_str(),
+                static_cast<unsigned long long>(step), static_cast<double>(state.size()) / 1e6,
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
+  return line;
+}
+
+std::optional<RunStateHeader> RunJournal::resume(Learner& learner, const Log& log) {
+  if (!checkpoints_) throw InvalidInput("resume: the run has no run directory");
+  const std::optional<Checkpoint> checkpoint = checkpoints_->load_latest(log);
+  if (!checkpoint) return std::nullopt;
+  const std::string source = checkpoint_directory() + "/step_" + std::to_string(checkpoint->step) + "/state.bin";
+  RunStateHeader header = restore_run_state(checkpoint->state, source, config_yaml_, learner, recorder_);
+  if (header.step != checkpoint->step) throw InvalidInput(source + ": holds step " + std::to_string(header.step));
+  checkpoints_->restore_replay(*checkpoint, learner.replay());
+  return header;
+}
+
+std::string RunJournal::checkpoint_directory() const { return checkpoints_ ? checkpoints_->directory() : ""; }
+
+}  // namespace tla

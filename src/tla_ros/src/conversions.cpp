@@ -7,6 +7,7 @@
 
 #include "tla_core/common/error.h"
 #include "tla_core/common/vector_check.h"
+#include "tla_core/sync/handshake.h"
 
 namespace tla_ros {
 
@@ -180,7 +181,7 @@ tla_msgs::PolicyWeights to_msg(const tla::Mlp& network, const std::string& agent
 }
 
 std::uint64_t current_through(const tla_msgs::PolicyWeights& msg) {
-  return std::max(msg.version, msg.valid_through);
+  return tla::current_through(msg.version, msg.valid_through);
 }
 
 namespace {

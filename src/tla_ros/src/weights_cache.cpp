@@ -25,8 +25,7 @@ void WeightsCache::on_weights(const ros::MessageEvent<const tla_msgs::PolicyWeig
   const tla_msgs::PolicyWeights::ConstPtr msg = event.getMessage();
   // Older than what we hold: of an earlier generation, or an earlier version of this one. A newer
   // generation replaces any version (the learner went back to a checkpoint).
-  const bool newer_generation = !received_ || msg->generation > generation_;
-  if (!newer_generation && (msg->generation < generation_ || msg->version < version_)) {
+  if (!held_.replaced_by(msg->generation, msg->version)) {
     health_.count_duplicate();
     return;
   }
@@ -35,14 +34,11 @@ void WeightsCache::on_weights(const ros::MessageEvent<const tla_msgs::PolicyWeig
   } catch (const std::exception& e) {
     health_.count_malformed();
     ROS_ERROR("rejected weights for '%s' version %lu: %s; keeping version %lu", msg->agent.c_str(),
-              static_cast<unsigned long>(msg->version), e.what(), static_cast<unsigned long>(version_));
+              static_cast<unsigned long>(msg->version), e.what(), static_cast<unsigned long>(held_.version));
     return;
   }
   pending_ = msg;
-  received_ = true;
-  generation_ = msg->generation;
-  version_ = msg->version;
-  valid_through_ = current_through(*msg);
+  held_.hold(msg->generation, msg->version, msg->valid_through);
   if (on_update_) on_update_();
 }
 

@@ -5,7 +5,7 @@
 #include "tla_core/common/archive.h"
 #include "tla_core/common/error.h"
 #include "tla_core/metrics/evaluation.h"
-#include "tla_core/tla/learner.h"
+#include "tla_core/sync/handshake.h"
 
 namespace tla {
 
@@ -31,7 +31,7 @@ Observation SimDriver::make_observation(const Vector& state, int step, ActMode m
   obs.state = state;
   obs.mode = mode;
   obs.total_steps = total_steps_;
-  obs.weights_version = config_.sync ? Learner::expected_version(total_steps_, config_.start_steps) : 0;
+  obs.weights_version = config_.sync ? expected_version(total_steps_, config_.start_steps) : 0;
   return obs;
 }
 
@@ -39,7 +39,7 @@ void SimDriver::publish_current(std::vector<SimEvent>& out) {
   current_.act = true;
   current_.total_steps = total_steps_;
   current_.weights_version =
-      config_.sync ? Learner::expected_version(total_steps_, config_.start_steps) : 0;
+      config_.sync ? expected_version(total_steps_, config_.start_steps) : 0;
   if (!evaluating_) current_.mode = train_mode();
   out.emplace_back(current_);
 }

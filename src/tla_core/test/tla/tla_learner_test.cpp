@@ -46,7 +46,7 @@ TEST(TlaLearner, UpdatesFromStartStepsOnAndVersionsCount) {
   for (int t = 3; t < 8; ++t) learner.observe(record(t, t));
   EXPECT_EQ(learner.version(), 5u);
   EXPECT_GT(learner.stats().update_seconds, 0.0);
-  EXPECT_EQ(learner.version(), Learner::expected_version(8, 3));
+  EXPECT_EQ(learner.version(), expected_version(8, 3));
   EXPECT_NE(learner.gate_network().parameters(), before);
   EXPECT_EQ(learner.fast_buffer().size(), 8u);
   EXPECT_EQ(learner.slow_buffer().size(), 3u);  // windows [0,1] [2,3] [4,5] stored when the next starts

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "tla_core/nn/mlp.h"
+#include "tla_core/sync/handshake.h"
 #include "tla_ros/node_health.h"
 
 namespace tla_ros {
@@ -22,25 +23,20 @@ class WeightsCache {
   // The learner sends a network again only once an update may have changed it, so the weights
   // held may be older than `version` and still current for it (PolicyWeights.valid_through).
   // Weights of another generation are current for none of its versions.
-  bool ready_for(std::uint32_t generation, std::uint64_t version) const {
-    return received_ && generation == generation_ && version <= valid_through_;
-  }
+  bool ready_for(std::uint32_t generation, std::uint64_t version) const { return held_.ready_for(generation, version); }
   // The latest accepted weights. They are copied into the network here, on the first call after
   // they arrive, not on arrival: a node may hold a newer message before it acts again (a
   // subscriber joining mid-run, or weights published from elsewhere).
   const tla::Mlp& network();
-  std::uint64_t version() const { return version_; }
-  std::uint32_t generation() const { return generation_; }
+  std::uint64_t version() const { return held_.version; }
+  std::uint32_t generation() const { return held_.generation; }
 
  private:
   void on_weights(const ros::MessageEvent<const tla_msgs::PolicyWeights>& event);
 
   tla::Mlp network_;
   tla_msgs::PolicyWeights::ConstPtr pending_;  // accepted (checked), not yet in network_
-  bool received_ = false;
-  std::uint64_t version_ = 0;
-  std::uint64_t valid_through_ = 0;
-  std::uint32_t generation_ = 0;
+  tla::HeldWeights held_;
   std::string topic_;
   NodeHealth& health_;
   std::function<void()> on_update_;

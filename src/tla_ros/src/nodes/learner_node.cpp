@@ -19,9 +19,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <deque>
-#include <iterator>
 #include <limits>
-#include <map>
 #include <memory>
 #include <optional>
 #include <set>
@@ -37,7 +35,7 @@
 #include "tla_core/run/run_directory.h"
 #include "tla_core/run/run_journal.h"
 #include "tla_core/tla/learner.h"
-#include "tla_core/tla/network_use.h"
+#include "tla_core/sync/handshake.h"
 #include "tla_ros/conversions.h"
 #include "tla_ros/latest_publisher.h"
 #include "tla_ros/node_config.h"
@@ -53,7 +51,7 @@ class LearnerNode {
         health_(nh, "learner"),
         learner_(tla::make_learner(config_.train)),
         assembly_(config_.train.checkpoint_period(), config_.train.steps),
-        algorithm_(config_.train.algo),
+        demand_(config_.train.algo, config_.train.slow_period),
         nh_(nh) {
     in_manager_ = ros::this_node::getName() != private_nh.getNamespace();
     private_nh.param<std::string>("weights_dir", weights_dir_, "");  // private: evaluate.launch sets it on the node
@@ -209,16 +207,9 @@ class LearnerNode {
       return;
     }
     last_transition_version_ = msg.gate_version;
-    last_step_ = StepSeen{msg.episode, static_cast<int>(msg.step), msg.gate != 0};
-    if (learner_->version() != before) {
-      // The observations that arrived before the update they wait for.
-      tla::NetworkUse wanted;
-      while (!wanted_.empty() && wanted_.begin()->first <= learner_->version()) {
-        wanted |= wanted_.begin()->second;
-        wanted_.erase(wanted_.begin());
-      }
-      send_current(wanted);
-    }
+    demand_.learned(msg.episode, static_cast<int>(msg.step), msg.gate != 0);
+    // The observations that arrived before the update they wait for.
+    if (learner_->version() != before) send_current(demand_.after_update(learner_->version()));
     // Also during the warm-up, which updates nothing: the checkpoint's other parts may be in.
     assembly_.learned(record);
     try_checkpoint();
@@ -282,27 +273,11 @@ class LearnerNode {
     const ObservationKey key{msg.episode, msg.step, static_cast<bool>(msg.act)};
     const bool repeat = last_observation_ == key;
     last_observation_ = key;
-    const tla::NetworkUse use = tla::networks_used_at(algorithm_, config_.train.slow_period, *obs, window_open(*obs));
-    if (!use.any()) return;
-    if (obs->weights_version <= learner_->version()) {
-      if (repeat) health_.count_resent();
-      publish_weights(learner_->slow_actor(), learner_->fast_actor(), learner_->gate_network(), learner_->version(),
-                      learner_->valid_through(), use, repeat);
-      return;
-    }
-    wanted_[obs->weights_version] |= use;
-    // The graph's observations run at most a few updates ahead of the learner; the farthest
-    // entries beyond this can only come from elsewhere (rostopic pub), and are dropped.
-    constexpr std::size_t kMaxWanted = 4096;
-    if (wanted_.size() > kMaxWanted) wanted_.erase(std::prev(wanted_.end()));
-  }
-
-  // The gate of obs's window, if a transition of that window has told it (training steps only).
-  std::optional<bool> window_open(const tla::Observation& obs) const {
-    if (!last_step_ || obs.mode == tla::ActMode::kEval || last_step_->episode != obs.episode) return std::nullopt;
-    const int period = config_.train.slow_period;
-    if (last_step_->step > obs.step || last_step_->step / period != obs.step / period) return std::nullopt;
-    return last_step_->gate;
+    const tla::NetworkUse now = demand_.at_observation(*obs, learner_->version());
+    if (!now.any()) return;  // none used here, or sent after the update that makes its version
+    if (repeat) health_.count_resent();
+    publish_weights(learner_->slow_actor(), learner_->fast_actor(), learner_->gate_network(), learner_->version(),
+                    learner_->valid_through(), now, repeat);
   }
 
   void send_current(const tla::NetworkUse& wanted) {
@@ -422,20 +397,13 @@ class LearnerNode {
   std::optional<ObservationKey> last_observation_;
   ros::Publisher resume_pub_;
   ros::Subscriber sim_part_sub_;
-  tla::Algorithm algorithm_;
   std::unique_ptr<tla::RunJournal> journal_;
   std::string weights_dir_;
   std::uint64_t last_transition_version_ = 0;
   LatestPublisher<tla_msgs::PolicyWeights> slow_pub_, fast_pub_, gate_pub_;  // the latest to each new subscriber
   tla::ValidThrough sent_through_;  // each network's last message stays current through these
   tla::WorkerThread copier_;        // copies one network into its message while this thread copies the rest
-  std::map<std::uint64_t, tla::NetworkUse> wanted_;  // by weights version, for versions still to come
-  struct StepSeen {
-    std::uint64_t episode = 0;
-    int step = 0;
-    bool gate = false;
-  };
-  std::optional<StepSeen> last_step_;  // the latest transition's step and its window's gate
+  tla::WeightsDemand demand_;
   ros::Publisher status_pub_;
   ros::Subscriber transition_sub_, observation_sub_, episode_sub_;
   ReadyAnnouncement ready_;

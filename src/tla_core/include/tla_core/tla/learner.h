@@ -9,6 +9,7 @@
 #include "tla_core/common/observation.h"
 #include "tla_core/nn/mlp.h"
 #include "tla_core/replay/replay_buffer.h"
+#include "tla_core/sync/handshake.h"
 #include "tla_core/tla/learner_config.h"
 #include "tla_core/tla/learner_stats.h"
 
@@ -24,12 +25,6 @@ struct StoredTransitions {
   std::size_t gate = 0;
 };
 
-// Per network the policies act with: the last learner version through which it stays as it is.
-struct ValidThrough {
-  std::uint64_t slow = 0;
-  std::uint64_t fast = 0;
-  std::uint64_t gate = 0;
-};
 
 // What the trainer and the learner node need of any algorithm's learner.
 class Learner {
@@ -62,10 +57,6 @@ class Learner {
   // the graph sends a network again only once an update may have changed it. By default every
   // update may change every network.
   virtual ValidThrough valid_through() const { return {version(), version(), version()}; }
-
-  // The weights version the policies use at a training step in sync mode: updates done after
-  // total_steps training steps.
-  static std::uint64_t expected_version(std::uint64_t total_steps, std::uint64_t start_steps);
 };
 
 }  // namespace tla

@@ -102,14 +102,15 @@ int main(int argc, char** argv) {
       const std::string candidate = config_dir + "/" + env + ".yaml";
       if (std::filesystem::exists(candidate)) config_file = candidate;
     }
-    // Flags given on the command line override the config file; defaults do not.
-    std::vector<std::string> all;
-    if (app.count("--env") || !explicit_config) all.push_back("env=" + env);
-    if (app.count("--algo")) all.push_back("algo=" + algo);
-    if (app.count("--seed")) all.push_back("seed=" + std::to_string(seed));
-    if (app.count("--steps")) all.push_back("steps=" + std::to_string(steps));
-    all.insert(all.end(), overrides.begin(), overrides.end());
-    const tla::TrainConfig config = tla::resolve_config(config_file, all);
+    // Flags given on the command line override the config file; defaults do not (but the env's,
+    // which names the config file when none is given).
+    tla::RunArguments arguments;
+    if (app.count("--env") || !explicit_config) arguments.env = env;
+    if (app.count("--algo")) arguments.algo = algo;
+    if (app.count("--seed")) arguments.seed = std::to_string(seed);
+    if (app.count("--steps")) arguments.steps = std::to_string(steps);
+    arguments.overrides = overrides;
+    const tla::TrainConfig config = tla::resolve_run_config(config_file, arguments);
     if (run_dir.empty()) run_dir = "runs/" + config.env + "-" + tla::to_string(config.algo) + "-seed" + std::to_string(config.seed);
     std::cout << "tla_train: " << config.env << " algo " << tla::to_string(config.algo) << " seed " << config.seed << ", "
               << config.steps << " steps, config " << (config_file.empty() ? "(defaults)" : config_file)

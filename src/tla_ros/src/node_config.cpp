@@ -13,20 +13,20 @@ NodeConfig load_node_config(const ros::NodeHandle& nh) {
   std::string overrides;
   nh.param<std::string>("config_file", file, "");
   nh.param<std::string>("config_overrides", overrides, "");
-  // Launch arguments (env, algo, seed, steps) sit between the file and the free overrides.
-  std::vector<std::string> assignments;
-  for (const char* key : {"env", "algo", "seed", "steps"}) {
+  // Launch arguments (env, algo, seed, steps): text, or a number the launch file did not quote.
+  const auto argument = [&nh](const char* key) -> std::optional<std::string> {
     std::string value;
-    if (nh.getParam(key, value) && !value.empty()) assignments.push_back(std::string(key) + "=" + value);
-    // An unknown env is reported as such, not as a missing <env>.yaml.
-    if (std::string(key) == "env" && !value.empty()) tla::make_env(value);
+    if (nh.getParam(key, value) && !value.empty()) return value;
     int number = 0;
-    if (nh.getParam(key, number)) assignments.push_back(std::string(key) + "=" + std::to_string(number));
-  }
-  const std::vector<std::string> extra = tla::split_overrides(overrides);
-  assignments.insert(assignments.end(), extra.begin(), extra.end());
+    if (nh.getParam(key, number)) return std::to_string(number);
+    return std::nullopt;
+  };
+  tla::RunArguments arguments{argument("env"), argument("algo"), argument("seed"), argument("steps"),
+                              tla::split_overrides(overrides)};
+  // An unknown env is reported as such, not as a missing <env>.yaml.
+  if (arguments.env) tla::make_env(*arguments.env);
   NodeConfig config;
-  config.train = tla::resolve_config(file, assignments);
+  config.train = tla::resolve_run_config(file, arguments);
   const auto env = tla::make_env(config.train.env, config.train.env_options());
   config.state_dim = env->observation_spec().size();
   config.action_dim = env->action_spec().size();

@@ -334,6 +334,17 @@ TrainConfig resolve_config(const std::string& config_file, const std::vector<std
   return config;
 }
 
+TrainConfig resolve_run_config(const std::string& config_file, const RunArguments& arguments) {
+  std::vector<std::string> assignments;
+  const std::pair<const char*, const std::optional<std::string>*> named[] = {
+      {"env", &arguments.env}, {"algo", &arguments.algo}, {"seed", &arguments.seed}, {"steps", &arguments.steps}};
+  for (const auto& [key, value] : named) {
+    if (*value) assignments.push_back(std::string(key) + "=" + **value);
+  }
+  assignments.insert(assignments.end(), arguments.overrides.begin(), arguments.overrides.end());
+  return resolve_config(config_file, assignments);
+}
+
 std::vector<std::string> split_overrides(const std::string& text) {
   std::string spaced = text;
   for (char& c : spaced) {

@@ -91,4 +91,18 @@ TEST(TrainConfig, TempoRlsRepeatNetworkLearnsAtAdamsDefault) {
   EXPECT_THROW(temporl.validate(), InvalidInput);
 }
 
+// One order for tla_train's flags and train.launch's arguments: the file, then each named
+// argument given, then the free overrides.
+TEST(TrainConfig, NamedArgumentsOverrideTheFileAndOverridesThem) {
+  const std::string file = std::string(TLA_CONFIG_DIR) + "/Pendulum-v1.yaml";
+  RunArguments arguments;
+  EXPECT_EQ(resolve_run_config(file, arguments).steps, resolve_config(file, {}).steps);
+  arguments.steps = "1200";
+  arguments.algo = "td3";
+  EXPECT_EQ(resolve_run_config(file, arguments).steps, 1200u);
+  EXPECT_EQ(resolve_run_config(file, arguments).algo, Algorithm::kTd3);
+  arguments.overrides = {"steps=900"};
+  EXPECT_EQ(resolve_run_config(file, arguments).steps, 900u);
+}
+
 }  // namespace tla

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -87,6 +88,17 @@ struct TrainConfig {
 
 // Config file + overrides, resolved and validated: the one way nodes and the CLI load a config.
 TrainConfig resolve_config(const std::string& config_file, const std::vector<std::string>& overrides);
+// A run's arguments beside its config file (tla_train's flags, train.launch's arguments), in the
+// one order of precedence: the file, then each named argument given, then the free key=value
+// overrides.
+struct RunArguments {
+  std::optional<std::string> env;
+  std::optional<std::string> algo;
+  std::optional<std::string> seed;
+  std::optional<std::string> steps;
+  std::vector<std::string> overrides;
+};
+TrainConfig resolve_run_config(const std::string& config_file, const RunArguments& arguments);
 // Splits "a=1 b=2" or "a=1;b=2" into assignments.
 std::vector<std::string> split_overrides(const std::string& text);
 

@@ -4,9 +4,9 @@
 
 namespace tla {
 
-ProgressLine::ProgressLine(std::uint64_t first_step, std::uint64_t total_steps, double report_seconds,
-                           double window_seconds)
-    : total_steps_(total_steps), report_seconds_(report_seconds), window_seconds_(window_seconds) {
+ProgressLine::ProgressLine(std::uint64_t first_step, std::uint64_t total_steps, const LearnerStats& at_start,
+                           double report_seconds, double window_seconds)
+    : total_steps_(total_steps), report_seconds_(report_seconds), window_seconds_(window_seconds), reported_(at_start) {
   samples_.push_back({0.0, first_step});
 }
 
@@ -18,10 +18,6 @@ double ProgressLine::recent_rate() const {
 
 std::optional<std::string> ProgressLine::update(double wall, std::uint64_t step, const LearnerStats& stats,
                                                 std::optional<double> last_eval_return) {
-  if (!reported_set_) {
-    reported_ = stats;
-    reported_set_ = true;
-  }
   if (wall - last_line_wall_ < report_seconds_) return std::nullopt;
   samples_.push_back({wall, step});
   // Keep one sample at or before the window's start, so the rate spans the whole window.

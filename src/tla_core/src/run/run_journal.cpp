@@ -70,7 +70,7 @@ std::optional<RunStateHeader> RunJournal::resume(Learner& learner, const Log& lo
   if (!checkpoints_) throw InvalidInput("resume: the run has no run directory");
   const std::optional<Checkpoint> checkpoint = checkpoints_->load_latest(log);
   if (!checkpoint) return std::nullopt;
-  const std::string source = checkpoint_directory() + "/step_" + std::to_string(checkpoint->step) + "/state.bin";
+  const std::string source = checkpoint_state_path(checkpoint->step);
   RunStateHeader header = restore_run_state(checkpoint->state, source, config_yaml_, learner, recorder_);
   if (header.step != checkpoint->step) throw InvalidInput(source + ": holds step " + std::to_string(header.step));
   checkpoints_->restore_replay(*checkpoint, learner.replay());
@@ -78,5 +78,9 @@ std::optional<RunStateHeader> RunJournal::resume(Learner& learner, const Log& lo
 }
 
 std::string RunJournal::checkpoint_directory() const { return checkpoints_ ? checkpoints_->directory() : ""; }
+
+std::string RunJournal::checkpoint_state_path(std::uint64_t step) const {
+  return checkpoint_directory() + "/step_" + std::to_string(step) + "/state.bin";
+}
 
 }  // namespace tla

@@ -53,7 +53,7 @@ bool Trainer::resume(const Log& log) {
     log("resume: no checkpoint in " + journal_.checkpoint_directory() + ", the run starts from the beginning");
     return false;
   }
-  const std::string source = journal_.checkpoint_directory() + "/step_" + std::to_string(header->step) + "/state.bin";
+  const std::string source = journal_.checkpoint_state_path(header->step);
   wall_before_ = header->wall_seconds;
   ArchiveReader sim(header->sim_state, source + " (sim)");
   resumed_events_ = sim_->resume(sim);
@@ -101,7 +101,7 @@ TrainResult Trainer::run(const Log& log) {
   const auto run_seconds = [&] { return wall_before_ + seconds_since(started); };
   TrainResult result;
   Observation to_act;
-  ProgressLine progress(sim_->total_steps(), config_.steps);
+  ProgressLine progress(sim_->total_steps(), config_.steps, learner_->stats());
 
   const auto handle = [&](std::vector<SimEvent> events) {
     for (auto& event : events) {

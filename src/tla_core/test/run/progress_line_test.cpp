@@ -12,7 +12,7 @@ LearnerStats at(std::uint64_t transitions) {
 }
 
 TEST(ProgressLine, PrintsOnlyEveryReportPeriod) {
-  ProgressLine progress(0, 100000, 10.0, 60.0);
+  ProgressLine progress(0, 100000, at(0), 10.0, 60.0);
   EXPECT_FALSE(progress.update(5.0, 500, at(500), std::nullopt));
   const auto line = progress.update(10.0, 1000, at(1000), std::nullopt);
   ASSERT_TRUE(line);
@@ -26,7 +26,7 @@ TEST(ProgressLine, PrintsOnlyEveryReportPeriod) {
 // The random start steps run far faster than the learning ones: after a minute of learning the
 // ETA follows the learning rate alone (a Hopper run once printed 214 s where 600 s remained).
 TEST(ProgressLine, TheEtaFollowsTheRecentRateNotTheAverage) {
-  ProgressLine progress(0, 120000, 10.0, 60.0);
+  ProgressLine progress(0, 120000, at(0), 10.0, 60.0);
   std::uint64_t step = 0;
   double wall = 0.0;
   for (int i = 0; i < 2; ++i) {  // 20 s of start steps at 2,000 steps/s
@@ -46,7 +46,7 @@ TEST(ProgressLine, TheEtaFollowsTheRecentRateNotTheAverage) {
 }
 
 TEST(ProgressLine, AResumedRunCountsOnlyItsOwnSteps) {
-  ProgressLine progress(50000, 100000, 10.0, 60.0);
+  ProgressLine progress(50000, 100000, at(50000), 10.0, 60.0);
   const auto line = progress.update(10.0, 51000, at(51000), std::nullopt);
   ASSERT_TRUE(line);
   EXPECT_DOUBLE_EQ(progress.recent_rate(), 100.0);

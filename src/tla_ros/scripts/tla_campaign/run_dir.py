@@ -151,6 +151,11 @@ def snapshot_binaries(tla_train, bin_dir):
         temporary = target + '.new'
         shutil.copy2(source, temporary)
         os.replace(temporary, target)  # a running process keeps the file it started with
+    return os.path.join(bin_dir, os.path.basename(tla_train)), snapshot_env(bin_dir)
+
+
+def snapshot_env(bin_dir):
+    """The environment in which a binary of bin_dir loads the libraries copied beside it."""
     env = dict(os.environ)
     env['LD_LIBRARY_PATH'] = bin_dir + (':' + env['LD_LIBRARY_PATH'] if env.get('LD_LIBRARY_PATH') else '')
-    return os.path.join(bin_dir, os.path.basename(tla_train)), env
+    return env

@@ -112,9 +112,7 @@ def run_task(runs_by_name, runs_file, runs_dir, results_dir, tla_train, commit, 
         rd.copy_results(run_dir, os.path.join(results_dir, run.name))
         print('%s: %s has finished already' % (PROG, run.name), flush=True)
         return 0
-    env = dict(os.environ)
-    bin_dir = os.path.dirname(tla_train)
-    env['LD_LIBRARY_PATH'] = bin_dir + (':' + env['LD_LIBRARY_PATH'] if env.get('LD_LIBRARY_PATH') else '')
+    env = rd.snapshot_env(os.path.dirname(tla_train))
     process = RunProcess.start(run, run_dir, os.path.join(results_dir, run.name), tla_train, env, commit, 'slurm',
                                one_thread=cpus < 2)
     if process is None:

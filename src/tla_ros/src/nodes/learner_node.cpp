@@ -101,7 +101,7 @@ class LearnerNode {
     status_timer_ = nh.createWallTimer(ros::WallDuration(1.0), &LearnerNode::on_status_timer, this);
     started_ = ros::SteadyTime::now();
     // This process's rate: a resumed run's learner holds the transitions before its checkpoint.
-    progress_.emplace(learner_->stats().transitions, config_.train.steps);
+    progress_.emplace(learner_->stats().transitions, config_.train.steps, learner_->stats());
     ready_ = ReadyAnnouncement(nh, private_nh);
     ROS_INFO("learner: %s, batch %d, start learning after %lu steps, run dir %s", config_.train.env.c_str(),
              config_.train.batch_size, static_cast<unsigned long>(config_.train.start_steps), config_.run_dir.c_str());
@@ -124,9 +124,9 @@ class LearnerNode {
       point.total_steps = header->step;
       point.episodes = recorder.episodes().size();
       point.state.assign(header->sim_state.begin(), header->sim_state.end());
-      ROS_INFO("learner: generation %u goes on from %s/step_%lu (%lu training steps, %zu evaluations)", generation_,
-               journal_->checkpoint_directory().c_str(), static_cast<unsigned long>(header->step),
-               static_cast<unsigned long>(header->step), recorder.evaluations().size());
+      ROS_INFO("learner: generation %u goes on from %s (%lu training steps, %zu evaluations)", generation_,
+               journal_->checkpoint_state_path(header->step).c_str(), static_cast<unsigned long>(header->step),
+               recorder.evaluations().size());
     } else {
       ROS_INFO("learner: generation %u: no checkpoint in %s, the run starts from the beginning", generation_,
                journal_->checkpoint_directory().c_str());

@@ -13,11 +13,11 @@ namespace tla {
 
 class ProgressLine {
  public:
-  // first_step: where this process starts (a resumed run's checkpoint). The rate, and so the
-  // ETA, is over the last window_seconds: the random start steps run far faster than the
-  // learning ones, and an average since the start promises the end too soon.
-  ProgressLine(std::uint64_t first_step, std::uint64_t total_steps, double report_seconds = 10.0,
-               double window_seconds = 60.0);
+  // first_step and at_start: where this process starts (a resumed run's checkpoint). The rate,
+  // and so the ETA, is over the last window_seconds: the random start steps run far faster than
+  // the learning ones, and an average since the start promises the end too soon.
+  ProgressLine(std::uint64_t first_step, std::uint64_t total_steps, const LearnerStats& at_start,
+               double report_seconds = 10.0, double window_seconds = 60.0);
 
   // The line, when report_seconds have passed since the last one. wall: seconds since this
   // process started.
@@ -38,7 +38,6 @@ class ProgressLine {
   std::deque<Sample> samples_;  // the window, oldest first
   double last_line_wall_ = 0.0;
   LearnerStats reported_;  // the learner's at the last line
-  bool reported_set_ = false;
 };
 
 }  // namespace tla

@@ -50,6 +50,8 @@ class RunJournal {
   std::optional<RunStateHeader> resume(Learner& learner, const Log& log);
   // "<run dir>/resume": where the checkpoints are.
   std::string checkpoint_directory() const;
+  // "<run dir>/resume/step_<step>/state.bin": a checkpoint's state, as the logs name it.
+  std::string checkpoint_state_path(std::uint64_t step) const;
 
  private:
   std::string config_yaml_;

@@ -55,6 +55,7 @@ add_library(tla_core
   src/nn/fused_passes.cpp
   src/nn/packed_mlp.cpp
   src/nn/adam.cpp
+  src/nn/network_file.cpp
   src/common/process.cpp
   src/common/worker_thread.cpp
   src/common/flush_denormals.cpp
@@ -89,6 +90,7 @@ add_library(tla_core
   src/run/crash_point.cpp
   src/run/progress_line.cpp
   src/run/run_journal.cpp
+  src/run/learner_run.cpp
   src/run/components.cpp
   src/run/trainer.cpp
   src/sync/handshake.cpp
@@ -136,9 +138,9 @@ install(TARGETS tla_core tla_train pendulum_optimum env_benchmark learner_benchm
 install(DIRECTORY include/tla_core DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  set(TLA_CORE_TESTS common/rng common/gym_random_state common/archive common/durable_file common/handoff common/worker_thread common/flush_denormals common/finite envs/env envs/pendulum envs/mountain_car envs/decision_budget envs/gridworld envs/inverted_pendulum envs/inverted_double_pendulum envs/hopper envs/walker2d envs/half_cheetah envs/ant envs/lunar_lander nn/gemm nn/mlp nn/fused_passes nn/packed_mlp nn/adam replay/replay_buffer agents/td3 agents/gate_q
+  set(TLA_CORE_TESTS common/rng common/gym_random_state common/archive common/durable_file common/handoff common/worker_thread common/flush_denormals common/finite envs/env envs/pendulum envs/mountain_car envs/decision_budget envs/gridworld envs/inverted_pendulum envs/inverted_double_pendulum envs/hopper envs/walker2d envs/half_cheetah envs/ant envs/lunar_lander nn/gemm nn/mlp nn/fused_passes nn/packed_mlp nn/adam nn/network_file replay/replay_buffer agents/td3 agents/gate_q
       agents/actor_policy agents/q_table agents/tabular_policy tla/algorithm tla/network_use tla/switch tla/window_rule tla/transition_builder tla/repetition_builder tla/tla_learner tla/tabular_learner metrics/decisions metrics/episode_metrics metrics/evaluation
-      run/sim_driver run/train_config run/trainer run/run_recorder run/checkpoint_store run/checkpoint_assembly run/progress_line run/run_journal sync/handshake analysis/pendulum_optimum)
+      run/sim_driver run/train_config run/trainer run/run_recorder run/checkpoint_store run/checkpoint_assembly run/progress_line run/run_journal run/learner_run sync/handshake analysis/pendulum_optimum)
   # Its reference chains, like the passes, keep a product and an add apart.
   set_source_files_properties(test/nn/fused_passes_test.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
   foreach(test_path ${TLA_CORE_TESTS})

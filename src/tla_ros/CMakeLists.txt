@@ -11,7 +11,7 @@ find_package(catkin REQUIRED COMPONENTS roscpp rosbag rosgraph_msgs tla_msgs tla
 catkin_package(CATKIN_DEPENDS roscpp rosbag rosgraph_msgs tla_msgs tla_core nodelet pluginlib std_msgs)
 
 add_library(tla_ros_common src/conversions.cpp src/node_config.cpp src/weights_cache.cpp src/topic_owners.cpp
-  src/node_health.cpp)
+  src/node_health.cpp src/weights_publisher.cpp)
 target_include_directories(tla_ros_common PUBLIC include ${catkin_INCLUDE_DIRS})
 target_link_libraries(tla_ros_common PUBLIC ${catkin_LIBRARIES})
 add_dependencies(tla_ros_common ${catkin_EXPORTED_TARGETS})

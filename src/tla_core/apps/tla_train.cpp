@@ -26,14 +26,13 @@ int evaluate_run(const std::string& dir, int episodes, std::vector<std::string> 
   tla::Trainer trainer(config, "");
   trainer.load_weights(dir + "/weights");
   const tla::TrainResult result = trainer.run([](const std::string&) {});
-  tla::EvaluationResult eval = result.evaluations.back();
-  eval.auc = tla::run_auc(dir);
-  const std::string table = tla::format_table({config.env + " " + tla::to_string(config.algo) + " seed " + std::to_string(config.seed)}, {eval});
+  const tla::EvaluationResult& eval = result.evaluations.back();
+  const std::string table = tla::write_weights_evaluation(
+      dir, eval, config.env + " " + tla::to_string(config.algo) + " seed " + std::to_string(config.seed));
   std::cout << table;
   const double env_steps = eval.length * eval.episodes;
   std::printf("%.0f env steps in %.3f s (%.1f env steps/s)\n", env_steps, result.wall_seconds,
               env_steps / std::max(result.wall_seconds, 1e-9));
-  tla::RunDirectory(dir).write_text("evaluation.txt", table);
   return 0;
 }
 

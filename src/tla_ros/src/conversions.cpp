@@ -206,4 +206,28 @@ void load_weights(const tla_msgs::PolicyWeights& msg, tla::Mlp& network) {
   network.set_parameters(msg.parameters.data(), msg.parameters.size());
 }
 
+tla_msgs::LearnerStatus to_msg(const tla::LearnerRun& run, std::uint32_t generation, double updates_per_second) {
+  const tla::LearnerStats& stats = run.learner().stats();
+  tla_msgs::LearnerStatus status;
+  status.transitions = stats.transitions;
+  status.updates = stats.updates;
+  status.rejected = stats.rejected;
+  const tla::StoredTransitions stored = run.learner().stored();
+  status.slow_buffer = stored.slow;
+  status.fast_buffer = stored.fast;
+  status.gate_buffer = stored.gate;
+  status.slow_critic_loss = stats.slow.critic;
+  status.slow_actor_loss = stats.slow.actor;
+  status.fast_critic_loss = stats.fast.critic;
+  status.fast_actor_loss = stats.fast.actor;
+  status.gate_loss = stats.gate_loss;
+  status.updates_per_second = updates_per_second;
+  status.slow_version = status.fast_version = status.gate_version = run.version();
+  status.policy_lag = static_cast<std::int64_t>(run.version()) - static_cast<std::int64_t>(run.last_gate_version());
+  status.checkpoint_step = run.checkpoint_step();
+  status.generation = generation;
+  status.run_complete = run.complete();
+  return status;
+}
+
 }  // namespace tla_ros

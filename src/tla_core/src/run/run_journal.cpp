@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "tla_core/common/error.h"
+#include "tla_core/nn/network_file.h"
 
 namespace tla {
 
@@ -13,6 +14,17 @@ std::string evaluation_line(const EvaluationResult& eval) {
                 static_cast<unsigned long long>(eval.total_steps), eval.return_mean, eval.return_std, eval.decisions,
                 eval.fast_steps);
   return line;
+}
+
+void load_weights(Learner& learner, const std::string& dir) {
+  learner.load(load_network(dir + "/slow.bin"), load_network(dir + "/fast.bin"), load_network(dir + "/gate.bin"));
+}
+
+std::string write_weights_evaluation(const std::string& run_dir, EvaluationResult eval, const std::string& label) {
+  eval.auc = run_auc(run_dir);
+  const std::string table = format_table({label}, {eval});
+  RunDirectory(run_dir).write_text("evaluation.txt", table);
+  return table;
 }
 
 RunJournal::RunJournal(const TrainConfig& config, const std::string& run_dir)

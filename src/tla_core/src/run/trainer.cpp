@@ -66,7 +66,7 @@ bool Trainer::resume(const Log& log) {
 }
 
 void Trainer::load_weights(const std::string& dir) {
-  learner_->load(load_network(dir + "/slow.bin"), load_network(dir + "/fast.bin"), load_network(dir + "/gate.bin"));
+  tla::load_weights(*learner_, dir);
 }
 
 ExecutedAction Trainer::act(const Observation& obs) {

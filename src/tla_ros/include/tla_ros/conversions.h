@@ -4,6 +4,7 @@
 
 #include <tla_msgs/Action.h>
 #include <tla_msgs/EpisodeStats.h>
+#include <tla_msgs/LearnerStatus.h>
 #include <tla_msgs/Observation.h>
 #include <tla_msgs/PolicyWeights.h>
 #include <tla_msgs/Transition.h>
@@ -15,6 +16,7 @@
 #include "tla_core/common/observation.h"
 #include "tla_core/metrics/episode_metrics.h"
 #include "tla_core/nn/mlp.h"
+#include "tla_core/run/learner_run.h"
 
 namespace tla_ros {
 
@@ -52,5 +54,9 @@ std::uint64_t current_through(const tla_msgs::PolicyWeights& msg);
 void check_weights(const tla_msgs::PolicyWeights& msg, const tla::Mlp& network);
 // Loads the message into a network of the same shape; throws InvalidInput on a mismatch.
 void load_weights(const tla_msgs::PolicyWeights& msg, tla::Mlp& network);
+
+// The learner's status: its counts, losses and buffers, its version and the version the last
+// transition's gate acted with, the newest checkpoint, whether the run is complete.
+tla_msgs::LearnerStatus to_msg(const tla::LearnerRun& run, std::uint32_t generation, double updates_per_second);
 
 }  // namespace tla_ros

@@ -12,10 +12,6 @@
 
 namespace tla {
 
-// Network files: "TLAW1" header line, then layer sizes, output activation and scale, then the
-// float32 parameters in the PolicyWeights layout.
-void save_network(const Mlp& network, const std::string& path);
-Mlp load_network(const std::string& path);
 // The normalised AUC of a run's training curve: the auc column of the last row of its
 // progress.csv; NaN if there is none.
 double run_auc(const std::string& run_dir);

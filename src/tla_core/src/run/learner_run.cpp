@@ -1,0 +1,177 @@
+#include "tla_core/run/learner_run.h"
+
+#include <cstdio>
+#include <limits>
+
+#include "tla_core/common/error.h"
+#include "tla_core/run/components.h"
+
+namespace tla {
+
+namespace {
+
+const std::string& checked_run_dir(const std::string& run_dir) {
+  if (run_dir.empty()) throw InvalidInput("run_dir: expected a directory for the run's results");
+  return run_dir;
+}
+
+}  // namespace
+
+LearnerRun::LearnerRun(const TrainConfig& config, Options options, Events events, std::function<double()> seconds)
+    : config_(config),
+      options_(std::move(options)),
+      events_(std::move(events)),
+      seconds_(std::move(seconds)),
+      started_(seconds_()),
+      learner_(make_learner(config_)),
+      // Evaluating saved weights records nothing of the training run's files.
+      journal_(config_, options_.weights_dir.empty() ? checked_run_dir(options_.run_dir) : std::string()),
+      assembly_(config_.checkpoint_period(), config_.steps),
+      demand_(config_.algo, config_.slow_period) {
+  checked_run_dir(options_.run_dir);
+  complete_ = learning() && options_.complete;
+  if (!learning()) load_weights(*learner_, options_.weights_dir);
+  progress_.emplace(learner_->stats().transitions, config_.steps, learner_->stats());
+}
+
+LearnerRun::SimResume LearnerRun::resume() {
+  const std::optional<RunStateHeader> header = journal_.resume(*learner_, events_.warn);
+  SimResume point;
+  const RunRecorder& recorder = journal_.recorder();
+  if (header) {
+    assembly_.resumed_at(header->step);
+    wall_before_ = header->wall_seconds;
+    point.step = header->step;
+    point.episodes = recorder.episodes().size();
+    point.state = header->sim_state;
+    events_.info("generation " + std::to_string(options_.generation) + " goes on from " +
+                 journal_.checkpoint_state_path(header->step) + " (" + std::to_string(header->step) +
+                 " training steps, " + std::to_string(recorder.evaluations().size()) + " evaluations)");
+  } else {
+    events_.info("generation " + std::to_string(options_.generation) + ": no checkpoint in " +
+                 journal_.checkpoint_directory() + ", the run starts from the beginning");
+  }
+  for (const auto& episode : recorder.episodes()) recorded_episodes_.insert(episode.episode);
+  // This process's rate: the learner now holds the transitions before the checkpoint.
+  progress_.emplace(learner_->stats().transitions, config_.steps, learner_->stats());
+  return point;
+}
+
+Input LearnerRun::add_transition(const StepRecord& record, std::uint64_t gate_version) {
+  // Training step t's transition is the t-th: one below the count learned is a repeat.
+  if (record.total_step < learner_->stats().transitions) return Input::kDuplicate;
+  if (assembly_.holds(record.total_step)) {
+    held_.push_back(Held{record, gate_version});
+    return Input::kUsed;
+  }
+  try {
+    learn(record, gate_version);
+  } catch (const std::exception& e) {
+    learner_->count_rejected();
+    events_.error("rejected transition (episode " + std::to_string(record.episode) + " step " +
+                  std::to_string(record.step) + " total_step " + std::to_string(record.total_step) + "): " + e.what());
+    return Input::kRejected;
+  }
+  return Input::kUsed;
+}
+
+void LearnerRun::learn(const StepRecord& record, std::uint64_t gate_version) {
+  const std::uint64_t before = learner_->version();
+  learner_->observe(record);
+  last_gate_version_ = gate_version;
+  demand_.learned(record.episode, record.step, record.gate);
+  // The observations that arrived before the update they wait for.
+  if (learner_->version() != before) {
+    const NetworkUse wanted = demand_.after_update(learner_->version());
+    if (wanted.any()) events_.send_weights(wanted);
+  }
+  // Also during the warm-up, which updates nothing: the checkpoint's other parts may be in.
+  assembly_.learned(record);
+  try_checkpoint();
+}
+
+void LearnerRun::add_sim_part(std::uint64_t step, std::uint64_t episodes, std::string state) {
+  assembly_.add_sim_part(step, episodes, std::move(state));
+  try_checkpoint();
+}
+
+// Writes the pending checkpoint once its parts are in, then learns the transitions that waited.
+void LearnerRun::try_checkpoint() {
+  if (!assembly_.pending()) return;
+  const std::size_t episodes = journal_.recorder().episodes().size();
+  const auto complete = assembly_.complete(episodes);
+  if (!complete) {
+    events_.checkpoint_waits(assembly_.missing(episodes));
+    return;
+  }
+  events_.checkpoint_waits("");
+  const std::uint64_t step = complete->step;
+  try {
+    events_.info(journal_.write_checkpoint(step, run_seconds(), complete->sim_state, *learner_, options_.crash_hook));
+    checkpoint_step_ = step;
+  } catch (const std::exception& e) {
+    // The run goes on; the previous checkpoint stays the one to resume from.
+    events_.error("could not write the checkpoint at " + std::to_string(step) + " steps: " + e.what());
+  }
+  assembly_.written();
+  while (!held_.empty() && !assembly_.holds(held_.front().record.total_step)) {
+    const Held next = std::move(held_.front());
+    held_.pop_front();
+    add_transition(next.record, next.gate_version);
+  }
+}
+
+Input LearnerRun::add_episode(const EpisodeSummary& episode) {
+  // Sent again by the sim, or of the run before it went back to a checkpoint.
+  if (complete_ || !recorded_episodes_.insert(episode.episode).second) return Input::kDuplicate;
+  const std::optional<std::string> evaluated = journal_.add_episode(episode, run_seconds(), *learner_);
+  if (learning()) try_checkpoint();
+  if (!evaluated) return Input::kUsed;
+  events_.info(*evaluated);
+  if (!learning()) {
+    const std::string table = write_weights_evaluation(options_.run_dir, journal_.recorder().last_evaluation(),
+                                                       "evaluation of " + options_.weights_dir);
+    events_.info("evaluation (" + std::to_string(journal_.recorder().last_evaluation().episodes) + " episodes):\n" +
+                 table);
+    complete_ = true;
+    events_.completed();
+  } else if (journal_.ended()) {
+    const std::string table = journal_.finish(*learner_);
+    events_.info("final evaluation (" + std::to_string(journal_.recorder().last_evaluation().episodes) +
+                 " episodes):\n" + table);
+    const double wall = run_seconds();
+    char seconds[32];
+    std::snprintf(seconds, sizeof(seconds), "%.1f", wall);
+    events_.info(std::to_string(learner_->stats().transitions) + " training steps in " + seconds + " s (" +
+                 format_step_time(learner_->stats(), wall) + "); results in " + options_.run_dir);
+    complete_ = true;
+    events_.completed();
+  }
+  return Input::kUsed;
+}
+
+LearnerRun::Wanted LearnerRun::at_observation(const Observation& obs) {
+  // The observation an evaluation interrupts comes twice, first not to act on: no repeat.
+  const ObservationKey key{obs.episode, obs.step, obs.act};
+  Wanted wanted;
+  wanted.repeat = last_observation_ == key;
+  last_observation_ = key;
+  wanted.networks = demand_.at_observation(obs, learner_->version());
+  return wanted;
+}
+
+ValidThrough LearnerRun::valid_through() const {
+  if (learning()) return learner_->valid_through();
+  constexpr std::uint64_t kForever = std::numeric_limits<std::uint64_t>::max();
+  return {kForever, kForever, kForever};
+}
+
+std::optional<std::string> LearnerRun::progress() {
+  if (!learning() || complete_) return std::nullopt;
+  const RunRecorder& recorder = journal_.recorder();
+  const std::optional<double> last_eval =
+      recorder.evaluations().empty() ? std::nullopt : std::optional<double>(recorder.last_evaluation().return_mean);
+  return progress_->update(seconds_() - started_, learner_->stats().transitions, learner_->stats(), last_eval);
+}
+
+}  // namespace tla

@@ -1,0 +1,210 @@
+#include "tla_core/run/learner_run.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <limits>
+#include <vector>
+
+#include "tla_core/common/durable_file.h"
+#include "tla_core/common/error.h"
+
+namespace tla {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string temp_dir(const std::string& name) {
+  const auto dir = fs::temp_directory_path() / ("tla_learner_run_" + name);
+  fs::remove_all(dir);
+  return dir.string();
+}
+
+TrainConfig small_config() {
+  return resolve_config("", {"env=Pendulum-v1", "steps=20", "eval_episodes=2", "hidden=8,8", "batch_size=4",
+                             "start_steps=10", "replay_capacity=100", "checkpoint_every=5"});
+}
+
+// Episodes of 5 steps: step 4 is truncated.
+StepRecord record(std::uint64_t total) {
+  StepRecord r;
+  r.episode = total / 5;
+  r.step = static_cast<int>(total % 5);
+  r.total_step = total;
+  r.window_start = true;
+  r.state = Vector::Constant(3, 0.1f * static_cast<float>(r.step));
+  r.slow_action = Vector::Constant(1, 0.5f);
+  r.action = r.slow_action;
+  r.next_state = Vector::Constant(3, 0.1f * static_cast<float>(r.step + 1));
+  r.reward = -1.0;
+  r.truncated = r.step == 4;
+  return r;
+}
+
+EpisodeSummary episode(std::uint64_t id, std::uint64_t at, bool evaluation, double ret = -100.0) {
+  EpisodeSummary e;
+  e.episode = id;
+  e.evaluation = evaluation;
+  e.total_steps = at;
+  e.episode_return = ret;
+  e.length = 5;
+  e.truncated = true;
+  return e;
+}
+
+// What a run told its node.
+struct Told {
+  std::vector<std::string> info, errors, waits;
+  std::vector<NetworkUse> sent;
+  int completed = 0;
+
+  LearnerRun::Events events() {
+    LearnerRun::Events e;
+    e.info = [this](const std::string& line) { info.push_back(line); };
+    e.warn = [](const std::string&) {};
+    e.error = [this](const std::string& line) { errors.push_back(line); };
+    e.send_weights = [this](const NetworkUse& wanted) { sent.push_back(wanted); };
+    e.checkpoint_waits = [this](const std::string& what) { waits.push_back(what); };
+    e.completed = [this] { ++completed; };
+    return e;
+  }
+};
+
+double clock_at_zero() { return 0.0; }
+
+LearnerRun::Options options(const std::string& dir, std::uint32_t generation = 0) {
+  LearnerRun::Options o;
+  o.run_dir = dir;
+  o.generation = generation;
+  return o;
+}
+
+TEST(LearnerRun, HoldsTheTransitionsOfACheckpointUntilTheSimsPartIsInThenWritesIt) {
+  const std::string dir = temp_dir("checkpoint");
+  Told told;
+  LearnerRun run(small_config(), options(dir), told.events(), clock_at_zero);
+  for (std::uint64_t t = 0; t < 5; ++t) EXPECT_EQ(run.add_transition(record(t), 0), Input::kUsed);
+  ASSERT_FALSE(told.waits.empty());
+  EXPECT_EQ(told.waits.back(), "the sim's part of the checkpoint at 5 steps");
+  // The next episode's transition waits: the checkpoint is the learner at 5 steps.
+  EXPECT_EQ(run.add_transition(record(5), 0), Input::kUsed);
+  EXPECT_EQ(run.learner().stats().transitions, 5u);
+  EXPECT_EQ(run.add_transition(record(3), 0), Input::kDuplicate);
+  EXPECT_EQ(run.add_episode(episode(0, 5, false)), Input::kUsed);
+  EXPECT_EQ(run.add_episode(episode(0, 5, false)), Input::kDuplicate);
+  run.add_sim_part(5, 1, "sim bytes");
+  EXPECT_EQ(told.waits.back(), "");
+  EXPECT_EQ(run.checkpoint_step(), 5u);
+  EXPECT_EQ(run.learner().stats().transitions, 6u);  // the held one, learned after the write
+  EXPECT_TRUE(fs::exists(dir + "/resume/step_5/state.bin"));
+
+  // Started again (a restart of the node), the run goes on from there.
+  Told again_told;
+  LearnerRun again(small_config(), options(dir, 1), again_told.events(), clock_at_zero);
+  const LearnerRun::SimResume point = again.resume();
+  EXPECT_EQ(point.step, 5u);
+  EXPECT_EQ(point.episodes, 1u);
+  EXPECT_EQ(point.state, "sim bytes");
+  EXPECT_EQ(again.learner().stats().transitions, 5u);
+  EXPECT_EQ(again.add_episode(episode(0, 5, false)), Input::kDuplicate);  // recorded before the checkpoint
+  EXPECT_EQ(again.add_transition(record(5), 0), Input::kUsed);
+  fs::remove_all(dir);
+}
+
+TEST(LearnerRun, ARejectedTransitionIsCountedAndNamedAndTheRunGoesOn) {
+  const std::string dir = temp_dir("rejected");
+  Told told;
+  LearnerRun run(small_config(), options(dir), told.events(), clock_at_zero);
+  StepRecord wrong = record(0);
+  wrong.state = Vector::Zero(4);
+  EXPECT_EQ(run.add_transition(wrong, 0), Input::kRejected);
+  EXPECT_EQ(run.learner().stats().rejected, 1u);
+  ASSERT_EQ(told.errors.size(), 1u);
+  EXPECT_NE(told.errors[0].find("rejected transition (episode 0 step 0 total_step 0)"), std::string::npos)
+      << told.errors[0];
+  EXPECT_EQ(run.add_transition(record(0), 0), Input::kUsed);
+  EXPECT_EQ(run.learner().stats().transitions, 1u);
+  fs::remove_all(dir);
+}
+
+TEST(LearnerRun, TheFinalEvaluationCompletesTheRunAndNothingIsRecordedAfter) {
+  const std::string dir = temp_dir("final");
+  Told told;
+  double now = 0.0;
+  LearnerRun run(small_config(), options(dir), told.events(), [&now] { return now; });
+  run.progress();
+  now = 11.0;
+  const std::optional<std::string> line = run.progress();  // every 10 s
+  ASSERT_TRUE(line);
+  EXPECT_NE(line->find("0/20"), std::string::npos) << *line;
+  run.add_episode(episode(0, 20, true, -100.0));
+  EXPECT_EQ(told.completed, 0);
+  run.add_episode(episode(1, 20, true, -200.0));
+  EXPECT_EQ(told.completed, 1);
+  EXPECT_TRUE(run.complete());
+  EXPECT_TRUE(fs::exists(dir + "/final_evaluation.txt"));
+  EXPECT_TRUE(fs::exists(dir + "/weights/slow.bin"));
+  EXPECT_EQ(run.add_episode(episode(2, 20, true)), Input::kDuplicate);
+  now = 30.0;
+  EXPECT_FALSE(run.progress());
+  EXPECT_EQ(told.completed, 1);
+  fs::remove_all(dir);
+}
+
+TEST(LearnerRun, ARunFoundCompleteRecordsNothing) {
+  const std::string dir = temp_dir("found_complete");
+  Told told;
+  LearnerRun::Options o = options(dir);
+  o.complete = true;
+  LearnerRun run(small_config(), o, told.events(), clock_at_zero);
+  EXPECT_TRUE(run.complete());
+  EXPECT_EQ(run.add_episode(episode(0, 20, true)), Input::kDuplicate);
+  fs::remove_all(dir);
+}
+
+TEST(LearnerRun, AnObservationSentAgainIsARepeatButTheOneAnEvaluationInterruptsIsNot) {
+  const std::string dir = temp_dir("repeat");
+  Told told;
+  LearnerRun run(small_config(), options(dir), told.events(), clock_at_zero);
+  Observation obs;
+  obs.state = Vector::Zero(3);
+  obs.step = 2;
+  obs.act = false;
+  EXPECT_FALSE(run.at_observation(obs).repeat);
+  obs.act = true;
+  EXPECT_FALSE(run.at_observation(obs).repeat);
+  EXPECT_TRUE(run.at_observation(obs).repeat);
+  fs::remove_all(dir);
+}
+
+TEST(LearnerRun, SavedWeightsAreEvaluatedCurrentForEveryVersionAndTheTableWritten) {
+  const std::string trained = temp_dir("trained");
+  {
+    Told told;
+    LearnerRun run(small_config(), options(trained), told.events(), clock_at_zero);
+    run.add_episode(episode(0, 20, true));
+    run.add_episode(episode(1, 20, true));
+    ASSERT_TRUE(fs::exists(trained + "/weights/gate.bin"));
+  }
+  Told told;
+  LearnerRun::Options o = options(trained);
+  o.weights_dir = trained + "/weights";
+  LearnerRun run(small_config(), o, told.events(), clock_at_zero);
+  EXPECT_FALSE(run.learning());
+  EXPECT_EQ(run.valid_through().gate, std::numeric_limits<std::uint64_t>::max());
+  run.add_episode(episode(0, 0, true, -3.0));
+  run.add_episode(episode(1, 0, true, -5.0));
+  EXPECT_EQ(told.completed, 1);
+  const std::string table = read_file(trained + "/evaluation.txt");
+  EXPECT_NE(table.find("evaluation of " + o.weights_dir), std::string::npos) << table;
+  EXPECT_NE(table.find("-4.00"), std::string::npos) << table;
+  fs::remove_all(trained);
+}
+
+TEST(LearnerRun, ARunWithoutARunDirectoryIsRejected) {
+  Told told;
+  EXPECT_THROW(LearnerRun(small_config(), options(""), told.events(), clock_at_zero), InvalidInput);
+}
+
+}  // namespace
+}  // namespace tla

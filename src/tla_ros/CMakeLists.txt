@@ -11,7 +11,7 @@ find_package(catkin REQUIRED COMPONENTS roscpp rosbag rosgraph_msgs tla_msgs tla
 catkin_package(CATKIN_DEPENDS roscpp rosbag rosgraph_msgs tla_msgs tla_core nodelet pluginlib std_msgs)
 
 add_library(tla_ros_common src/conversions.cpp src/node_config.cpp src/weights_cache.cpp src/topic_owners.cpp
-  src/node_health.cpp src/weights_publisher.cpp)
+  src/node_health.cpp src/weights_publisher.cpp src/launch_end.cpp)
 target_include_directories(tla_ros_common PUBLIC include ${catkin_INCLUDE_DIRS})
 target_link_libraries(tla_ros_common PUBLIC ${catkin_LIBRARIES})
 add_dependencies(tla_ros_common ${catkin_EXPORTED_TARGETS})
@@ -29,6 +29,9 @@ add_library(tla_nodelets
 target_sources(tla_nodelets PRIVATE src/nodelet.cpp)
 target_compile_definitions(tla_nodelets PRIVATE TLA_NODELET)
 target_link_libraries(tla_nodelets tla_ros_common)
+add_executable(graph_manager src/graph_manager.cpp)
+target_link_libraries(graph_manager ${catkin_LIBRARIES})
+install(TARGETS graph_manager RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(TARGETS tla_nodelets LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
@@ -61,6 +64,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/sim_liveness.test)
   # plain unittest, no ROS master (catkin_add_nosetests would be skipped: nosetests is not installed)
   add_test(NAME plot_run_test COMMAND ${CATKIN_ENV} ${PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test/test_plot_run.py)
+  add_test(NAME launch_end_test COMMAND ${CATKIN_ENV} ${PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test/test_launch_end.py)
   add_test(NAME campaign_test COMMAND ${CATKIN_ENV} ${PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test/test_campaign.py)
   add_test(NAME campaign_slurm_test COMMAND ${CATKIN_ENV} ${PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test/test_campaign_slurm.py)
 endif()

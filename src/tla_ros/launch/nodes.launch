@@ -21,40 +21,43 @@
   <rosparam if="$(arg nodelet)" param="publishers">{sim: manager, slow_policy: manager, fast_policy: manager, switch: manager, learner: manager}</rosparam>
   <rosparam unless="$(arg nodelet)" param="publishers">{sim: sim, slow_policy: slow_policy, fast_policy: fast_policy, switch: switch, learner: learner}</rosparam>
 
-  <!-- One manager for the whole graph; each nodelet's callbacks still run one at a time. -->
-  <node if="$(arg nodelet)" name="manager" pkg="nodelet" type="nodelet" args="manager" output="screen"
-        required="$(arg required)">
-    <param name="num_worker_threads" value="$(arg worker_threads)"/>
-  </node>
+  <!-- The whole graph in one process (tla_ros/graph_manager): the nodes as nodelets, their
+       private parameters under their names; each node's callbacks still run one at a time. -->
+  <group if="$(arg nodelet)">
+    <param name="learner/weights_dir" value="$(arg weights_dir)"/>
+    <param name="switch/wait_for_learner" value="$(arg wait_for_learner)"/>
+    <param if="$(arg record)" name="recorder/bag_name" value="$(arg bag_name)"/>
+    <node name="manager" pkg="tla_ros" type="graph_manager" output="screen" required="$(arg required)">
+      <param name="num_worker_threads" value="$(arg worker_threads)"/>
+      <rosparam if="$(arg record)" param="nodelets">[learner, sim, slow_policy, fast_policy, switch, recorder]</rosparam>
+      <rosparam unless="$(arg record)" param="nodelets">[learner, sim, slow_policy, fast_policy, switch]</rosparam>
+    </node>
+  </group>
 
-  <arg name="kind" value="nodelet" if="$(arg nodelet)"/>
-  <arg name="kind" value="node" unless="$(arg nodelet)"/>
-  <include file="$(find tla_ros)/launch/one_node.launch">
-    <arg name="name" value="learner"/> <arg name="class" value="LearnerNodelet"/> <arg name="kind" value="$(arg kind)"/>
-    <arg name="required" value="$(eval required and not respawn_learner)"/>
-    <arg name="respawn" value="$(arg respawn_learner)"/>
-    <arg name="param_name" value="weights_dir"/> <arg name="param_value" value="$(arg weights_dir)"/>
-  </include>
-  <include file="$(find tla_ros)/launch/one_node.launch">
-    <arg name="name" value="sim"/> <arg name="class" value="SimNodelet"/> <arg name="kind" value="$(arg kind)"/>
-    <arg name="required" value="$(arg required)"/>
-  </include>
-  <include file="$(find tla_ros)/launch/one_node.launch">
-    <arg name="name" value="slow_policy"/> <arg name="class" value="SlowPolicyNodelet"/> <arg name="kind" value="$(arg kind)"/>
-    <arg name="required" value="$(arg required)"/>
-  </include>
-  <include file="$(find tla_ros)/launch/one_node.launch">
-    <arg name="name" value="fast_policy"/> <arg name="class" value="FastPolicyNodelet"/> <arg name="kind" value="$(arg kind)"/>
-    <arg name="required" value="$(arg required)"/>
-  </include>
-  <include file="$(find tla_ros)/launch/one_node.launch">
-    <arg name="name" value="switch"/> <arg name="class" value="SwitchNodelet"/> <arg name="kind" value="$(arg kind)"/>
-    <arg name="required" value="$(arg required)"/>
-    <arg name="param_name" value="wait_for_learner"/> <arg name="param_value" value="$(arg wait_for_learner)"/>
-  </include>
-  <include if="$(arg record)" file="$(find tla_ros)/launch/one_node.launch">
-    <arg name="name" value="recorder"/> <arg name="class" value="RecorderNodelet"/> <arg name="kind" value="$(arg kind)"/>
-    <arg name="required" value="false"/>
-    <arg name="param_name" value="bag_name"/> <arg name="param_value" value="$(arg bag_name)"/>
-  </include>
+  <!-- One process per node. -->
+  <group unless="$(arg nodelet)">
+    <include file="$(find tla_ros)/launch/one_node.launch">
+      <arg name="name" value="learner"/>
+      <arg name="required" value="$(eval required and not respawn_learner)"/>
+      <arg name="respawn" value="$(arg respawn_learner)"/>
+      <arg name="param_name" value="weights_dir"/> <arg name="param_value" value="$(arg weights_dir)"/>
+    </include>
+    <include file="$(find tla_ros)/launch/one_node.launch">
+      <arg name="name" value="sim"/> <arg name="required" value="$(arg required)"/>
+    </include>
+    <include file="$(find tla_ros)/launch/one_node.launch">
+      <arg name="name" value="slow_policy"/> <arg name="required" value="$(arg required)"/>
+    </include>
+    <include file="$(find tla_ros)/launch/one_node.launch">
+      <arg name="name" value="fast_policy"/> <arg name="required" value="$(arg required)"/>
+    </include>
+    <include file="$(find tla_ros)/launch/one_node.launch">
+      <arg name="name" value="switch"/> <arg name="required" value="$(arg required)"/>
+      <arg name="param_name" value="wait_for_learner"/> <arg name="param_value" value="$(arg wait_for_learner)"/>
+    </include>
+    <include if="$(arg record)" file="$(find tla_ros)/launch/one_node.launch">
+      <arg name="name" value="recorder"/> <arg name="required" value="false"/>
+      <arg name="param_name" value="bag_name"/> <arg name="param_value" value="$(arg bag_name)"/>
+    </include>
+  </group>
 </launch>

@@ -137,13 +137,14 @@ Input LearnerRun::add_episode(const EpisodeSummary& episode) {
     events_.completed();
   } else if (journal_.ended()) {
     const std::string table = journal_.finish(*learner_);
-    events_.info("final evaluation (" + std::to_string(journal_.recorder().last_evaluation().episodes) +
-                 " episodes):\n" + table);
     const double wall = run_seconds();
     char seconds[32];
     std::snprintf(seconds, sizeof(seconds), "%.1f", wall);
     events_.info(std::to_string(learner_->stats().transitions) + " training steps in " + seconds + " s (" +
                  format_step_time(learner_->stats(), wall) + "); results in " + options_.run_dir);
+    // The last thing the run prints.
+    events_.info("final evaluation (" + std::to_string(journal_.recorder().last_evaluation().episodes) +
+                 " episodes):\n" + table);
     complete_ = true;
     events_.completed();
   }

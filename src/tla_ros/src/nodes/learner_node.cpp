@@ -15,14 +15,13 @@
 #include <tla_msgs/SimState.h>
 #include <tla_msgs/Transition.h>
 
-#include <cstdio>
-#include <cstdlib>
 #include <memory>
 #include <optional>
 
 #include "tla_core/run/crash_point.h"
 #include "tla_core/run/learner_run.h"
 #include "tla_ros/conversions.h"
+#include "tla_ros/launch_end.h"
 #include "tla_ros/node_config.h"
 #include "tla_ros/node_health.h"
 #include "tla_ros/queues.h"
@@ -158,28 +157,15 @@ class LearnerNode {
   }
 
   void end_run_soon() {
-    // A restarted learner finds the run complete and leaves it so; the sim ends the launch once
-    // the status says so (one process per node), or this node ends the manager (below).
+    // A restarted learner finds the run complete and leaves it so.
     if (run_->learning()) nh_.setParam("run_complete", true);
     publish_status();
-    // End the run a moment later, not inside this callback: the other nodes (the recorder closing
-    // its bag) still handle this last episode, in a nodelet manager on the same thread after us.
-    // In a manager the process ends at once (below), dropping what its publishers still queue for
-    // subscribers in other processes (rostopic, a test): give them a second to drain.
-    const double delay = in_manager_ ? 1.0 : 0.2;
-    shutdown_timer_ = nh_.createWallTimer(ros::WallDuration(delay), [this](const ros::WallTimerEvent&) { end_run(); }, true);
-  }
-
-  // In a nodelet manager the learner ends the manager itself: everything of the run is on disk
-  // by now (rows and weights are written as they come, the recorder has closed its bag), and the
-  // manager's own teardown of its nodelets at exit crashes in the nodelet library. A node process
-  // stays: roslaunch would restart it (respawn); the sim ends the launch.
-  void end_run() {
+    // In a manager the learner ends the launch (one process per node: the sim does, once the
+    // status says so), a moment later: the other nodes (the recorder closing its bag) still
+    // handle this last episode, and subscribers in other processes (rostopic, a test) still take
+    // what the publishers queue for them.
     if (!in_manager_) return;
-    ROS_INFO("learner: run complete, ending the nodelet manager");
-    std::fflush(stdout);
-    std::fflush(stderr);
-    std::_Exit(0);
+    shutdown_timer_ = nh_.createWallTimer(ros::WallDuration(1.0), [](const ros::WallTimerEvent&) { end_launch(); }, true);
   }
 
   void on_status_timer(const ros::WallTimerEvent&) { publish_status(); }

@@ -43,7 +43,9 @@ class RecorderNode {
   void close() {
     if (!bag_.isOpen()) return;
     bag_.close();
-    ROS_INFO("recorder: closed %s", path_.c_str());
+    // Not INFO: it said where the bag goes at the start, and the run's final table stays the
+    // last thing it prints (in another process, the learner may print it first).
+    ROS_DEBUG("recorder: closed %s", path_.c_str());
   }
 
  private:

@@ -27,6 +27,7 @@
 #include "tla_core/run/checkpoint_schedule.h"
 #include "tla_core/run/sim_driver.h"
 #include "tla_ros/conversions.h"
+#include "tla_ros/launch_end.h"
 #include "tla_ros/node_config.h"
 #include "tla_ros/node_health.h"
 #include "tla_ros/queues.h"
@@ -110,9 +111,9 @@ class SimNode {
     if (!health_.from_owner(event, Owner::kLearner, "learner/status")) return;
     if (!event.getMessage()->run_complete || in_manager_ || end_timer_.isValid()) return;
     health_.stop_waiting();
-    ROS_INFO("sim: the learner reports the run complete; ending");
+    ROS_DEBUG("sim: the learner reports the run complete; ending the launch");
     // A moment later: the recorder and other listeners still take the last messages.
-    end_timer_ = nh_.createWallTimer(ros::WallDuration(0.5), [](const ros::WallTimerEvent&) { ros::shutdown(); }, true);
+    end_timer_ = nh_.createWallTimer(ros::WallDuration(0.5), [](const ros::WallTimerEvent&) { end_launch(); }, true);
   }
 
   void go_back(const tla_msgs::SimState& point) {

@@ -27,9 +27,9 @@ NodeConfig load_node_config(const ros::NodeHandle& nh) {
   if (arguments.env) tla::make_env(*arguments.env);
   NodeConfig config;
   config.train = tla::resolve_run_config(file, arguments);
-  const auto env = tla::make_env(config.train.env, config.train.env_options());
-  config.state_dim = env->observation_spec().size();
-  config.action_dim = env->action_spec().size();
+  const tla::EnvShape env = tla::env_shape(config.train);
+  config.state_dim = env.state_dim;
+  config.action_dim = env.action_dim;
   nh.param<std::string>("run_dir", config.run_dir, "");
   return config;
 }

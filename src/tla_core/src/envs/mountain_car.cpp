@@ -14,11 +14,6 @@ MountainCar::MountainCar() {
   action_spec_.high = Vector::Constant(1, 1.0f);
 }
 
-Vector MountainCar::reset(std::uint64_t seed) {
-  rng_ = GymRandomState(seed);
-  return reset();
-}
-
 Vector MountainCar::reset() {
   position_ = rng_.uniform(-0.6, -0.4);
   velocity_ = 0.0;

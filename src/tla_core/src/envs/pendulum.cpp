@@ -36,11 +36,6 @@ Pendulum::Pendulum() {
   action_spec_.high = Vector::Constant(1, static_cast<float>(kMaxTorque));
 }
 
-Vector Pendulum::reset(std::uint64_t seed) {
-  rng_ = GymRandomState(seed);
-  return reset();
-}
-
 Vector Pendulum::reset() {
   theta_ = rng_.uniform(-M_PI, M_PI);
   theta_dot_ = rng_.uniform(-1.0, 1.0);

@@ -5,7 +5,6 @@
 
 #include "tla_core/common/archive.h"
 #include "tla_core/common/error.h"
-#include "tla_core/envs/registry.h"
 #include "tla_core/metrics/evaluation.h"
 #include "tla_core/run/progress_line.h"
 #include "tla_core/run/run_state.h"
@@ -27,15 +26,13 @@ Trainer::Trainer(const TrainConfig& config, const std::string& run_dir)
       window_rule_(config.algo),
       journal_(config_, run_dir),
       schedule_(run_dir.empty() ? 0 : config.checkpoint_period()) {
-  auto train_env = make_env(config_.env, config_.env_options());
-  auto eval_env = make_env(config_.env, config_.env_options());
-  action_dim_ = train_env->action_spec().size();
   learner_ = make_learner(config_);
   switch_ = std::make_unique<TlaSwitch>(make_switch(config_));
   slow_policy_ = make_policy(config_, streams::kSlowPolicy);
   fast_policy_ = make_policy(config_, streams::kFastPolicy);
   gate_policy_ = make_gate(config_);
-  sim_ = std::make_unique<SimDriver>(std::move(train_env), std::move(eval_env), config_.sim_config());
+  sim_ = make_sim_driver(config_);
+  action_dim_ = sim_->train_env().action_spec().size();
 }
 
 void Trainer::write_checkpoint(std::uint64_t step, double wall_seconds, const Log& log) {

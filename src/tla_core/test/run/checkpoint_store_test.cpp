@@ -88,6 +88,13 @@ TEST(CheckpointStore, KeepsTheNewestTwoAndTheSegmentsTheyNeed) {
   fs::remove_all(run);
 }
 
+// The checkpoint at 10 steps (transitions 0-9 in the buffer), then transitions 10-19 added.
+void write_first_checkpoint(CheckpointStore& store, ReplayBuffer& fast) {
+  add_numbered(fast, 0, 10);
+  store.write(10, "ten", {{"fast", &fast}});
+  add_numbered(fast, 10, 20);
+}
+
 // A damaged newest checkpoint is reported by file and skipped for the one before; resuming from
 // that one removes the damaged one, and the next write goes on from the one resumed.
 void expect_fallback_after(const std::function<void(const std::string& run)>& damage, const std::string& what) {
@@ -95,9 +102,7 @@ void expect_fallback_after(const std::function<void(const std::string& run)>& da
   ReplayBuffer fast(2, 1, 100);
   {
     CheckpointStore store(run);
-    add_numbered(fast, 0, 10);
-    store.write(10, "ten", {{"fast", &fast}});
-    add_numbered(fast, 10, 20);
+    write_first_checkpoint(store, fast);
     store.write(20, "twenty", {{"fast", &fast}});
   }
   damage(run);
@@ -157,9 +162,7 @@ TEST(CheckpointStore, AWriteCutShortLeavesThePreviousCheckpoint) {
     const std::string run = temp_run_dir();
     ReplayBuffer fast(2, 1, 100);
     CheckpointStore store(run);
-    add_numbered(fast, 0, 10);
-    store.write(10, "ten", {{"fast", &fast}});
-    add_numbered(fast, 10, 20);
+    write_first_checkpoint(store, fast);
     struct Cut {};
     try {
       store.write(20, "twenty", {{"fast", &fast}}, [&](const char* done) {

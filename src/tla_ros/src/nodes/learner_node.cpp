@@ -65,7 +65,9 @@ class LearnerNode {
                                      ros::TransportHints().tcpNoDelay());
       observation_sub_ = nh.subscribe("observation", kEveryMessageQueue, &LearnerNode::on_observation, this,
                                       ros::TransportHints().tcpNoDelay());
-      sim_part_sub_ = nh.subscribe("sim/checkpoint", kControlQueue, &LearnerNode::on_sim_part, this);
+      // Unbounded too: the training waits for the sim's part of a checkpoint, and a flood of
+      // foreign messages on the topic (forged_input_test) must not push it out of a short queue.
+      sim_part_sub_ = nh.subscribe("sim/checkpoint", kEveryMessageQueue, &LearnerNode::on_sim_part, this);
     } else {
       send({true, true, true}, true);
       ROS_INFO("learner: evaluating the weights in %s", options.weights_dir.c_str());

@@ -23,7 +23,7 @@
 #include <vector>
 
 #include "tla_core/common/archive.h"
-#include "tla_core/envs/registry.h"
+#include "tla_core/run/components.h"
 #include "tla_core/run/checkpoint_schedule.h"
 #include "tla_core/run/sim_driver.h"
 #include "tla_ros/conversions.h"
@@ -39,8 +39,8 @@ class SimNode {
   SimNode(ros::NodeHandle& nh, ros::NodeHandle& private_nh)
       : config_(load_node_config(nh)), health_(nh, "sim"), schedule_(config_.train.checkpoint_period()) {
     in_manager_ = ros::this_node::getName() != private_nh.getNamespace();
-    dt_ = tla::make_env(config_.train.env, config_.train.env_options())->dt();
-    driver_ = make_driver();
+    driver_ = tla::make_sim_driver(config_.train);
+    dt_ = driver_->train_env().dt();
     std::string ready_nodes = "slow_policy fast_policy switch learner";
     nh.param("ready_nodes", ready_nodes, ready_nodes);
     std::istringstream names(ready_nodes);
@@ -63,11 +63,6 @@ class SimNode {
   }
 
  private:
-  std::unique_ptr<tla::SimDriver> make_driver() const {
-    return std::make_unique<tla::SimDriver>(tla::make_env(config_.train.env, config_.train.env_options()), tla::make_env(config_.train.env, config_.train.env_options()),
-                                            config_.train.sim_config());
-  }
-
   void try_start(const ros::WallTimerEvent&) {
     if (started_) return;
     if (!waiting_for_.empty() || action_sub_.getNumPublishers() == 0 || episode_pub_.getNumSubscribers() == 0 ||
@@ -117,7 +112,7 @@ class SimNode {
   }
 
   void go_back(const tla_msgs::SimState& point) {
-    auto driver = make_driver();
+    auto driver = tla::make_sim_driver(config_.train);
     std::vector<tla::SimEvent> events;
     try {
       if (point.state.empty()) {

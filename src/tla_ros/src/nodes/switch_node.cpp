@@ -14,7 +14,7 @@
 #include <optional>
 #include <utility>
 
-#include "tla_core/agents/actor_policy.h"
+#include "tla_core/agents/gate_policy.h"
 #include "tla_core/run/components.h"
 #include "tla_core/tla/switch.h"
 #include "tla_core/tla/window_rule.h"

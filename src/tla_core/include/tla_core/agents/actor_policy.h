@@ -34,31 +34,4 @@ class ActorPolicy final : public Policy {
   std::uint64_t passes_ = 0;
 };
 
-struct GateChoice {
-  int choice = 0;        // the output chosen: TLA 1 = open the fast layer; TempoRL: repeat - 1
-  bool open = false;     // TLA: the fast policy acts for the window (choice == 1)
-  bool explored = false;
-  Vector q_values;       // empty during warm-up
-};
-
-// The gate's choice for a window from the state and the action the window would hold.
-class GateChooser {
- public:
-  virtual ~GateChooser() = default;
-  virtual GateChoice choose(const Mlp& gate_q, const Observation& obs, const Vector& held_action) = 0;
-};
-
-// Epsilon-greedy over the gate Q-network's outputs (ties go to the lowest output: TLA keeps the
-// slow action, TempoRL repeats the least). Uniformly random during warm-up.
-class GatePolicy final : public GateChooser {
- public:
-  GatePolicy(float epsilon, EpisodeRng rng, int choices = 2);
-  GateChoice choose(const Mlp& gate_q, const Observation& obs, const Vector& held_action) override;
-
- private:
-  float epsilon_;
-  EpisodeRng rng_;
-  int choices_;
-};
-
 }  // namespace tla

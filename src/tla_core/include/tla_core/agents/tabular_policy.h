@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "tla_core/agents/actor_policy.h"
+#include "tla_core/agents/gate_policy.h"
 #include "tla_core/envs/env.h"
 
 namespace tla {

@@ -1,12 +1,11 @@
 // Pendulum-v1: swing a frictionless pendulum up and keep it upright (Gym classic control).
 #pragma once
 
-#include "tla_core/common/gym_random_state.h"
-#include "tla_core/envs/env.h"
+#include "tla_core/envs/gym_classic_env.h"
 
 namespace tla {
 
-class Pendulum final : public Env {
+class Pendulum final : public GymClassicEnv {
  public:
   static constexpr double kMaxSpeed = 8.0;
   static constexpr double kMaxTorque = 2.0;
@@ -28,14 +27,10 @@ class Pendulum final : public Env {
 
   Pendulum();
   std::string name() const override { return "Pendulum-v1"; }
-  const BoxSpec& observation_spec() const override { return observation_spec_; }
-  const BoxSpec& action_spec() const override { return action_spec_; }
   int max_episode_steps() const override { return kMaxSteps; }
   double dt() const override { return kDt; }
-  Vector reset(std::uint64_t seed) override;
+  using GymClassicEnv::reset;
   Vector reset() override;
-  std::string random_state() const override { return rng_.state(); }
-  void set_random_state(const std::string& state) override { rng_.set_state(state); }
   const StepResult& step(const Vector& action) override;
 
   // For tests: place the pendulum in a known state.
@@ -46,14 +41,8 @@ class Pendulum final : public Env {
  private:
   void observe(Vector& out) const;
 
-  BoxSpec observation_spec_;
-  BoxSpec action_spec_;
-  StepResult result_;
-  // Gym's stream, so that reset(seed) starts where Gym 0.21's env seeded with seed starts.
-  GymRandomState rng_{0};
   double theta_ = 0.0;
   double theta_dot_ = 0.0;
-  int steps_ = 0;
 };
 
 }  // namespace tla

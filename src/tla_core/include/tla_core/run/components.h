@@ -1,11 +1,14 @@
 // The parts of a run built from its config, the same way for the in-process trainer and for
-// every node of the graph: the learner, the slow and fast policies, the gate, the shapes of the
-// parameters each layer acts with, and the MACs of the passes each decision runs.
+// every node of the graph: the sim's driver and its envs, the learner, the slow and fast
+// policies, the gate, the shapes of the parameters each layer acts with, and the MACs of the
+// passes each decision runs.
 #pragma once
 
 #include <memory>
 
 #include "tla_core/agents/actor_policy.h"
+#include "tla_core/agents/gate_policy.h"
+#include "tla_core/run/sim_driver.h"
 #include "tla_core/run/train_config.h"
 #include "tla_core/tla/learner.h"
 #include "tla_core/tla/switch.h"
@@ -19,6 +22,18 @@ inline constexpr const char* kFastPolicy = "fast_policy";
 inline constexpr const char* kSwitch = "switch";
 }  // namespace streams
 
+// What the components need of the run's env, read off one env built from the config.
+struct EnvShape {
+  int state_dim = 0;
+  int action_dim = 0;
+  float max_action = 1.0f;
+  int discrete_states = 0;   // gridworlds only
+  int discrete_actions = 0;  // gridworlds only
+};
+EnvShape env_shape(const TrainConfig& config);
+
+// The sim: a training env and an evaluation env, stepped as the config says.
+std::unique_ptr<SimDriver> make_sim_driver(const TrainConfig& config);
 std::unique_ptr<Learner> make_learner(const TrainConfig& config);
 // stream: streams::kSlowPolicy or streams::kFastPolicy.
 std::unique_ptr<Policy> make_policy(const TrainConfig& config, const char* stream);

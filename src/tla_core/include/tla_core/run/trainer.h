@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "tla_core/agents/actor_policy.h"
+#include "tla_core/agents/gate_policy.h"
 #include "tla_core/metrics/evaluation.h"
 #include "tla_core/run/checkpoint_schedule.h"
 #include "tla_core/run/checkpoint_store.h"

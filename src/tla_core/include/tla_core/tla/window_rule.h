@@ -6,7 +6,7 @@
 // it for slow_period steps with the fast layer open or closed).
 #pragma once
 
-#include "tla_core/agents/actor_policy.h"
+#include "tla_core/agents/gate_policy.h"
 #include "tla_core/tla/algorithm.h"
 #include "tla_core/tla/switch.h"
 

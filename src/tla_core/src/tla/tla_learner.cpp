@@ -104,6 +104,11 @@ void TlaLearner::restore(ArchiveReader& in) {
 }
 
 void TlaLearner::observe(const StepRecord& record) {
+  store(record);
+  if (record.total_step >= config_.start_steps) update_once();
+}
+
+void TlaLearner::store(const StepRecord& record) {
   validate(record);
   sequence_.accept(record);
 
@@ -122,8 +127,9 @@ void TlaLearner::observe(const StepRecord& record) {
     for (const auto& t : built.gate) store(gate_buffer_, t);
   }
   ++stats_.transitions;
+}
 
-  if (record.total_step < config_.start_steps) return;
+void TlaLearner::update_once() {
   const auto started = std::chrono::steady_clock::now();
   update();
   stats_.update_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

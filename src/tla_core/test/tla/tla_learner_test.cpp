@@ -116,6 +116,22 @@ TEST(TlaLearner, RejectsMalformedRecordsAndKeepsWhatItLearned) {
   learner.observe(record(6, 0, 1));  // a new episode may start at step 0
 }
 
+// The asynchronous mode's halves make the same learner as observe, to the last bit.
+TEST(TlaLearner, ObserveIsStoreThenOneUpdateFromStartStepsOn) {
+  TlaLearner whole(3, 1, 2.0f, small_config(), 0);
+  TlaLearner halves(3, 1, 2.0f, small_config(), 0);
+  for (int t = 0; t < 10; ++t) {
+    whole.observe(record(t, t));
+    halves.store(record(t, t));
+    if (t >= 3) halves.update_once();
+  }
+  EXPECT_EQ(halves.version(), whole.version());
+  EXPECT_EQ(halves.stats().transitions, whole.stats().transitions);
+  EXPECT_EQ(halves.slow_actor().parameters(), whole.slow_actor().parameters());
+  EXPECT_EQ(halves.fast_actor().parameters(), whole.fast_actor().parameters());
+  EXPECT_EQ(halves.gate_network().parameters(), whole.gate_network().parameters());
+}
+
 TEST(TlaLearner, RejectsABadBatchSize) {
   LearnerConfig c = small_config();
   c.batch_size = -1;

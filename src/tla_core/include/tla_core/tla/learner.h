@@ -40,6 +40,12 @@ class Learner {
   virtual const Mlp& fast_actor() const = 0;
   virtual const Mlp& gate_network() const = 0;
   virtual void count_rejected() = 0;
+  // The asynchronous mode's two halves of observe (run/async_learner.h), where the updates run
+  // in a loop of their own: store the step without updating, and run one update. observe is
+  // store, then update_once from start_steps on. By default both throw InvalidInput: the tabular
+  // agents learn from each step itself, in observe.
+  virtual void store(const StepRecord& record);
+  virtual void update_once();
   // Replaces the parameters the policies act with (to evaluate saved weights; the critics and
   // optimiser state are not restored). Throws InvalidInput naming a shape that does not match.
   virtual void load(const Mlp& slow_actor, const Mlp& fast_actor, const Mlp& gate) = 0;

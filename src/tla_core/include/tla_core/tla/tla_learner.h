@@ -25,6 +25,8 @@ class TlaLearner final : public Learner {
              std::uint64_t seed);
 
   void observe(const StepRecord& record) override;
+  void store(const StepRecord& record) override;
+  void update_once() override;
   const LearnerStats& stats() const override { return stats_; }
   StoredTransitions stored() const override {
     return StoredTransitions{slow_buffer_.size(), fast_buffer_.size(), gate_buffer_.size()};

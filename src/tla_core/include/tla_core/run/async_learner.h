@@ -1,0 +1,81 @@
+// The learner of the asynchronous mode, on a thread of its own. The actor pushes each step with
+// the version of the weights it acted with and never waits; the thread stores what was pushed,
+// runs updates as fast as its core allows while the update budget lets it
+// (sync/update_budget.h), and publishes a copy of the policies' networks after each round of
+// updates, which the actor takes up at its next step. Not deterministic: how many updates fall
+// between two steps depends on the machine.
+#pragma once
+
+#include <atomic>
+#include <condition_variable>
+#include <cstdint>
+#include <exception>
+#include <memory>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "tla_core/common/observation.h"
+#include "tla_core/metrics/policy_lag.h"
+#include "tla_core/nn/mlp.h"
+#include "tla_core/sync/update_budget.h"
+#include "tla_core/tla/learner.h"
+
+namespace tla {
+
+// The networks the policies act with, as the learner had them at `version`.
+struct PolicyNetworks {
+  Mlp slow;
+  Mlp fast;
+  Mlp gate;
+  std::uint64_t version = 0;
+};
+
+struct AsyncStats {
+  std::uint64_t transitions = 0;
+  std::uint64_t updates = 0;
+  double update_to_data = 0.0;  // updates per step stored from start_steps on
+  PolicyLag lag;
+  std::uint64_t dropped = 0;  // steps pushed but never stored (expected: none)
+};
+
+class AsyncLearner {
+ public:
+  // Starts the thread; `learner` is the thread's until finish().
+  AsyncLearner(Learner& learner, UpdateBudget budget);
+  AsyncLearner(const AsyncLearner&) = delete;
+  AsyncLearner& operator=(const AsyncLearner&) = delete;
+  ~AsyncLearner();
+
+  void push(const StepRecord& record, std::uint64_t behaviour_version);
+  // The newest networks published (the learner's at the start, before any update).
+  std::shared_ptr<const PolicyNetworks> latest() const;
+  // Whether the thread stopped on an error (finish() rethrows it): the actor should stop pushing.
+  bool failed() const { return failed_.load(); }
+  // Stores everything pushed, stops and joins the thread. Rethrows what the thread threw.
+  AsyncStats finish();
+
+ private:
+  struct Pushed {
+    StepRecord record;
+    std::uint64_t behaviour_version;
+  };
+  void loop();
+  void publish();
+  void stop();
+
+  Learner& learner_;
+  UpdateBudget budget_;
+  mutable std::mutex mutex_;
+  std::condition_variable wake_;
+  std::vector<Pushed> pushed_;  // guarded by mutex_
+  bool stopping_ = false;       // guarded by mutex_
+  std::uint64_t pushed_count_ = 0;  // guarded by mutex_
+  std::shared_ptr<const PolicyNetworks> latest_;  // guarded by mutex_
+  AsyncStats stats_;            // the thread's until it is joined
+  std::exception_ptr failure_;  // the thread's until it is joined
+  std::atomic<bool> failed_{false};
+  std::thread thread_;
+};
+
+}  // namespace tla

@@ -2,6 +2,7 @@
 // node graph. Example: tla_train --env Pendulum-v1 --algo tla --seed 0 --run-dir runs/pendulum
 // Evaluation of a finished run: tla_train --eval-only runs/pendulum [--episodes 100]
 // A run that was stopped goes on from its newest checkpoint: tla_train --resume runs/pendulum
+// Asynchronous mode: tla_train --env Pendulum-v1 --async --time-scale 10
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
@@ -62,6 +63,8 @@ int main(int argc, char** argv) {
   std::string resume_dir;
   std::string crash_at;
   int episodes = 0;
+  bool async_mode = false;
+  tla::AsyncOptions async_options;
   app.add_option("--env", env, "environment name")->capture_default_str();
   app.add_option("--algo", algo, "algorithm: tla, td3, td3_ea, temporl; gridworlds: q, q_ea, tla_tabular")->capture_default_str();
   app.add_option("--seed", seed, "run seed")->capture_default_str();
@@ -80,6 +83,18 @@ int main(int argc, char** argv) {
                                          "with SIGKILL inside that checkpoint's write");
   app.add_option("--episodes", episodes, "with --eval-only: evaluation episodes (default: the run's eval_episodes)")
       ->check(CLI::PositiveNumber);
+  app.add_flag("--async", async_mode,
+               "asynchronous mode: the learner on a thread of its own, training steps at a fixed rate (not "
+               "deterministic; no checkpoints)")
+      ->excludes("--resume", "--eval-only");
+  app.add_option("--updates-per-step", async_options.updates_per_step,
+                 "with --async: the learner's limit, updates per training step stored")
+      ->capture_default_str();
+  app.add_option("--control-rate", async_options.control_rate,
+                 "with --async: training steps per second of env time (default 0: the env's own, 1/dt)")
+      ->capture_default_str();
+  app.add_option("--time-scale", async_options.time_scale, "with --async: env seconds per wall second")
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -116,6 +131,7 @@ int main(int argc, char** argv) {
               << ", run dir " << run_dir << std::endl;
     tla::Trainer trainer(config, run_dir);
     if (!crash_at.empty()) trainer.set_checkpoint_hook(tla::crash_point(crash_at));
+    if (async_mode) trainer.set_async(async_options);
     const tla::TrainResult result = trainer.run(log);
     print_result(config, result, run_dir);
   } catch (const tla::InvalidInput& e) {

@@ -20,14 +20,15 @@ void AsyncLearner::push(const StepRecord& record, std::uint64_t behaviour_versio
   wake_.notify_one();
 }
 
-std::shared_ptr<const PolicyNetworks> AsyncLearner::latest() const {
+std::shared_ptr<const LearnerSnapshot> AsyncLearner::latest() const {
   const std::lock_guard<std::mutex> lock(mutex_);
   return latest_;
 }
 
 void AsyncLearner::publish() {
-  auto networks = std::make_shared<PolicyNetworks>(
-      PolicyNetworks{learner_.slow_actor(), learner_.fast_actor(), learner_.gate_network(), learner_.version()});
+  auto networks = std::make_shared<LearnerSnapshot>(
+      LearnerSnapshot{learner_.slow_actor(), learner_.fast_actor(), learner_.gate_network(), learner_.version(),
+                      learner_.stats()});
   const std::lock_guard<std::mutex> lock(mutex_);
   latest_ = std::move(networks);
 }

@@ -40,12 +40,14 @@ RunJournal::RunJournal(const TrainConfig& config, const std::string& run_dir)
 
 std::optional<std::string> RunJournal::add_episode(const EpisodeSummary& episode, double wall_seconds,
                                                    const Learner& learner) {
+  return add_episode(episode, wall_seconds, learner.slow_actor(), learner.fast_actor(), learner.gate_network());
+}
+
+std::optional<std::string> RunJournal::add_episode(const EpisodeSummary& episode, double wall_seconds,
+                                                   const Mlp& slow, const Mlp& fast, const Mlp& gate) {
   if (!recorder_.add(episode, wall_seconds)) return std::nullopt;
   const EvaluationResult& eval = recorder_.last_evaluation();
-  if (dir_) {
-    dir_->save_weights(learner.slow_actor(), learner.fast_actor(), learner.gate_network(),
-                       "checkpoints/step_" + std::to_string(eval.total_steps));
-  }
+  if (dir_) dir_->save_weights(slow, fast, gate, "checkpoints/step_" + std::to_string(eval.total_steps));
   return evaluation_line(eval);
 }
 
@@ -54,7 +56,11 @@ bool RunJournal::ended() const {
 }
 
 std::string RunJournal::finish(const Learner& learner) {
-  if (dir_) dir_->save_weights(learner.slow_actor(), learner.fast_actor(), learner.gate_network(), "weights");
+  return finish(learner.slow_actor(), learner.fast_actor(), learner.gate_network());
+}
+
+std::string RunJournal::finish(const Mlp& slow, const Mlp& fast, const Mlp& gate) {
+  if (dir_) dir_->save_weights(slow, fast, gate, "weights");
   if (recorder_.evaluations().empty()) return "";
   const std::string table = format_table({label_}, {recorder_.evaluations().back()});
   if (dir_) dir_->write_text("final_evaluation.txt", table);

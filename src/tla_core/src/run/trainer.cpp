@@ -6,6 +6,7 @@
 #include "tla_core/common/archive.h"
 #include "tla_core/common/error.h"
 #include "tla_core/metrics/evaluation.h"
+#include "tla_core/run/control_clock.h"
 #include "tla_core/run/progress_line.h"
 #include "tla_core/run/run_state.h"
 
@@ -66,24 +67,38 @@ void Trainer::load_weights(const std::string& dir) {
   tla::load_weights(*learner_, dir);
 }
 
+void Trainer::set_async(const AsyncOptions& options) {
+  if (is_tabular(config_.algo)) {
+    throw InvalidInput("async: the tabular agents learn from each step itself; expected a network algorithm (tla, "
+                       "td3, td3_ea, temporl)");
+  }
+  if (resumed_) throw InvalidInput("async: a resumed run goes on in sync mode, as it was made");
+  UpdateBudget(options.updates_per_step, config_.start_steps);  // checks it
+  const double rate = options.control_rate > 0.0 ? options.control_rate : 1.0 / sim_->train_env().dt();
+  ControlClock(rate, options.time_scale);                       // checks them
+  if (options.control_rate < 0.0) throw InvalidInput("control_rate: expected a number >= 0 (0: the env's 1/dt)");
+  async_options_ = options;
+  async_options_->control_rate = rate;
+}
+
 ExecutedAction Trainer::act(const Observation& obs) {
   if (switch_->window_due(obs)) {
     Vector held_action;
     switch (window_rule_.held_action()) {
       case HeldAction::kFastPolicy:
-        held_action = fast_policy_->act(learner_->fast_actor(), obs);
+        held_action = fast_policy_->act(fast_actor(), obs);
         break;
       case HeldAction::kSlowPolicy:
-        held_action = slow_policy_->act(learner_->slow_actor(), obs);
+        held_action = slow_policy_->act(slow_actor(), obs);
         break;
       case HeldAction::kZeros:
         held_action = Vector::Zero(action_dim_);
         break;
     }
-    window_rule_.begin(*switch_, *gate_policy_, learner_->gate_network(), obs, held_action);
+    window_rule_.begin(*switch_, *gate_policy_, gate_network(), obs, held_action);
   }
   if (switch_->fast_active(obs)) {
-    const Vector fast_action = fast_policy_->act(learner_->fast_actor(), obs);
+    const Vector fast_action = fast_policy_->act(fast_actor(), obs);
     return switch_->execute(obs, &fast_action);
   }
   return switch_->execute(obs, nullptr);
@@ -100,35 +115,69 @@ TrainResult Trainer::run(const Log& log) {
   Observation to_act;
   ProgressLine progress(sim_->total_steps(), config_.steps, learner_->stats());
 
+  std::optional<ControlClock> clock;
+  if (async_options_) {
+    async_ = std::make_unique<AsyncLearner>(*learner_, UpdateBudget(async_options_->updates_per_step, config_.start_steps));
+    networks_ = async_->latest();
+    clock.emplace(async_options_->control_rate, async_options_->time_scale);
+  }
   const auto handle = [&](std::vector<SimEvent> events) {
     for (auto& event : events) {
       if (auto* obs = std::get_if<Observation>(&event)) {
-        if (auto record = switch_->complete(*obs)) learner_->observe(*record);
+        if (auto record = switch_->complete(*obs)) {
+          if (async_) {
+            async_->push(*record, networks_->version);
+          } else {
+            learner_->observe(*record);
+          }
+        }
         if (obs->act) to_act = *obs;
-        if (journal_.writes() && schedule_.due(*obs)) write_checkpoint(obs->total_steps, run_seconds(), log);
+        if (!async_ && journal_.writes() && schedule_.due(*obs)) write_checkpoint(obs->total_steps, run_seconds(), log);
       } else {
         const auto& episode = std::get<EpisodeSummary>(event);
-        if (auto line = journal_.add_episode(episode, run_seconds(), *learner_)) log(*line);
+        if (auto line = journal_.add_episode(episode, run_seconds(), slow_actor(), fast_actor(), gate_network())) {
+          log(*line);
+        }
       }
     }
   };
 
   handle(resumed_ ? std::move(resumed_events_) : sim_->start());
   while (!sim_->finished()) {
+    if (async_) {
+      if (async_->failed()) break;  // finish() below says why
+      // Training steps keep the clock and take up the newest weights; an evaluation runs as fast
+      // as the actor can, with the weights of the training step it interrupted.
+      if (to_act.mode != ActMode::kEval) {
+        networks_ = async_->latest();
+        if (!clock->wait_for_tick()) ++result.deadline_misses;
+      }
+    }
     handle(sim_->on_action(act(to_act)));
     const std::optional<double> last_eval =
         journal_.recorder().evaluations().empty()
             ? std::nullopt
             : std::optional<double>(journal_.recorder().last_evaluation().return_mean);
-    if (auto line = progress.update(seconds_since(started), sim_->total_steps(), learner_->stats(), last_eval)) {
+    // The learner's counts as the actor may read them: in the asynchronous mode, its last copy.
+    const LearnerStats& stats = async_ ? networks_->stats : learner_->stats();
+    if (auto line = progress.update(seconds_since(started), sim_->total_steps(), stats, last_eval)) {
       log(*line);
     }
+  }
+  if (async_) {
+    result.async = async_->finish();
+    log("async: " + std::to_string(result.async->updates) + " updates, " + std::to_string(result.async->update_to_data) +
+        " per step (limit " + std::to_string(async_options_->updates_per_step) + "); policy lag " +
+        result.async->lag.summary() + "; " + std::to_string(result.deadline_misses) + " deadline misses, " +
+        std::to_string(result.async->dropped) + " steps dropped");
   }
   result.evaluations = journal_.recorder().evaluations();
   result.episodes = journal_.recorder().episodes();
   result.learner = learner_->stats();
   result.wall_seconds = run_seconds();
-  journal_.finish(*learner_);
+  // The weights saved are those the final evaluation acted with.
+  journal_.finish(slow_actor(), fast_actor(), gate_network());
+  async_.reset();
   return result;
 }
 

@@ -2,9 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
+#include "tla_core/common/durable_file.h"
 #include "tla_core/common/error.h"
 
 namespace tla {
@@ -120,4 +123,59 @@ TEST(Trainer, ARerunReplacesTheProgressOfTheEarlierRun) {
   EXPECT_EQ(lines, 1 + 3);  // header, evaluations at 0, 150 and 300 steps
 }
 
+}  // namespace tla
+
+namespace tla {
+namespace {
+
+// The asynchronous mode: every step reaches the learner, which keeps to its budget, and the
+// final weights are the ones the final evaluation acted with.
+TEST(TrainerAsync, EveryStepIsStoredTheLearnerKeepsItsBudgetAndTheSavedWeightsAreTheEvaluated) {
+  const std::string dir = (std::filesystem::temp_directory_path() / "tla_trainer_async").string();
+  std::filesystem::remove_all(dir);
+  Trainer trainer(small_config(3), dir);
+  AsyncOptions options;
+  options.updates_per_step = 2.0;
+  options.time_scale = 100.0;  // Pendulum's 20 Hz at 2 kHz
+  trainer.set_async(options);
+  std::vector<std::string> lines;
+  const TrainResult result = trainer.run([&](const std::string& line) { lines.push_back(line); });
+  ASSERT_TRUE(result.async);
+  EXPECT_EQ(result.async->transitions, 700u);
+  EXPECT_EQ(result.async->dropped, 0u);
+  EXPECT_EQ(result.async->lag.count(), 700u);
+  EXPECT_LE(result.async->updates, 2u * (700 - 300));
+  EXPECT_LE(result.async->update_to_data, 2.0);
+  ASSERT_EQ(result.evaluations.size(), 3u);
+  EXPECT_EQ(result.evaluations.back().total_steps, 700u);
+  ASSERT_FALSE(lines.empty());
+  EXPECT_EQ(lines.back().rfind("async: ", 0), 0u) << lines.back();
+  // The evaluation's weights: the run's checkpoints/step_700 and its final weights agree.
+  EXPECT_EQ(read_file(dir + "/weights/gate.bin"), read_file(dir + "/checkpoints/step_700/gate.bin"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(TrainerAsync, BadOptionsAndTheTabularAgentsAreRejectedByName) {
+  const auto rejects = [](TrainConfig config, AsyncOptions options, const std::string& field) {
+    Trainer trainer(config, "");
+    try {
+      trainer.set_async(options);
+      ADD_FAILURE() << "accepted; expected an error naming " << field;
+    } catch (const InvalidInput& e) {
+      EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+    }
+  };
+  AsyncOptions zero_ratio;
+  zero_ratio.updates_per_step = 0.0;
+  rejects(small_config(0), zero_ratio, "updates_per_step");
+  AsyncOptions zero_scale;
+  zero_scale.time_scale = 0.0;
+  rejects(small_config(0), zero_scale, "time_scale");
+  AsyncOptions negative_rate;
+  negative_rate.control_rate = -5.0;
+  rejects(small_config(0), negative_rate, "control_rate");
+  rejects(resolve_config("", {"env=Gridworld-Straight", "algo=q", "steps=100"}), AsyncOptions{}, "tabular");
+}
+
+}  // namespace
 }  // namespace tla

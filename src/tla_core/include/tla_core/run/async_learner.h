@@ -23,12 +23,13 @@
 
 namespace tla {
 
-// The networks the policies act with, as the learner had them at `version`.
-struct PolicyNetworks {
+// The networks the policies act with, and the learner's counts, as they were at `version`.
+struct LearnerSnapshot {
   Mlp slow;
   Mlp fast;
   Mlp gate;
   std::uint64_t version = 0;
+  LearnerStats stats;
 };
 
 struct AsyncStats {
@@ -49,7 +50,7 @@ class AsyncLearner {
 
   void push(const StepRecord& record, std::uint64_t behaviour_version);
   // The newest networks published (the learner's at the start, before any update).
-  std::shared_ptr<const PolicyNetworks> latest() const;
+  std::shared_ptr<const LearnerSnapshot> latest() const;
   // Whether the thread stopped on an error (finish() rethrows it): the actor should stop pushing.
   bool failed() const { return failed_.load(); }
   // Stores everything pushed, stops and joins the thread. Rethrows what the thread threw.
@@ -71,7 +72,7 @@ class AsyncLearner {
   std::vector<Pushed> pushed_;  // guarded by mutex_
   bool stopping_ = false;       // guarded by mutex_
   std::uint64_t pushed_count_ = 0;  // guarded by mutex_
-  std::shared_ptr<const PolicyNetworks> latest_;  // guarded by mutex_
+  std::shared_ptr<const LearnerSnapshot> latest_;  // guarded by mutex_
   AsyncStats stats_;            // the thread's until it is joined
   std::exception_ptr failure_;  // the thread's until it is joined
   std::atomic<bool> failed_{false};

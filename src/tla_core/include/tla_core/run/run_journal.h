@@ -34,11 +34,15 @@ class RunJournal {
   // Records an episode. When it completes an evaluation: saves the learner's networks under
   // checkpoints/step_<N> and returns the evaluation's log line.
   std::optional<std::string> add_episode(const EpisodeSummary& episode, double wall_seconds, const Learner& learner);
+  // The same, saving the networks the policies acted with (the asynchronous mode's copies).
+  std::optional<std::string> add_episode(const EpisodeSummary& episode, double wall_seconds, const Mlp& slow,
+                                         const Mlp& fast, const Mlp& gate);
   // Whether the last evaluation recorded is the run's final one (metrics/evaluation.h ends_run).
   bool ended() const;
   // At the end of the run: the final weights, and final_evaluation.txt of the last evaluation.
   // Returns its table ("" without an evaluation).
   std::string finish(const Learner& learner);
+  std::string finish(const Mlp& slow, const Mlp& fast, const Mlp& gate);
 
   // Writes the checkpoint at `step` (the sim's part: SimDriver::save's bytes) and returns its
   // log line. Throws what the store throws; the previous checkpoint stays the one to resume from.

@@ -1,15 +1,19 @@
 // The in-process trainer: the sim driver, the slow, fast and gate policies, the switch and the
-// learner of the node graph, called in the graph's sync-mode order inside one process.
+// learner of the node graph, called in the graph's sync-mode order inside one process. In the
+// asynchronous mode (set_async) the learner runs on a thread of its own (run/async_learner.h)
+// and the training steps keep a fixed rate (run/control_clock.h): not deterministic.
 #pragma once
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "tla_core/agents/actor_policy.h"
 #include "tla_core/agents/gate_policy.h"
 #include "tla_core/metrics/evaluation.h"
+#include "tla_core/run/async_learner.h"
 #include "tla_core/run/checkpoint_schedule.h"
 #include "tla_core/run/checkpoint_store.h"
 #include "tla_core/run/components.h"
@@ -29,6 +33,16 @@ struct TrainResult {
   std::vector<EpisodeSummary> episodes;  // training and evaluation, in order (a resumed run's too)
   LearnerStats learner;
   double wall_seconds = 0.0;  // a resumed run's includes the time before its checkpoint
+  // The asynchronous mode's: the learner's counts, ratio and lag, and the training steps whose
+  // action was ready only after their tick.
+  std::optional<AsyncStats> async;
+  std::uint64_t deadline_misses = 0;
+};
+
+struct AsyncOptions {
+  double updates_per_step = 1.0;  // the learner's limit: updates per training step stored
+  double control_rate = 0.0;      // training steps per second of env time; 0: the env's own, 1/dt
+  double time_scale = 1.0;        // env seconds per wall second
 };
 
 class Trainer {
@@ -43,6 +57,9 @@ class Trainer {
   // each one it skipped. Throws InvalidInput if the checkpoint is of another configuration.
   bool resume(const Log& log);
   void set_checkpoint_hook(CheckpointHook hook) { checkpoint_hook_ = std::move(hook); }
+  // Before run(): the asynchronous mode, which takes no checkpoints. Throws InvalidInput for the
+  // tabular agents, a resumed run, or a bad option (naming it).
+  void set_async(const AsyncOptions& options);
   TrainResult run(const Log& log);
   // Acts with the weights saved in dir (slow.bin, fast.bin, gate.bin), e.g. for a run of 0 steps
   // that only evaluates. Throws InvalidInput for a missing file or a shape that does not match.
@@ -51,6 +68,10 @@ class Trainer {
 
  private:
   ExecutedAction act(const Observation& obs);
+  // The networks the policies act with: the learner's, or in the asynchronous mode its copies.
+  const Mlp& slow_actor() const { return async_ ? networks_->slow : learner_->slow_actor(); }
+  const Mlp& fast_actor() const { return async_ ? networks_->fast : learner_->fast_actor(); }
+  const Mlp& gate_network() const { return async_ ? networks_->gate : learner_->gate_network(); }
   // At a checkpoint's observation (CheckpointSchedule): everything the run needs to go on.
   void write_checkpoint(std::uint64_t step, double wall_seconds, const Log& log);
 
@@ -69,6 +90,9 @@ class Trainer {
   std::vector<SimEvent> resumed_events_;  // what resume() left to act on
   bool resumed_ = false;
   double wall_before_ = 0.0;  // wall seconds the run had taken at the checkpoint it resumed from
+  std::optional<AsyncOptions> async_options_;
+  std::unique_ptr<AsyncLearner> async_;                // during an asynchronous run
+  std::shared_ptr<const LearnerSnapshot> networks_;     // the copies the current step acts with
 };
 
 }  // namespace tla

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "tla_core/common/error.h"
+#include "pendulum_records.h"
 #include "tla_core/run/components.h"
 
 namespace tla {
@@ -13,21 +14,7 @@ TrainConfig small_config(const std::string& algo = "tla") {
                              "start_steps=20", "replay_capacity=1000"});
 }
 
-// Episodes of 5 steps: step 4 is truncated.
-StepRecord record(std::uint64_t total) {
-  StepRecord r;
-  r.episode = total / 5;
-  r.step = static_cast<int>(total % 5);
-  r.total_step = total;
-  r.window_start = r.step == 0;
-  r.state = Vector::Constant(3, 0.1f * static_cast<float>(r.step));
-  r.slow_action = Vector::Constant(1, 0.5f);
-  r.action = r.slow_action;
-  r.next_state = Vector::Constant(3, 0.1f * static_cast<float>(r.step + 1));
-  r.reward = -1.0;
-  r.truncated = r.step == 4;
-  return r;
-}
+StepRecord record(std::uint64_t total) { return pendulum_record(total); }
 
 TEST(AsyncLearner, StoresEveryStepAndUpdatesNoFasterThanTheBudgetAllows) {
   const auto learner = make_learner(small_config());

@@ -8,6 +8,7 @@
 
 #include "tla_core/common/durable_file.h"
 #include "tla_core/common/error.h"
+#include "pendulum_records.h"
 
 namespace tla {
 namespace {
@@ -25,21 +26,7 @@ TrainConfig small_config() {
                              "start_steps=10", "replay_capacity=100", "checkpoint_every=5"});
 }
 
-// Episodes of 5 steps: step 4 is truncated.
-StepRecord record(std::uint64_t total) {
-  StepRecord r;
-  r.episode = total / 5;
-  r.step = static_cast<int>(total % 5);
-  r.total_step = total;
-  r.window_start = true;
-  r.state = Vector::Constant(3, 0.1f * static_cast<float>(r.step));
-  r.slow_action = Vector::Constant(1, 0.5f);
-  r.action = r.slow_action;
-  r.next_state = Vector::Constant(3, 0.1f * static_cast<float>(r.step + 1));
-  r.reward = -1.0;
-  r.truncated = r.step == 4;
-  return r;
-}
+StepRecord record(std::uint64_t total) { return pendulum_record(total); }
 
 EpisodeSummary episode(std::uint64_t id, std::uint64_t at, bool evaluation, double ret = -100.0) {
   EpisodeSummary e;

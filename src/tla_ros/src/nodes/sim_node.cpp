@@ -262,7 +262,7 @@ class SimNode {
   ros::Publisher observation_pub_, episode_pub_, checkpoint_pub_, clock_pub_;
   ros::Subscriber action_sub_, resume_sub_, status_sub_;
   ros::NodeHandle nh_;
-  bool in_manager_ = false;  // loaded as a nodelet: the learner ends the manager
+  bool in_manager_ = false;  // loaded as a nodelet: the learner ends the launch
   ros::WallTimer end_timer_;
   ros::Subscriber ready_sub_;
   std::set<std::string> waiting_for_;  // nodes of ready_nodes not announced yet

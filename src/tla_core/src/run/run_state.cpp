@@ -2,6 +2,9 @@
 
 #include <sstream>
 
+#include "tla_core/common/error.h"
+#include "tla_core/run/train_config.h"
+
 namespace tla {
 namespace {
 
@@ -18,6 +21,19 @@ std::string first_difference(const std::string& saved, const std::string& curren
     if (!more_left) l.clear();
     if (!more_right) r.clear();
     if (l != r) return "the checkpoint has '" + l + "', config.yaml '" + r + "'";
+  }
+}
+
+// Whether a checkpoint's config is the current one. Keys added to TrainConfig since the
+// checkpoint was written take their defaults when its YAML is read back.
+bool same_config(const std::string& saved, const std::string& current) {
+  if (saved == current) return true;
+  try {
+    TrainConfig config;
+    config.load_yaml_text(saved);
+    return config.to_yaml() == current;
+  } catch (const InvalidInput&) {
+    return false;  // a key the current TrainConfig no longer has, or a value it rejects
   }
 }
 
@@ -41,7 +57,7 @@ RunStateHeader restore_run_state(const std::string& bytes, const std::string& so
   in.expect(kTag);
   RunStateHeader header;
   header.config_yaml = in.string();
-  if (header.config_yaml != config_yaml) {
+  if (!same_config(header.config_yaml, config_yaml)) {
     in.fail("the checkpoint is of another configuration: " + first_difference(header.config_yaml, config_yaml));
   }
   header.step = in.u64();

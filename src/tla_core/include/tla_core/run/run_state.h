@@ -24,7 +24,8 @@ std::string save_run_state(const RunStateHeader& header, const Learner& learner,
 
 // Reads a state.bin (source names it in errors): checks it is of the run configured by
 // config_yaml, restores learner and recorder (just built from that config) and returns the
-// header. Throws InvalidInput naming what does not match.
+// header. Throws InvalidInput naming what does not match. A checkpoint written before a config
+// key existed lacks that key: it is of the same run when the key is at its default.
 RunStateHeader restore_run_state(const std::string& bytes, const std::string& source, const std::string& config_yaml,
                                  Learner& learner, RunRecorder& recorder);
 

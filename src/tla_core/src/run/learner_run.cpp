@@ -10,9 +10,11 @@ namespace tla {
 
 namespace {
 
-const std::string& checked_run_dir(const std::string& run_dir) {
-  if (run_dir.empty()) throw InvalidInput("run_dir: expected a directory for the run's results");
-  return run_dir;
+// Where the journal writes: the run directory when learning; nothing when evaluating saved
+// weights, which records nothing of the training run's files.
+std::string journal_dir(const LearnerRun::Options& options) {
+  if (options.run_dir.empty()) throw InvalidInput("run_dir: expected a directory for the run's results");
+  return options.weights_dir.empty() ? options.run_dir : std::string();
 }
 
 }  // namespace
@@ -24,11 +26,9 @@ LearnerRun::LearnerRun(const TrainConfig& config, Options options, Events events
       seconds_(std::move(seconds)),
       started_(seconds_()),
       learner_(make_learner(config_)),
-      // Evaluating saved weights records nothing of the training run's files.
-      journal_(config_, options_.weights_dir.empty() ? checked_run_dir(options_.run_dir) : std::string()),
+      journal_(config_, journal_dir(options_)),
       assembly_(config_.checkpoint_period(), config_.steps),
       demand_(config_.algo, config_.slow_period) {
-  checked_run_dir(options_.run_dir);
   complete_ = learning() && options_.complete;
   if (!learning()) load_weights(*learner_, options_.weights_dir);
   progress_.emplace(learner_->stats().transitions, config_.steps, learner_->stats());

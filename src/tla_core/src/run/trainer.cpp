@@ -68,15 +68,12 @@ void Trainer::load_weights(const std::string& dir) {
 }
 
 void Trainer::set_async(const AsyncOptions& options) {
-  if (is_tabular(config_.algo)) {
-    throw InvalidInput("async: the tabular agents learn from each step itself; expected a network algorithm (tla, "
-                       "td3, td3_ea, temporl)");
-  }
+  if (is_tabular(config_.algo)) throw InvalidInput(kNoAsyncMode);
   if (resumed_) throw InvalidInput("async: a resumed run goes on in sync mode, as it was made");
+  if (!(options.control_rate >= 0.0)) throw InvalidInput("control_rate: expected a number >= 0 (0: the env's 1/dt)");
   UpdateBudget(options.updates_per_step, config_.start_steps);  // checks it
   const double rate = options.control_rate > 0.0 ? options.control_rate : 1.0 / sim_->train_env().dt();
   ControlClock(rate, options.time_scale);                       // checks them
-  if (options.control_rate < 0.0) throw InvalidInput("control_rate: expected a number >= 0 (0: the env's 1/dt)");
   async_options_ = options;
   async_options_->control_rate = rate;
 }
@@ -150,7 +147,7 @@ TrainResult Trainer::run(const Log& log) {
       // as the actor can, with the weights of the training step it interrupted.
       if (to_act.mode != ActMode::kEval) {
         networks_ = async_->latest();
-        if (!clock->wait_for_tick()) ++result.deadline_misses;
+        clock->wait_for_tick();
       }
     }
     handle(sim_->on_action(act(to_act)));
@@ -165,6 +162,7 @@ TrainResult Trainer::run(const Log& log) {
     }
   }
   if (async_) {
+    result.deadline_misses = clock->missed();
     result.async = async_->finish();
     log("async: " + std::to_string(result.async->updates) + " updates, " + std::to_string(result.async->update_to_data) +
         " per step (limit " + std::to_string(async_options_->updates_per_step) + "); policy lag " +

@@ -4,15 +4,11 @@
 
 namespace tla {
 
-namespace {
-
-constexpr const char* kOnlineOnly =
+const char* const kNoAsyncMode =
     "async: the tabular agents learn from each step itself; expected a network algorithm (tla, td3, td3_ea, temporl)";
 
-}  // namespace
+void Learner::store(const StepRecord&) { throw InvalidInput(kNoAsyncMode); }
 
-void Learner::store(const StepRecord&) { throw InvalidInput(kOnlineOnly); }
-
-void Learner::update_once() { throw InvalidInput(kOnlineOnly); }
+void Learner::update_once() { throw InvalidInput(kNoAsyncMode); }
 
 }  // namespace tla

@@ -26,6 +26,9 @@ struct StoredTransitions {
 };
 
 
+// Why a learner has no asynchronous mode (the tabular agents); the message store throws.
+extern const char* const kNoAsyncMode;
+
 // What the trainer and the learner node need of any algorithm's learner.
 class Learner {
  public:

@@ -64,7 +64,7 @@ int main(int argc, char** argv) {
   std::string crash_at;
   int episodes = 0;
   bool async_mode = false;
-  tla::AsyncOptions async_options;
+  std::string updates_per_step, control_rate, time_scale;  // the config keys' (checked there)
   app.add_option("--env", env, "environment name")->capture_default_str();
   app.add_option("--algo", algo, "algorithm: tla, td3, td3_ea, temporl; gridworlds: q, q_ea, tla_tabular")->capture_default_str();
   app.add_option("--seed", seed, "run seed")->capture_default_str();
@@ -84,17 +84,17 @@ int main(int argc, char** argv) {
   app.add_option("--episodes", episodes, "with --eval-only: evaluation episodes (default: the run's eval_episodes)")
       ->check(CLI::PositiveNumber);
   app.add_flag("--async", async_mode,
-               "asynchronous mode: the learner on a thread of its own, training steps at a fixed rate (not "
-               "deterministic; no checkpoints)")
+               "asynchronous mode, the same as --set sync=false: the learner on a thread of its own, training "
+               "steps at a fixed rate (not deterministic; no checkpoints)")
       ->excludes("--resume", "--eval-only");
-  app.add_option("--updates-per-step", async_options.updates_per_step,
-                 "with --async: the learner's limit, updates per training step stored")
-      ->capture_default_str();
-  app.add_option("--control-rate", async_options.control_rate,
-                 "with --async: training steps per second of env time (default 0: the env's own, 1/dt)")
-      ->capture_default_str();
-  app.add_option("--time-scale", async_options.time_scale, "with --async: env seconds per wall second")
-      ->capture_default_str();
+  app.add_option("--updates-per-step", updates_per_step,
+                 "with --async: the learner's limit, updates per training step stored (--set updates_per_step=; "
+                 "default 1)");
+  app.add_option("--control-rate", control_rate,
+                 "with --async: training steps per second of env time (--set control_rate=; default 0: the "
+                 "env's own, 1/dt)");
+  app.add_option("--time-scale", time_scale,
+                 "with --async: env seconds per wall second (--set time_scale=; default 1)");
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -124,6 +124,11 @@ int main(int argc, char** argv) {
     if (app.count("--seed")) arguments.seed = std::to_string(seed);
     if (app.count("--steps")) arguments.steps = std::to_string(steps);
     arguments.overrides = overrides;
+    // The asynchronous mode's flags are its config keys' shorthands, applied after --set.
+    if (async_mode) arguments.overrides.push_back("sync=false");
+    if (!updates_per_step.empty()) arguments.overrides.push_back("updates_per_step=" + updates_per_step);
+    if (!control_rate.empty()) arguments.overrides.push_back("control_rate=" + control_rate);
+    if (!time_scale.empty()) arguments.overrides.push_back("time_scale=" + time_scale);
     const tla::TrainConfig config = tla::resolve_run_config(config_file, arguments);
     if (run_dir.empty()) run_dir = "runs/" + config.env + "-" + tla::to_string(config.algo) + "-seed" + std::to_string(config.seed);
     std::cout << "tla_train: " << config.env << " algo " << tla::to_string(config.algo) << " seed " << config.seed << ", "
@@ -131,7 +136,6 @@ int main(int argc, char** argv) {
               << ", run dir " << run_dir << std::endl;
     tla::Trainer trainer(config, run_dir);
     if (!crash_at.empty()) trainer.set_checkpoint_hook(tla::crash_point(crash_at));
-    if (async_mode) trainer.set_async(async_options);
     const tla::TrainResult result = trainer.run(log);
     print_result(config, result, run_dir);
   } catch (const tla::InvalidInput& e) {

@@ -13,3 +13,4 @@ uint64 macs
 bool terminal
 bool truncated
 uint32 generation       # the observation's (Observation.generation)
+uint32 deadline_misses # async mode: steps whose action missed its deadline (the sim held the last one)

@@ -18,3 +18,5 @@ uint64 total_steps     # training env steps taken in the run so far
 uint64 weights_version # sync mode: policies act only with weights current at this version
 uint32 generation      # times the run has gone back to a checkpoint (a node restarted); a node
                        # drops what it holds of an older generation and ignores its messages
+float32[] held_action  # async mode: the action the sim applied at the step that led here because the
+                       # switch's action missed the step's deadline (empty: the switch's was applied)

@@ -1,5 +1,6 @@
 <!-- Train an agent through the node graph (sync mode: bit for bit the in-process trainer).
-     roslaunch tla_ros train.launch env:=Pendulum-v1 algo:=tla seed:=0 record:=true -->
+     roslaunch tla_ros train.launch env:=Pendulum-v1 algo:=tla seed:=0 record:=true
+     roslaunch tla_ros train.launch mode:=async time_scale:=10 actors:=2 -->
 <launch>
   <arg name="env" default="Pendulum-v1" doc="environment name"/>
   <arg name="algo" default="tla" doc="algorithm: tla, td3 (fast policy alone), td3_ea (slow policy alone, repeating tau steps), temporl (fast policy + learned repetition); gridworlds: q, q_ea or tla_tabular"/>
@@ -16,20 +17,24 @@
   <arg name="respawn" default="true" doc="with nodelet:=false: restart the learner if it dies; it goes on from the newest checkpoint"/>
   <arg name="stall_timeout" default="5.0" doc="seconds a node waits for its next input before it warns (the sim then sends its observation again)"/>
 
+  <arg name="mode" default="sync" doc="sync: lock-step, bit for bit tla_train; async: the sim steps on the wall clock at control_rate x time_scale and never waits, the learner updates apart (not deterministic; no checkpoints)"/>
+  <arg name="updates_per_step" default="1" doc="async: the learner's cap, updates per training step (the update-to-data ratio)"/>
+  <arg name="control_rate" default="0" doc="async: env steps per second of env time (0: the env's own, 1/dt)"/>
+  <arg name="time_scale" default="1" doc="async: env seconds per wall second (10: ten times real time)"/>
+  <arg name="actors" default="1" doc="async: actor groups (sim, slow, fast, switch) feeding one learner; with more than one they run in the namespaces actor_0 ... with seeds seed+i, the learner in ns, and actor_0 evaluates"/>
+  <arg name="actors_here" default="$(arg actors)" doc="async: the actor groups this launch starts, from actor_0; the others join from other hosts (join.launch)"/>
+  <arg name="params" value="$(find tla_ros)/launch/run_params.launch"/>
+
   <group ns="$(arg ns)">
-    <!-- A resumed run takes its own resolved config, whatever the other arguments say. -->
-    <param name="config_file" value="$(arg config_file)" unless="$(arg resume)"/>
-    <param name="config_file" value="$(arg run_dir)/config.yaml" if="$(arg resume)"/>
-    <group unless="$(arg resume)">
-      <param name="env" type="str" value="$(arg env)"/>
-      <param name="algo" type="str" value="$(arg algo)"/>
-      <param name="seed" type="str" value="$(arg seed)"/>
-      <param name="steps" type="str" value="$(arg steps)"/>
-      <param name="config_overrides" type="str" value="$(arg overrides)"/>
-    </group>
-    <param name="run_dir" value="$(arg run_dir)"/>
-    <param name="resume" value="$(arg resume)"/>
-    <param name="stall_timeout" value="$(arg stall_timeout)"/>
+    <include file="$(arg params)">
+      <arg name="env" value="$(arg env)"/> <arg name="algo" value="$(arg algo)"/> <arg name="seed" value="$(arg seed)"/>
+      <arg name="steps" value="$(arg steps)"/> <arg name="overrides" value="$(arg overrides)"/>
+      <arg name="config_file" value="$(arg config_file)"/> <arg name="run_dir" value="$(arg run_dir)"/>
+      <arg name="resume" value="$(arg resume)"/> <arg name="stall_timeout" value="$(arg stall_timeout)"/>
+      <arg name="mode" value="$(arg mode)"/> <arg name="updates_per_step" value="$(arg updates_per_step)"/>
+      <arg name="control_rate" value="$(arg control_rate)"/> <arg name="time_scale" value="$(arg time_scale)"/>
+      <arg name="actor_groups" value="$(arg actors)"/> <arg name="actor_group" value="0"/>
+    </include>
     <!-- the nodes the sim waits for before the first observation -->
     <param name="ready_nodes" value="slow_policy fast_policy switch learner recorder" if="$(arg record)"/>
     <param name="ready_nodes" value="slow_policy fast_policy switch learner" unless="$(arg record)"/>
@@ -38,7 +43,24 @@
       <arg name="nodelet" value="$(arg nodelet)"/>
       <arg name="required" value="$(arg required)"/>
       <arg name="record" value="$(arg record)"/>
-      <arg name="respawn" value="$(arg respawn)"/>
+      <arg name="respawn" value="$(eval respawn and mode == 'sync')"/>
+      <arg name="actor" value="$(eval int(actors) == 1)"/>
+      <arg name="actor_groups" value="$(arg actors)"/>
     </include>
   </group>
+
+  <!-- Several actor groups: actor_0 ... actor_{N-1}, each its own graph, the learner's weights
+       and status theirs. -->
+  <include if="$(eval int(actors) > 1 and int(actors_here) > 0)" file="$(find tla_ros)/launch/actor_groups.launch">
+    <arg name="group" value="0"/> <arg name="groups" value="$(arg actors)"/> <arg name="learner_ns" value="$(arg ns)"/>
+    <arg name="last" value="$(eval int(actors_here) - 1)"/>
+    <arg name="params" value="$(arg params)"/>
+    <arg name="env" value="$(arg env)"/> <arg name="algo" value="$(arg algo)"/> <arg name="seed" value="$(arg seed)"/>
+    <arg name="steps" value="$(arg steps)"/> <arg name="overrides" value="$(arg overrides)"/>
+    <arg name="config_file" value="$(arg config_file)"/> <arg name="run_dir" value="$(arg run_dir)"/>
+    <arg name="stall_timeout" value="$(arg stall_timeout)"/>
+    <arg name="updates_per_step" value="$(arg updates_per_step)"/>
+    <arg name="control_rate" value="$(arg control_rate)"/> <arg name="time_scale" value="$(arg time_scale)"/>
+    <arg name="nodelet" value="$(arg nodelet)"/> <arg name="required" value="$(arg required)"/>
+  </include>
 </launch>

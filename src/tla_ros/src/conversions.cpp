@@ -146,6 +146,7 @@ tla_msgs::EpisodeStats to_msg(const tla::EpisodeSummary& s) {
   msg.macs = s.macs;
   msg.terminal = s.terminal;
   msg.truncated = s.truncated;
+  msg.deadline_misses = static_cast<std::uint32_t>(s.deadline_misses);
   return msg;
 }
 
@@ -164,6 +165,7 @@ tla::EpisodeSummary from_msg(const tla_msgs::EpisodeStats& msg) {
   s.macs = msg.macs;
   s.terminal = msg.terminal;
   s.truncated = msg.truncated;
+  s.deadline_misses = static_cast<int>(msg.deadline_misses);
   return s;
 }
 
@@ -207,12 +209,12 @@ void load_weights(const tla_msgs::PolicyWeights& msg, tla::Mlp& network) {
 }
 
 tla_msgs::LearnerStatus to_msg(const tla::LearnerRun& run, std::uint32_t generation, double updates_per_second) {
-  const tla::LearnerStats& stats = run.learner().stats();
+  const tla::LearnerStats stats = run.stats();
   tla_msgs::LearnerStatus status;
   status.transitions = stats.transitions;
   status.updates = stats.updates;
   status.rejected = stats.rejected;
-  const tla::StoredTransitions stored = run.learner().stored();
+  const tla::StoredTransitions stored = run.stored();
   status.slow_buffer = stored.slow;
   status.fast_buffer = stored.fast;
   status.gate_buffer = stored.gate;
@@ -227,6 +229,16 @@ tla_msgs::LearnerStatus to_msg(const tla::LearnerRun& run, std::uint32_t generat
   status.checkpoint_step = run.checkpoint_step();
   status.generation = generation;
   status.run_complete = run.complete();
+  if (const std::optional<tla::AsyncStats> async = run.async_stats()) {
+    status.asynchronous = true;
+    status.update_to_data = async->update_to_data;
+    status.policy_lag_mean = async->lag.mean();
+    status.policy_lag_max = async->lag.max();
+    status.policy_lag = async->lag.count() > 0 ? static_cast<std::int64_t>(async->lag.max()) : 0;
+    status.policy_lag_histogram = async->lag.summary();
+    status.dropped = async->dropped;
+  }
+  status.deadline_misses = run.deadline_misses();
   return status;
 }
 

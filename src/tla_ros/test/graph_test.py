@@ -3,6 +3,7 @@
 and a transition for every step, slow weights current at every window start, and a readable bag."""
 import math
 import os
+import struct
 import time
 import unittest
 from collections import defaultdict
@@ -11,7 +12,13 @@ import rosbag
 import rospy
 from std_msgs.msg import String
 import rostest
-from tla_msgs.msg import Action, EpisodeStats, GateState, Observation, PolicyWeights, Transition
+from tla_msgs.msg import Action, EpisodeStats, GateState, Observation, Transition
+
+
+def weights_versions(buff):
+    """(version, valid_through) of a serialized tla_msgs/PolicyWeights: after the agent string."""
+    (agent_length,) = struct.unpack_from('<I', buff, 0)
+    return struct.unpack_from('<QQ', buff, 4 + agent_length)
 
 
 class GraphTest(unittest.TestCase):
@@ -26,7 +33,9 @@ class GraphTest(unittest.TestCase):
             rospy.Subscriber('/tla/slow/action', Action, lambda m: self.slow.__setitem__(m.episode, self.slow[m.episode] + 1), queue_size=10000),
             rospy.Subscriber('/tla/gate', GateState, lambda m: self.gates.__setitem__(m.episode, self.gates[m.episode] + 1), queue_size=10000),
             rospy.Subscriber('/tla/transition', Transition, lambda m: self.transitions.append((m.total_step, m.episode, m.step)), queue_size=10000),
-            rospy.Subscriber('/tla/weights/slow', PolicyWeights, lambda m: self.versions.append((m.version, m.valid_through)), queue_size=10000),
+            # Raw, reading only the version fields: deserializing every network made this
+            # listener fall more than the publisher's queue behind on a loaded machine.
+            rospy.Subscriber('/tla/weights/slow', rospy.AnyMsg, lambda m: self.versions.append(weights_versions(m._buff)), queue_size=10000),
             rospy.Subscriber('/tla/episode', EpisodeStats, lambda m: self.episodes.append(m), queue_size=10000),
             rospy.Subscriber('/tla/observation', Observation, lambda m: self.observations.append((m.step, m.act, m.mode, m.weights_version)), queue_size=10000),
         ]

@@ -28,9 +28,24 @@ std::shared_ptr<const LearnerSnapshot> AsyncLearner::latest() const {
 void AsyncLearner::publish() {
   auto networks = std::make_shared<LearnerSnapshot>(
       LearnerSnapshot{learner_.slow_actor(), learner_.fast_actor(), learner_.gate_network(), learner_.version(),
-                      learner_.stats()});
+                      learner_.stats(), learner_.stored()});
   const std::lock_guard<std::mutex> lock(mutex_);
   latest_ = std::move(networks);
+}
+
+AsyncStats AsyncLearner::progress() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return progress_;
+}
+
+// The thread's counts, copied where progress() reads them.
+void AsyncLearner::update_progress() {
+  AsyncStats copy = stats_;
+  copy.transitions = learner_.stats().transitions;
+  copy.updates = learner_.stats().updates;
+  copy.update_to_data = budget_.ratio(copy.updates, copy.transitions);
+  const std::lock_guard<std::mutex> lock(mutex_);
+  progress_ = std::move(copy);
 }
 
 void AsyncLearner::loop() {
@@ -63,6 +78,7 @@ void AsyncLearner::loop() {
         if (!pushed_.empty() || stopping_) break;  // store the new steps first
       }
       if (updated) publish();
+      update_progress();
     }
   } catch (...) {
     failure_ = std::current_exception();

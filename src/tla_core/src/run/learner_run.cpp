@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "tla_core/common/error.h"
+#include "tla_core/metrics/evaluation.h"
 #include "tla_core/run/components.h"
 
 namespace tla {
@@ -32,9 +33,13 @@ LearnerRun::LearnerRun(const TrainConfig& config, Options options, Events events
   complete_ = learning() && options_.complete;
   if (!learning()) load_weights(*learner_, options_.weights_dir);
   progress_.emplace(learner_->stats().transitions, config_.steps, learner_->stats());
+  if (asynchronous() && !complete_) {
+    async_ = std::make_unique<AsyncLearner>(*learner_, UpdateBudget(config_.updates_per_step, config_.start_steps));
+  }
 }
 
 LearnerRun::SimResume LearnerRun::resume() {
+  if (asynchronous()) throw InvalidInput("resume: the asynchronous mode takes no checkpoints; expected sync=true");
   const std::optional<RunStateHeader> header = journal_.resume(*learner_, events_.warn);
   SimResume point;
   const RunRecorder& recorder = journal_.recorder();
@@ -58,6 +63,7 @@ LearnerRun::SimResume LearnerRun::resume() {
 }
 
 Input LearnerRun::add_transition(const StepRecord& record, std::uint64_t gate_version) {
+  if (asynchronous()) return push(record, gate_version);
   // Training step t's transition is the t-th: one below the count learned is a repeat.
   if (record.total_step < learner_->stats().transitions) return Input::kDuplicate;
   if (assembly_.holds(record.total_step)) {
@@ -89,6 +95,80 @@ void LearnerRun::learn(const StepRecord& record, std::uint64_t gate_version) {
   assembly_.learned(record);
   try_checkpoint();
 }
+
+Input LearnerRun::push(const StepRecord& record, std::uint64_t behaviour_version) {
+  if (!async_) return Input::kDuplicate;  // after the training ended
+  try {
+    learner_->check_values(record);
+  } catch (const std::exception& e) {
+    events_.error("rejected transition (actor group " + std::to_string(record.actor) + " episode " +
+                  std::to_string(record.episode) + " step " + std::to_string(record.step) + "): " + e.what());
+    return Input::kRejected;
+  }
+  if (record.actor >= sequences_.size()) sequences_.resize(record.actor + 1);
+  RecordSequence& sequence = sequences_[record.actor];
+  try {
+    sequence.check(record);
+  } catch (const InvalidInput&) {
+    // A record lost on the way breaks the group's episode: the rest of it is dropped (the learner
+    // would reject it), and the group goes on at its next episode's start.
+    ++dropped_;
+    return Input::kDropped;
+  }
+  sequence.accept(record);
+  async_->push(record, behaviour_version);
+  if (++pushed_ >= config_.steps) end_training();
+  return Input::kUsed;
+}
+
+// Stops the learner's thread; its last weights go out next and are the ones the run saves.
+void LearnerRun::end_training() {
+  if (!async_) return;
+  async_final_ = async_->finish();
+  async_final_->dropped += dropped_;
+  async_.reset();
+  final_weights_ = std::make_shared<LearnerSnapshot>(LearnerSnapshot{learner_->slow_actor(), learner_->fast_actor(),
+                                                                     learner_->gate_network(), learner_->version(),
+                                                                     learner_->stats(), learner_->stored()});
+}
+
+std::shared_ptr<const LearnerSnapshot> LearnerRun::weights_to_send() {
+  if (!asynchronous()) return nullptr;
+  const std::shared_ptr<const LearnerSnapshot> latest = async_ ? async_->latest() : final_weights_;
+  if (!latest || (sent_ && latest == sent_)) return nullptr;
+  sent_ = latest;
+  return sent_;
+}
+
+// The weights the policies act with: after the training, its last; before, the newest sent.
+std::shared_ptr<const LearnerSnapshot> LearnerRun::acting_weights() const {
+  if (final_weights_) return final_weights_;
+  return sent_ ? sent_ : async_->latest();
+}
+
+std::optional<AsyncStats> LearnerRun::async_stats() const {
+  if (async_final_) return async_final_;
+  if (!async_) return std::nullopt;
+  AsyncStats stats = async_->progress();
+  stats.dropped = dropped_;
+  return stats;
+}
+
+std::uint64_t LearnerRun::version() const {
+  if (async_) return async_->latest()->version;
+  return learner_->version();
+}
+
+LearnerStats LearnerRun::stats() const {
+  if (!async_) return learner_->stats();
+  LearnerStats stats = async_->latest()->stats;
+  const AsyncStats progress = async_->progress();
+  stats.transitions = progress.transitions;
+  stats.updates = progress.updates;
+  return stats;
+}
+
+StoredTransitions LearnerRun::stored() const { return async_ ? async_->latest()->stored : learner_->stored(); }
 
 void LearnerRun::add_sim_part(std::uint64_t step, std::uint64_t episodes, std::string state) {
   assembly_.add_sim_part(step, episodes, std::move(state));
@@ -124,8 +204,18 @@ void LearnerRun::try_checkpoint() {
 Input LearnerRun::add_episode(const EpisodeSummary& episode) {
   // Sent again by the sim, or of the run before it went back to a checkpoint.
   if (complete_ || !recorded_episodes_.insert(episode.episode).second) return Input::kDuplicate;
-  const std::optional<std::string> evaluated = journal_.add_episode(episode, run_seconds(), *learner_);
-  if (learning()) try_checkpoint();
+  deadline_misses_ += static_cast<std::uint64_t>(episode.deadline_misses);
+  std::optional<std::string> evaluated;
+  if (asynchronous()) {
+    // The weights the policies act with: the newest sent (the learner's own before any).
+    // The final evaluation's episodes: the training has ended, whatever is still on its way.
+    if (episode.evaluation && ends_run(episode.total_steps, config_.steps)) end_training();
+    const LearnerSnapshot& acting = *acting_weights();
+    evaluated = journal_.add_episode(episode, run_seconds(), acting.slow, acting.fast, acting.gate);
+  } else {
+    evaluated = journal_.add_episode(episode, run_seconds(), *learner_);
+    if (learning()) try_checkpoint();
+  }
   if (!evaluated) return Input::kUsed;
   events_.info(*evaluated);
   if (!learning()) {
@@ -136,12 +226,21 @@ Input LearnerRun::add_episode(const EpisodeSummary& episode) {
     complete_ = true;
     events_.completed();
   } else if (journal_.ended()) {
-    const std::string table = journal_.finish(*learner_);
+    const std::string table = asynchronous() ? journal_.finish(final_weights_->slow, final_weights_->fast,
+                                                               final_weights_->gate)
+                                             : journal_.finish(*learner_);
     const double wall = run_seconds();
     char seconds[32];
     std::snprintf(seconds, sizeof(seconds), "%.1f", wall);
-    events_.info(std::to_string(learner_->stats().transitions) + " training steps in " + seconds + " s (" +
-                 format_step_time(learner_->stats(), wall) + "); results in " + options_.run_dir);
+    events_.info(std::to_string(stats().transitions) + " training steps in " + seconds + " s (" +
+                 format_step_time(stats(), wall) + "); results in " + options_.run_dir);
+    if (async_final_) {
+      events_.info("async: " + std::to_string(async_final_->updates) + " updates, " +
+                   std::to_string(async_final_->update_to_data) + " per step (limit " +
+                   std::to_string(config_.updates_per_step) + "); policy lag " + async_final_->lag.summary() + "; " +
+                   std::to_string(deadline_misses_) + " deadline misses, " + std::to_string(async_final_->dropped) +
+                   " transitions dropped");
+    }
     // The last thing the run prints.
     events_.info("final evaluation (" + std::to_string(journal_.recorder().last_evaluation().episodes) +
                  " episodes):\n" + table);
@@ -157,6 +256,7 @@ LearnerRun::Wanted LearnerRun::at_observation(const Observation& obs) {
   Wanted wanted;
   wanted.repeat = last_observation_ == key;
   last_observation_ = key;
+  if (asynchronous()) return wanted;  // the newest weights go out as they come (weights_to_send)
   wanted.networks = demand_.at_observation(obs, learner_->version());
   return wanted;
 }
@@ -172,7 +272,8 @@ std::optional<std::string> LearnerRun::progress() {
   const RunRecorder& recorder = journal_.recorder();
   const std::optional<double> last_eval =
       recorder.evaluations().empty() ? std::nullopt : std::optional<double>(recorder.last_evaluation().return_mean);
-  return progress_->update(seconds_() - started_, learner_->stats().transitions, learner_->stats(), last_eval);
+  const LearnerStats now = stats();
+  return progress_->update(seconds_() - started_, now.transitions, now, last_eval);
 }
 
 }  // namespace tla

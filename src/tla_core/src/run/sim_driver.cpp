@@ -18,6 +18,11 @@ SimDriver::SimDriver(std::unique_ptr<Env> train_env, std::unique_ptr<Env> eval_e
   if (config.eval_episodes < 1) {
     throw InvalidInput("eval_episodes: expected >= 1, got " + std::to_string(config.eval_episodes));
   }
+  if (config.actor_groups < 1 || config.actor_group >= config.actor_groups) {
+    throw InvalidInput("actor_group: expected 0.." + std::to_string(config.actor_groups - 1) + ", got " +
+                       std::to_string(config.actor_group));
+  }
+  next_episode_ = total_steps_ = config.actor_group;
 }
 
 ActMode SimDriver::train_mode() const {
@@ -49,7 +54,8 @@ void SimDriver::begin_train_episode() {
   if (started_) train_reset_state_ = train_env_->random_state();
   const Vector state = started_ ? train_env_->reset() : train_env_->reset(config_.seed);
   started_ = true;
-  current_ = make_observation(state, 0, train_mode(), next_episode_++);
+  current_ = make_observation(state, 0, train_mode(), next_episode_);
+  next_episode_ += config_.actor_groups;
   train_metrics_.reset();
   train_budget_.reset();
   current_.decisions_left = train_budget_.left();
@@ -57,7 +63,8 @@ void SimDriver::begin_train_episode() {
 
 void SimDriver::begin_eval_episode(std::vector<SimEvent>& out) {
   const Vector state = eval_done_ == 0 ? eval_env_->reset(config_.seed + 100) : eval_env_->reset();
-  current_ = make_observation(state, 0, ActMode::kEval, next_episode_++);
+  current_ = make_observation(state, 0, ActMode::kEval, next_episode_);
+  next_episode_ += config_.actor_groups;
   eval_metrics_.reset();
   eval_budget_.reset();
   current_.decisions_left = eval_budget_.left();
@@ -75,7 +82,11 @@ std::vector<SimEvent> SimDriver::start() {
   std::vector<SimEvent> out;
   if (started_) return out;
   begin_train_episode();
-  begin_evaluation(out);
+  if (evaluates()) {
+    begin_evaluation(out);
+  } else {
+    publish_current(out);
+  }
   return out;
 }
 
@@ -137,7 +148,8 @@ std::vector<SimEvent> SimDriver::on_action(const ExecutedAction& action) {
   std::vector<SimEvent> out;
   EpisodeMetrics& metrics = evaluating_ ? eval_metrics_ : train_metrics_;
   metrics.add_step(action, result.reward);
-  if (!evaluating_) ++total_steps_;
+  const std::uint64_t steps_before = total_steps_;
+  if (!evaluating_) total_steps_ += config_.actor_groups;
 
   Observation next = make_observation(result.observation, current_.step + 1, current_.mode, current_.episode);
   next.reward = result.reward;
@@ -146,9 +158,15 @@ std::vector<SimEvent> SimDriver::on_action(const ExecutedAction& action) {
   next.decisions_left = budget.left();
   const bool ended = next.ended();
   // The post-step observation is acted on next unless the episode ended or an evaluation starts.
-  const bool eval_due = !evaluating_ && ((config_.eval_frequency > 0 && total_steps_ % config_.eval_frequency == 0) ||
-                                         total_steps_ >= config_.total_steps);
-  next.act = !ended && !eval_due;
+  // Every eval_frequency training steps: when the count passes a multiple of it (with one group,
+  // reaches one).
+  const bool eval_due =
+      !evaluating_ && evaluates() &&
+      ((config_.eval_frequency > 0 && total_steps_ / config_.eval_frequency != steps_before / config_.eval_frequency) ||
+       total_steps_ >= config_.total_steps);
+  // A group that does not evaluate ends with its last training step.
+  const bool group_done = !evaluating_ && !evaluates() && total_steps_ >= config_.total_steps;
+  next.act = !ended && !eval_due && !group_done;
   if (!evaluating_) next.mode = train_mode();
   out.emplace_back(next);
   current_ = next;
@@ -181,6 +199,10 @@ std::vector<SimEvent> SimDriver::on_action(const ExecutedAction& action) {
     return out;
   }
 
+  if (group_done) {
+    finished_ = true;
+    return out;
+  }
   if (ended) begin_train_episode();
   if (eval_due) {
     begin_evaluation(out);

@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <map>
@@ -9,6 +10,7 @@
 
 #include "tla_core/common/error.h"
 #include "tla_core/envs/registry.h"
+#include "tla_core/tla/learner.h"
 
 namespace tla {
 namespace {
@@ -106,7 +108,7 @@ const std::map<std::string, Field>& fields() {
       TLA_REAL(consistency_penalty), TLA_REAL(exploration_noise), TLA_REAL(gate_epsilon), TLA_INT(batch_size),
       TLA_COUNT(replay_capacity), TLA_REAL(discount), TLA_REAL(polyak), TLA_REAL(policy_noise),
       TLA_REAL(noise_clip), TLA_INT(policy_frequency), TLA_REAL(learning_rate), TLA_TEXT(gate_target), TLA_TEXT(contact_forces),
-      TLA_BOOL(zero_slow_action_when_fast), TLA_BOOL(sync),
+      TLA_BOOL(zero_slow_action_when_fast), TLA_BOOL(sync), TLA_REAL(updates_per_step), TLA_REAL(control_rate), TLA_REAL(time_scale), TLA_INT(actor_groups), TLA_INT(actor_group),
       TLA_INT(decision_budget), TLA_REAL(budget_penalty), TLA_BOOL(parallel_updates), TLA_INT(max_repeat), TLA_REAL(repeat_learning_rate),
       TLA_REAL(tabular_learning_rate), TLA_REAL(tabular_epsilon), TLA_REAL(return_min), TLA_REAL(return_max),
       {"algo", {[](TrainConfig& c, const std::string&, const std::string& v) { c.algo = algorithm_from_string(v); },
@@ -242,10 +244,24 @@ void TrainConfig::validate() const {
   require(tabular_epsilon >= 0 && tabular_epsilon <= 1,
           "tabular_epsilon: expected a probability in [0, 1], got " + real_text(tabular_epsilon));
   for (const int size : hidden) require(size >= 1, "hidden: expected layer sizes >= 1, got " + std::to_string(size));
+  require(std::isfinite(updates_per_step) && updates_per_step > 0,
+          "updates_per_step: expected a number > 0, got " + real_text(updates_per_step));
+  require(std::isfinite(control_rate) && control_rate >= 0,
+          "control_rate: expected a number >= 0 (0: the env's 1/dt), got " + real_text(control_rate));
+  require(std::isfinite(time_scale) && time_scale > 0, "time_scale: expected a number > 0, got " + real_text(time_scale));
+  require(sync || !tabular, kNoAsyncMode);
+  require(actor_groups >= 1, "actor_groups: expected an integer >= 1, got " + std::to_string(actor_groups));
+  require(actor_groups == 1 || !sync,
+          "actor_groups: several actor groups run in the asynchronous mode only; expected 1 with sync=true, got " +
+              std::to_string(actor_groups));
+  require(actor_group >= 0 && actor_group < actor_groups,
+          "actor_group: expected 0.." + std::to_string(actor_groups - 1) + ", got " + std::to_string(actor_group));
   gate_target_from_string(gate_target);
   require(contact_forces == "real" || contact_forces == "zero",
           "contact_forces: expected real or zero, got '" + contact_forces + "'");
 }
+
+double TrainConfig::steps_per_second(double env_dt) const { return control_rate > 0 ? control_rate : 1.0 / env_dt; }
 
 std::uint64_t TrainConfig::checkpoint_period() const {
   return checkpoint_every < 0 ? eval_frequency : static_cast<std::uint64_t>(checkpoint_every);
@@ -323,6 +339,8 @@ SimConfig TrainConfig::sim_config() const {
   c.sync = sync;
   c.decision_budget = decision_budget;
   c.budget_penalty = budget_penalty;
+  c.actor_group = static_cast<std::uint32_t>(actor_group);
+  c.actor_groups = static_cast<std::uint32_t>(actor_groups);
   return c;
 }
 
@@ -343,6 +361,16 @@ TrainConfig resolve_run_config(const std::string& config_file, const RunArgument
   }
   assignments.insert(assignments.end(), arguments.overrides.begin(), arguments.overrides.end());
   return resolve_config(config_file, assignments);
+}
+
+TrainConfig group_config(const std::string& learner_yaml, int group) {
+  TrainConfig config;
+  config.load_yaml_text(learner_yaml);
+  if (config.sync) throw InvalidInput("sync: the learner's run is in sync mode; actor groups join asynchronous runs only");
+  config.actor_group = group;
+  config.seed += static_cast<std::uint64_t>(std::max(group, 0));
+  config.validate();
+  return config;
 }
 
 std::vector<std::string> split_overrides(const std::string& text) {

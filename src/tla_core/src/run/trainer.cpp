@@ -46,6 +46,7 @@ void Trainer::write_checkpoint(std::uint64_t step, double wall_seconds, const Lo
 bool Trainer::resume(const Log& log) {
   if (!journal_.writes()) throw InvalidInput("resume: the run has no run directory");
   if (resumed_) throw InvalidInput("resume: called twice");
+  if (!config_.sync) throw InvalidInput("resume: the asynchronous mode takes no checkpoints; expected sync=true");
   const std::optional<RunStateHeader> header = journal_.resume(*learner_, log);
   if (!header) {
     log("resume: no checkpoint in " + journal_.checkpoint_directory() + ", the run starts from the beginning");
@@ -65,17 +66,6 @@ bool Trainer::resume(const Log& log) {
 
 void Trainer::load_weights(const std::string& dir) {
   tla::load_weights(*learner_, dir);
-}
-
-void Trainer::set_async(const AsyncOptions& options) {
-  if (is_tabular(config_.algo)) throw InvalidInput(kNoAsyncMode);
-  if (resumed_) throw InvalidInput("async: a resumed run goes on in sync mode, as it was made");
-  if (!(options.control_rate >= 0.0)) throw InvalidInput("control_rate: expected a number >= 0 (0: the env's 1/dt)");
-  UpdateBudget(options.updates_per_step, config_.start_steps);  // checks it
-  const double rate = options.control_rate > 0.0 ? options.control_rate : 1.0 / sim_->train_env().dt();
-  ControlClock(rate, options.time_scale);                       // checks them
-  async_options_ = options;
-  async_options_->control_rate = rate;
 }
 
 ExecutedAction Trainer::act(const Observation& obs) {
@@ -113,10 +103,10 @@ TrainResult Trainer::run(const Log& log) {
   ProgressLine progress(sim_->total_steps(), config_.steps, learner_->stats());
 
   std::optional<ControlClock> clock;
-  if (async_options_) {
-    async_ = std::make_unique<AsyncLearner>(*learner_, UpdateBudget(async_options_->updates_per_step, config_.start_steps));
+  if (!config_.sync) {
+    async_ = std::make_unique<AsyncLearner>(*learner_, UpdateBudget(config_.updates_per_step, config_.start_steps));
     networks_ = async_->latest();
-    clock.emplace(async_options_->control_rate, async_options_->time_scale);
+    clock.emplace(config_.steps_per_second(sim_->train_env().dt()), config_.time_scale);
   }
   const auto handle = [&](std::vector<SimEvent> events) {
     for (auto& event : events) {
@@ -165,7 +155,7 @@ TrainResult Trainer::run(const Log& log) {
     result.deadline_misses = clock->missed();
     result.async = async_->finish();
     log("async: " + std::to_string(result.async->updates) + " updates, " + std::to_string(result.async->update_to_data) +
-        " per step (limit " + std::to_string(async_options_->updates_per_step) + "); policy lag " +
+        " per step (limit " + std::to_string(config_.updates_per_step) + "); policy lag " +
         result.async->lag.summary() + "; " + std::to_string(result.deadline_misses) + " deadline misses, " +
         std::to_string(result.async->dropped) + " steps dropped");
   }

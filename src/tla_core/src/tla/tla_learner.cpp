@@ -37,8 +37,8 @@ TlaLearner::TlaLearner(int state_dim, int action_dim, float max_action, const Le
       slow_sampler_(seed, "learner/slow/replay"),
       fast_sampler_(seed, "learner/fast/replay"),
       gate_sampler_(seed, "learner/gate/replay"),
-      builder_(config.rewards),
-      repetitions_(config.gate.discount, config.gate.choices) {
+      streams_{Stream{RecordSequence(), TransitionBuilder(config.rewards),
+                      RepetitionBuilder(config.gate.discount, config.gate.choices)}} {
   if (config.batch_size < 1) {
     throw InvalidInput("batch_size: expected >= 1, got " + std::to_string(config.batch_size));
   }
@@ -55,15 +55,32 @@ ValidThrough TlaLearner::valid_through() const {
           layers.gate ? now : kNever};
 }
 
-void TlaLearner::validate(const StepRecord& r) const {
+void TlaLearner::check_values(const StepRecord& r) const {
   check_vector(r.state, state_dim_, "state");
   check_vector(r.next_state, state_dim_, "next_state");
   check_vector(r.slow_action, action_dim_, "slow_action");
   check_vector(r.action, action_dim_, "action");
   if (r.gate) check_vector(r.fast_action, action_dim_, "fast_action");
   if (!std::isfinite(r.reward)) throw InvalidInput("reward: expected a finite number");
-  sequence_.check(r);
-  if (config_.gate_chooses_repeat) repetitions_.check(r);
+}
+
+void TlaLearner::validate(const StepRecord& r) const {
+  check_values(r);
+  if (r.actor >= streams_.size()) {  // the group's first record starts its stream
+    if (r.step != 0) throw InvalidInput("step: expected 0 for actor group " + std::to_string(r.actor) + "'s first record, got " + std::to_string(r.step));
+    return;
+  }
+  const Stream& in = streams_[r.actor];
+  in.sequence.check(r);
+  if (config_.gate_chooses_repeat) in.repetitions.check(r);
+}
+
+TlaLearner::Stream& TlaLearner::stream(std::uint32_t actor) {
+  while (streams_.size() <= actor) {
+    streams_.push_back(Stream{RecordSequence(), TransitionBuilder(config_.rewards),
+                              RepetitionBuilder(config_.gate.discount, config_.gate.choices)});
+  }
+  return streams_[actor];
 }
 
 std::vector<NamedBuffer> TlaLearner::replay() {
@@ -75,7 +92,9 @@ std::vector<NamedBuffer> TlaLearner::replay() {
 }
 
 void TlaLearner::save(ArchiveWriter& out) const {
-  if (!builder_.idle() || !repetitions_.idle()) {
+  if (streams_.size() > 1) throw InvalidInput("checkpoint: a learner of several actor groups takes none");
+  const Stream& only = streams_.front();
+  if (!only.builder.idle() || !only.repetitions.idle()) {
     throw InvalidInput("checkpoint: the learner is inside an episode (checkpoints fall between episodes)");
   }
   out.tag("tla learner");
@@ -84,7 +103,7 @@ void TlaLearner::save(ArchiveWriter& out) const {
   gate_.save(out);
   for (const Rng* sampler : {&slow_sampler_, &fast_sampler_, &gate_sampler_}) out.string(sampler->state());
   stats_.save(out);
-  sequence_.save(out);
+  only.sequence.save(out);
 }
 
 void TlaLearner::restore(ArchiveReader& in) {
@@ -100,7 +119,7 @@ void TlaLearner::restore(ArchiveReader& in) {
     }
   }
   stats_.restore(in);
-  sequence_.restore(in);
+  streams_.front().sequence.restore(in);
 }
 
 void TlaLearner::observe(const StepRecord& record) {
@@ -110,9 +129,10 @@ void TlaLearner::observe(const StepRecord& record) {
 
 void TlaLearner::store(const StepRecord& record) {
   validate(record);
-  sequence_.accept(record);
+  Stream& in = stream(record.actor);
+  in.sequence.accept(record);
 
-  const BuiltTransitions built = builder_.add(record);
+  const BuiltTransitions built = in.builder.add(record);
   const auto store = [](ReplayBuffer& buffer, const LearningTransition& t) {
     buffer.add(t.state, t.action, t.next_state, t.reward, t.done, t.choice);
   };
@@ -122,7 +142,7 @@ void TlaLearner::store(const StepRecord& record) {
     for (const auto& t : built.slow) store(slow_buffer_, t);
   }
   if (layers.gate && config_.gate_chooses_repeat) {
-    for (const auto& t : repetitions_.add(record)) store(gate_buffer_, t);
+    for (const auto& t : in.repetitions.add(record)) store(gate_buffer_, t);
   } else if (layers.gate) {
     for (const auto& t : built.gate) store(gate_buffer_, t);
   }

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <thread>
+
 #include "tla_core/common/error.h"
 #include "pendulum_records.h"
 #include "tla_core/run/components.h"
@@ -34,6 +37,25 @@ TEST(AsyncLearner, StoresEveryStepAndUpdatesNoFasterThanTheBudgetAllows) {
   EXPECT_EQ(learner->stats().updates, stats.updates);
   EXPECT_EQ(async.latest()->version, stats.updates);  // the last round was published
   EXPECT_EQ(async.latest()->gate.parameters(), learner->gate_network().parameters());
+}
+
+TEST(AsyncLearner, ProgressShowsTheThreadsCountsWhileItRuns) {
+  const auto learner = make_learner(small_config());
+  AsyncLearner async(*learner, UpdateBudget(1.0, 20));
+  for (std::uint64_t t = 0; t < 60; ++t) async.push(record(t), 0);
+  // The thread stores all 60 and then runs the 40 updates the budget allows.
+  AsyncStats seen;
+  for (int i = 0; i < 2000 && (seen.transitions < 60 || seen.updates < 40); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    seen = async.progress();
+  }
+  EXPECT_EQ(seen.transitions, 60u);
+  EXPECT_EQ(seen.updates, 40u);
+  EXPECT_DOUBLE_EQ(seen.update_to_data, 1.0);
+  EXPECT_EQ(seen.lag.count(), 60u);
+  EXPECT_EQ(async.finish().updates, 40u);
+  EXPECT_EQ(async.latest()->stored.fast, learner->stored().fast);
+  EXPECT_GT(async.latest()->stored.fast, 0u);
 }
 
 TEST(AsyncLearner, AStepTheLearnerRejectsStopsTheThreadAndFinishSaysWhy) {

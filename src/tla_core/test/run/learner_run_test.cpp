@@ -193,5 +193,83 @@ TEST(LearnerRun, ARunWithoutARunDirectoryIsRejected) {
   EXPECT_THROW(LearnerRun(small_config(), options(""), told.events(), clock_at_zero), InvalidInput);
 }
 
+// The asynchronous mode, two actor groups: each group's steps are pushed in its own order, one
+// lost on the way drops the rest of its episode, the last training step ends the learner's
+// thread, and the weights sent last are the ones the final evaluation records and the run saves.
+TEST(LearnerRun, AsynchronousGroupsFeedTheThreadAndTheSentWeightsAreTheSaved) {
+  const std::string dir = temp_dir("async");
+  TrainConfig config = small_config();
+  config.sync = false;
+  config.actor_groups = 2;
+  config.steps = 20;
+  config.updates_per_step = 1.0;
+  Told told;
+  LearnerRun run(config, options(dir), told.events(), clock_at_zero);
+  ASSERT_TRUE(run.asynchronous());
+  EXPECT_THROW(run.resume(), InvalidInput);
+  ASSERT_NE(run.weights_to_send(), nullptr);  // the first weights, version 0
+  EXPECT_EQ(run.weights_to_send(), nullptr);  // and once only
+  // Group g's step k: the run's step 2k + g, in 5-step episodes of its own.
+  const auto group_record = [](std::uint32_t g, std::uint64_t k) {
+    StepRecord r = record(k);
+    r.actor = g;
+    r.episode = 2 * (k / 5) + g;
+    r.total_step = 2 * k + g;
+    return r;
+  };
+  int dropped = 0;
+  for (std::uint64_t k = 0; k < 10; ++k) {
+    EXPECT_EQ(run.add_transition(group_record(0, k), 0), Input::kUsed);
+    if (k == 1) continue;  // group 1's step 1 is lost: steps 2-4 of its episode are dropped
+    const Input input = run.add_transition(group_record(1, k), 0);
+    if (k >= 2 && k <= 4) {
+      EXPECT_EQ(input, Input::kDropped) << k;
+      ++dropped;
+    } else {
+      EXPECT_EQ(input, Input::kUsed) << k;
+    }
+  }
+  EXPECT_EQ(dropped, 3);
+  EXPECT_FALSE(run.training_ended());  // 16 of 20 steps are in
+  ASSERT_TRUE(run.async_stats());
+  EXPECT_EQ(run.async_stats()->dropped, 3u);
+  // The final evaluation begins: the training ends, and its weights go out.
+  EpisodeSummary final_episode = episode(100, 20, true);
+  final_episode.deadline_misses = 4;
+  EXPECT_EQ(run.add_episode(final_episode), Input::kUsed);
+  EXPECT_TRUE(run.training_ended());
+  const AsyncStats stats = *run.async_stats();
+  EXPECT_EQ(stats.transitions, 16u);
+  EXPECT_LE(stats.updates, 16u - 10u);
+  EXPECT_EQ(stats.dropped, 3u);
+  EXPECT_EQ(run.add_transition(group_record(0, 10), 0), Input::kDuplicate);  // after the training
+  const std::shared_ptr<const LearnerSnapshot> last = run.weights_to_send();
+  ASSERT_NE(last, nullptr);
+  EXPECT_EQ(last->version, stats.updates);
+  EXPECT_EQ(run.add_episode(episode(102, 20, true)), Input::kUsed);
+  EXPECT_EQ(told.completed, 1);
+  EXPECT_EQ(run.deadline_misses(), 4u);
+  EXPECT_EQ(read_file(dir + "/weights/fast.bin"), read_file(dir + "/checkpoints/step_20/fast.bin"));
+  EXPECT_FALSE(fs::exists(dir + "/resume"));  // no checkpoints
+  fs::remove_all(dir);
+}
+
+TEST(LearnerRun, AnAsynchronousTransitionWithBadValuesIsRejectedAndTheThreadGoesOn) {
+  const std::string dir = temp_dir("async_bad");
+  TrainConfig config = small_config();
+  config.sync = false;
+  Told told;
+  LearnerRun run(config, options(dir), told.events(), clock_at_zero);
+  StepRecord bad = record(0);
+  bad.state = Vector::Zero(7);
+  EXPECT_EQ(run.add_transition(bad, 0), Input::kRejected);
+  ASSERT_FALSE(told.errors.empty());
+  EXPECT_NE(told.errors.back().find("state"), std::string::npos) << told.errors.back();
+  for (std::uint64_t t = 0; t < 20; ++t) EXPECT_EQ(run.add_transition(record(t), 0), Input::kUsed);
+  EXPECT_TRUE(run.training_ended());
+  EXPECT_EQ(run.async_stats()->transitions, 20u);
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace tla

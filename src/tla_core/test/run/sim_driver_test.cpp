@@ -4,6 +4,7 @@
 
 #include <limits>
 #include <optional>
+#include <tuple>
 
 #include "tla_core/common/archive.h"
 #include "tla_core/common/error.h"
@@ -227,6 +228,67 @@ TEST(SimDriver, SavesOnlyAtATrainingEpisodesStart) {
   std::vector<SimEvent> events = driver.start();  // an evaluation episode first
   ArchiveWriter out;
   EXPECT_THROW(driver.save(out), InvalidInput);
+}
+
+}  // namespace tla
+
+namespace tla {
+
+// Two actor groups count the run's steps and episodes between them; only group 0 evaluates.
+TEST(SimDriver, ActorGroupsShareTheRunsCountsAndOnlyTheFirstEvaluates) {
+  const auto run_group = [](std::uint32_t group) {
+    SimConfig c;
+    c.seed = 3;
+    c.total_steps = 450;
+    c.start_steps = 100;
+    c.eval_frequency = 200;
+    c.eval_episodes = 1;
+    c.actor_group = group;
+    c.actor_groups = 2;
+    SimDriver sim(std::make_unique<Pendulum>(), std::make_unique<Pendulum>(), c);
+    std::vector<SimEvent> events = sim.start();
+    std::vector<std::uint64_t> steps, episodes, eval_steps;
+    while (!sim.finished()) {
+      const Observation* o = last_actable(events);
+      if (o == nullptr) {
+        ADD_FAILURE() << "no observation to act on";
+        break;
+      }
+      if (o->mode != ActMode::kEval) {
+        steps.push_back(o->total_steps);
+        EXPECT_EQ(o->mode, o->total_steps < 100 ? ActMode::kWarmup : ActMode::kExplore);
+      }
+      events = sim.on_action(action_for(*o));
+      for (const auto& e : events) {
+        if (const auto* s = std::get_if<EpisodeSummary>(&e)) {
+          episodes.push_back(s->episode);
+          if (s->evaluation) eval_steps.push_back(s->total_steps);
+        }
+      }
+    }
+    return std::make_tuple(steps, episodes, eval_steps);
+  };
+  const auto [steps0, episodes0, evals0] = run_group(0);
+  const auto [steps1, episodes1, evals1] = run_group(1);
+  ASSERT_EQ(steps0.size(), 225u);
+  ASSERT_EQ(steps1.size(), 225u);
+  for (std::size_t i = 0; i < steps0.size(); ++i) {
+    EXPECT_EQ(steps0[i], 2 * i);
+    EXPECT_EQ(steps1[i], 2 * i + 1);
+  }
+  for (const std::uint64_t e : episodes0) EXPECT_EQ(e % 2, 0u);
+  for (const std::uint64_t e : episodes1) EXPECT_EQ(e % 2, 1u);
+  // At the start, when the count passes 200 and 400, and at the end.
+  EXPECT_EQ(evals0, (std::vector<std::uint64_t>{0, 200, 400, 450}));
+  EXPECT_TRUE(evals1.empty());
+  EXPECT_EQ(episodes1.size(), 1u);  // its 225 steps: one whole episode, and one it stops in
+}
+
+TEST(SimDriver, RejectsAnActorGroupOutsideTheRun) {
+  SimConfig c;
+  c.actor_group = 2;
+  c.actor_groups = 2;
+  EXPECT_THROW(SimDriver(std::make_unique<Pendulum>(), std::make_unique<Pendulum>(), c), InvalidInput);
 }
 
 }  // namespace tla

@@ -105,4 +105,28 @@ TEST(TrainConfig, NamedArgumentsOverrideTheFileAndOverridesThem) {
   EXPECT_EQ(resolve_run_config(file, arguments).steps, 900u);
 }
 
+TEST(TrainConfig, AJoiningActorGroupTakesTheLearnersConfigWithItsIndexAndSeed) {
+  const TrainConfig learner = resolve_config("", {"env=Pendulum-v1", "seed=7", "sync=false", "actor_groups=3",
+                                                  "time_scale=10", "batch_size=32"});
+  const TrainConfig group = group_config(learner.to_yaml(), 2);
+  EXPECT_EQ(group.actor_group, 2);
+  EXPECT_EQ(group.seed, 9u);
+  EXPECT_EQ(group.batch_size, 32);
+  EXPECT_EQ(group.time_scale, 10.0);
+  EXPECT_THROW(group_config(learner.to_yaml(), 3), InvalidInput);  // outside actor_groups
+  const TrainConfig sync_run = resolve_config("", {"env=Pendulum-v1"});
+  try {
+    group_config(sync_run.to_yaml(), 0);
+    ADD_FAILURE() << "a sync run was joined";
+  } catch (const InvalidInput& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("sync:", 0), 0u) << e.what();
+  }
+}
+
+TEST(TrainConfig, SeveralActorGroupsRunAsynchronouslyOnly) {
+  EXPECT_THROW(resolve_config("", {"actor_groups=2"}), InvalidInput);
+  EXPECT_THROW(resolve_config("", {"sync=false", "actor_groups=0"}), InvalidInput);
+  EXPECT_EQ(resolve_config("", {"sync=false", "actor_groups=2", "actor_group=1"}).actor_group, 1);
+}
+
 }  // namespace tla

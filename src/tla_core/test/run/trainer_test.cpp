@@ -133,11 +133,11 @@ namespace {
 TEST(TrainerAsync, EveryStepIsStoredTheLearnerKeepsItsBudgetAndTheSavedWeightsAreTheEvaluated) {
   const std::string dir = (std::filesystem::temp_directory_path() / "tla_trainer_async").string();
   std::filesystem::remove_all(dir);
-  Trainer trainer(small_config(3), dir);
-  AsyncOptions options;
-  options.updates_per_step = 2.0;
-  options.time_scale = 100.0;  // Pendulum's 20 Hz at 2 kHz
-  trainer.set_async(options);
+  TrainConfig config = small_config(3);
+  config.sync = false;
+  config.updates_per_step = 2.0;
+  config.time_scale = 100.0;  // Pendulum's 20 Hz at 2 kHz
+  Trainer trainer(config, dir);
   std::vector<std::string> lines;
   const TrainResult result = trainer.run([&](const std::string& line) { lines.push_back(line); });
   ASSERT_TRUE(result.async);
@@ -156,25 +156,30 @@ TEST(TrainerAsync, EveryStepIsStoredTheLearnerKeepsItsBudgetAndTheSavedWeightsAr
 }
 
 TEST(TrainerAsync, BadOptionsAndTheTabularAgentsAreRejectedByName) {
-  const auto rejects = [](TrainConfig config, AsyncOptions options, const std::string& field) {
-    Trainer trainer(config, "");
+  const auto rejects = [](const std::vector<std::string>& overrides, const std::string& field) {
+    std::vector<std::string> all = {"steps=100", "sync=false"};
+    all.insert(all.end(), overrides.begin(), overrides.end());
     try {
-      trainer.set_async(options);
+      resolve_config("", all);
       ADD_FAILURE() << "accepted; expected an error naming " << field;
     } catch (const InvalidInput& e) {
       EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
     }
   };
-  AsyncOptions zero_ratio;
-  zero_ratio.updates_per_step = 0.0;
-  rejects(small_config(0), zero_ratio, "updates_per_step");
-  AsyncOptions zero_scale;
-  zero_scale.time_scale = 0.0;
-  rejects(small_config(0), zero_scale, "time_scale");
-  AsyncOptions negative_rate;
-  negative_rate.control_rate = -5.0;
-  rejects(small_config(0), negative_rate, "control_rate");
-  rejects(resolve_config("", {"env=Gridworld-Straight", "algo=q", "steps=100"}), AsyncOptions{}, "tabular");
+  rejects({"updates_per_step=0"}, "updates_per_step");
+  rejects({"updates_per_step=nan"}, "updates_per_step");
+  rejects({"time_scale=0"}, "time_scale");
+  rejects({"control_rate=-5"}, "control_rate");
+  rejects({"env=Gridworld-Straight", "algo=q"}, "tabular");
+}
+
+TEST(TrainerAsync, AnAsynchronousRunDoesNotResume) {
+  TrainConfig config = small_config(0);
+  config.sync = false;
+  const std::string dir = (std::filesystem::temp_directory_path() / "tla_trainer_async_resume").string();
+  Trainer trainer(config, dir);
+  EXPECT_THROW(trainer.resume([](const std::string&) {}), InvalidInput);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

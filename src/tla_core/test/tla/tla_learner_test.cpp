@@ -4,6 +4,7 @@
 
 #include <limits>
 
+#include "tla_core/common/archive.h"
 #include "tla_core/common/error.h"
 
 namespace tla {
@@ -130,6 +131,42 @@ TEST(TlaLearner, ObserveIsStoreThenOneUpdateFromStartStepsOn) {
   EXPECT_EQ(halves.slow_actor().parameters(), whole.slow_actor().parameters());
   EXPECT_EQ(halves.fast_actor().parameters(), whole.fast_actor().parameters());
   EXPECT_EQ(halves.gate_network().parameters(), whole.gate_network().parameters());
+}
+
+// Several actor groups feed one learner: each group's records keep their own order and windows,
+// however they interleave; one group's order is still checked.
+TEST(TlaLearner, InterleavedActorGroupsBuildTheWindowsEachAlone) {
+  TlaLearner apart(3, 1, 2.0f, small_config(), 0);
+  TlaLearner interleaved(3, 1, 2.0f, small_config(), 0);
+  std::vector<StepRecord> first, second;
+  for (int t = 0; t < 6; ++t) {
+    first.push_back(record(t, t, 0));
+    StepRecord r = record(t, t, 1);
+    r.reward = -2.0;
+    r.actor = 1;
+    second.push_back(r);
+  }
+  for (const auto& r : first) apart.store(r);
+  for (const auto& r : second) apart.store(r);
+  for (int t = 0; t < 6; ++t) {
+    interleaved.store(first[t]);
+    interleaved.store(second[t]);
+  }
+  EXPECT_EQ(interleaved.stats().transitions, 12u);
+  EXPECT_EQ(interleaved.slow_buffer().size(), apart.slow_buffer().size());
+  EXPECT_EQ(interleaved.gate_buffer().size(), apart.gate_buffer().size());
+  EXPECT_EQ(interleaved.fast_buffer().size(), 12u);
+  EXPECT_GT(interleaved.slow_buffer().size(), 0u);
+  // A group's record out of its order is still rejected.
+  StepRecord skipped = record(8, 8, 1);
+  skipped.actor = 1;
+  EXPECT_THROW(interleaved.store(skipped), InvalidInput);
+  StepRecord new_group = record(9, 3, 7);
+  new_group.actor = 2;
+  EXPECT_THROW(interleaved.store(new_group), InvalidInput);
+  // A learner of several groups takes no checkpoint.
+  ArchiveWriter out;
+  EXPECT_THROW(interleaved.save(out), InvalidInput);
 }
 
 TEST(TlaLearner, RejectsABadBatchSize) {

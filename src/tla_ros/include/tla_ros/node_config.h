@@ -23,8 +23,13 @@ struct NodeConfig {
   std::string run_dir;
 };
 
-// Throws tla::InvalidInput naming the bad parameter.
+// The group's config: from its parameters (config_file, env, algo, seed, steps,
+// config_overrides, mode and the asynchronous mode's keys), or, with config_from (join.launch),
+// the learner's resolved config in that parameter, for group actor_group. Throws
+// tla::InvalidInput naming the bad parameter.
 NodeConfig load_node_config(const ros::NodeHandle& nh);
+// The config from the group's parameters alone.
+tla::TrainConfig resolved_config(const ros::NodeHandle& nh);
 
 // Networks with the shapes the learner publishes (for shape checks and MAC counts).
 tla::Mlp actor_shape(const NodeConfig& config);

@@ -9,6 +9,10 @@
 // and sends the sim back to it (/tla/sim/resume) in a new generation. With weights_dir it
 // evaluates a run directory's weights instead of learning. The run itself is
 // tla_core/run/learner_run.h; this node converts its messages.
+// In the asynchronous mode (sync=false) its updates run on a thread of their own, the newest
+// weights go out at most weights_rate times a second, and with actor_groups > 1 it takes the
+// transitions and episodes of every group (the namespaces in ~actor_namespaces, by default
+// /actor_0 ... /actor_{N-1}); only the first group evaluates.
 #include <tla_msgs/EpisodeStats.h>
 #include <tla_msgs/LearnerStatus.h>
 #include <tla_msgs/Observation.h>
@@ -17,7 +21,10 @@
 
 #include <memory>
 #include <optional>
+#include <string>
+#include <vector>
 
+#include "tla_core/common/error.h"
 #include "tla_core/run/crash_point.h"
 #include "tla_core/run/learner_run.h"
 #include "tla_ros/conversions.h"
@@ -51,18 +58,27 @@ class LearnerNode {
     bool resume = false;
     nh.param("resume", resume, false);
     run_.emplace(config_.train, options, events(), [] { return ros::SteadyTime::now().toSec(); });
+    // What actor groups joining from other hosts take (join.launch).
+    nh.setParam("resolved_config", config_.train.to_yaml());
     weights_.emplace(nh, generation_);
     status_pub_ = nh.advertise<tla_msgs::LearnerStatus>("learner/status", kControlQueue);
     if (run_->complete()) {
       ROS_INFO("learner: the run in %s is complete; nothing to do", config_.run_dir.c_str());
+    } else if (run_->asynchronous()) {
+      subscribe_actor_groups(nh, private_nh);
+      double weights_rate = 50.0;
+      private_nh.param("weights_rate", weights_rate, weights_rate);
+      if (!(weights_rate > 0.0)) throw tla::InvalidInput("~weights_rate: expected a rate > 0 in Hz");
+      if (resume || incarnation > 0) run_->resume();  // says why it cannot
+      send_newest();
+      weights_timer_ = nh.createWallTimer(ros::WallDuration(1.0 / weights_rate), [this](const ros::WallTimerEvent&) { send_newest(); });
     } else if (run_->learning()) {
       resume_pub_ = nh.advertise<tla_msgs::SimState>("sim/resume", kLatestOnlyQueue, true);
       if (resume || incarnation > 0) send_sim_back(run_->resume());
       send({true, true, true}, true);
       // Queue without limit: in sync mode a dropped transition, or an observation the learner
       // must send weights for, would stall the graph.
-      transition_sub_ = nh.subscribe("transition", kEveryMessageQueue, &LearnerNode::on_transition, this,
-                                     ros::TransportHints().tcpNoDelay());
+      transition_subs_.push_back(subscribe_transitions(nh, "transition", 0));
       observation_sub_ = nh.subscribe("observation", kEveryMessageQueue, &LearnerNode::on_observation, this,
                                       ros::TransportHints().tcpNoDelay());
       // Unbounded too: the training waits for the sim's part of a checkpoint, and a flood of
@@ -72,7 +88,9 @@ class LearnerNode {
       send({true, true, true}, true);
       ROS_INFO("learner: evaluating the weights in %s", options.weights_dir.c_str());
     }
-    episode_sub_ = nh.subscribe("episode", kPerStepSubscriberQueue, &LearnerNode::on_episode, this);
+    if (episode_subs_.empty()) {
+      episode_subs_.push_back(nh.subscribe("episode", kPerStepSubscriberQueue, &LearnerNode::on_episode, this));
+    }
     status_timer_ = nh.createWallTimer(ros::WallDuration(1.0), &LearnerNode::on_status_timer, this);
     ready_ = ReadyAnnouncement(nh, private_nh);
     ROS_INFO("learner: %s, batch %d, start learning after %lu steps, run dir %s", config_.train.env.c_str(),
@@ -92,6 +110,43 @@ class LearnerNode {
     };
     events.completed = [this] { end_run_soon(); };
     return events;
+  }
+
+  // The asynchronous mode's inputs: each actor group's transitions (with its index) and episodes.
+  void subscribe_actor_groups(ros::NodeHandle& nh, ros::NodeHandle& private_nh) {
+    std::vector<std::string> groups;
+    if (config_.train.actor_groups > 1) {
+      for (int i = 0; i < config_.train.actor_groups; ++i) groups.push_back("/actor_" + std::to_string(i));
+    } else {
+      groups.push_back("");  // the learner's own namespace
+    }
+    private_nh.param("actor_namespaces", groups, groups);
+    if (static_cast<int>(groups.size()) != config_.train.actor_groups) {
+      throw tla::InvalidInput("~actor_namespaces: expected " + std::to_string(config_.train.actor_groups) +
+                              " namespaces (actor_groups), got " + std::to_string(groups.size()));
+    }
+    for (std::size_t i = 0; i < groups.size(); ++i) {
+      const std::string prefix = groups[i].empty() ? "" : groups[i] + "/";
+      const auto group = static_cast<std::uint32_t>(i);
+      transition_subs_.push_back(subscribe_transitions(nh, prefix + "transition", group));
+      episode_subs_.push_back(nh.subscribe(prefix + "episode", kPerStepSubscriberQueue, &LearnerNode::on_episode, this));
+    }
+  }
+
+  // A group's transitions, with the publisher's name (the event's) for the owner check.
+  ros::Subscriber subscribe_transitions(ros::NodeHandle& nh, const std::string& topic, std::uint32_t group) {
+    using Event = const ros::MessageEvent<const tla_msgs::Transition>&;
+    const boost::function<void(Event)> callback = [this, group](Event event) { on_transition(event, group); };
+    return nh.subscribe<tla_msgs::Transition, Event>(topic, kEveryMessageQueue, callback, ros::VoidConstPtr(),
+                                                     ros::TransportHints().tcpNoDelay());
+  }
+
+  // The asynchronous mode: the newest weights, once each version.
+  void send_newest() {
+    const std::shared_ptr<const tla::LearnerSnapshot> newest = run_->weights_to_send();
+    if (!newest) return;
+    const std::uint64_t v = newest->version;
+    weights_->publish({newest->slow, newest->fast, newest->gate, v, {v, v, v}}, {true, true, true}, true);
   }
 
   void send_sim_back(const tla::LearnerRun::SimResume& point) {
@@ -116,7 +171,7 @@ class LearnerNode {
     if (input == tla::Input::kRejected) health_.count_malformed();
   }
 
-  void on_transition(const ros::MessageEvent<const tla_msgs::Transition>& event) {
+  void on_transition(const ros::MessageEvent<const tla_msgs::Transition>& event, std::uint32_t group) {
     if (!health_.from_owner(event, Owner::kSwitch, "transition")) return;
     const tla_msgs::Transition& msg = *event.getMessage();
     if (msg.generation != generation_) return health_.count_duplicate();  // of the run before a rewind
@@ -129,7 +184,11 @@ class LearnerNode {
                 static_cast<unsigned long>(msg.episode), msg.step, static_cast<unsigned long>(msg.total_step), e.what());
       return;
     }
+    record.actor = group;
+    const bool training = run_->asynchronous() && !run_->training_ended();
     count(run_->add_transition(record, msg.gate_version));
+    // The last training step: its weights are the final evaluation's, and go out now.
+    if (training && run_->training_ended()) send_newest();
   }
 
   void on_sim_part(const ros::MessageEvent<const tla_msgs::SimState>& event) {
@@ -156,6 +215,7 @@ class LearnerNode {
     const tla_msgs::EpisodeStats& msg = *event.getMessage();
     if (msg.generation != generation_) return health_.count_duplicate();
     count(run_->add_episode(from_msg(msg)));
+    if (run_->asynchronous()) send_newest();  // the final evaluation ends the training
   }
 
   void end_run_soon() {
@@ -187,9 +247,10 @@ class LearnerNode {
   std::optional<tla::LearnerRun> run_;
   std::optional<WeightsPublisher> weights_;
   ros::Publisher status_pub_, resume_pub_;
-  ros::Subscriber transition_sub_, observation_sub_, sim_part_sub_, episode_sub_;
+  ros::Subscriber observation_sub_, sim_part_sub_;
+  std::vector<ros::Subscriber> transition_subs_, episode_subs_;  // one per actor group
   ReadyAnnouncement ready_;
-  ros::WallTimer status_timer_, shutdown_timer_;
+  ros::WallTimer status_timer_, shutdown_timer_, weights_timer_;
   ros::NodeHandle nh_;
   bool in_manager_ = false;  // loaded as a nodelet (the process is the manager's)
   struct StatusSample {

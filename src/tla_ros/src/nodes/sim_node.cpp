@@ -6,6 +6,10 @@
 // At each checkpoint it sends its state to the learner (/tla/sim/checkpoint); the learner's
 // /tla/sim/resume sends it back to a checkpoint (or the start) in a new generation. As a node
 // process it ends the launch (it is required) once the learner reports the run complete.
+// In the asynchronous mode (sync=false) it steps on a wall timer at control_rate × time_scale
+// instead (tla_core/run/clocked_sim.h): a step whose action has not come by its tick applies
+// the held action, says so in the next observation's held_action and counts a deadline miss
+// in /tla/episode; it takes no checkpoints and sends nothing again.
 #include <rosgraph_msgs/Clock.h>
 #include <std_msgs/String.h>
 #include <tla_msgs/Action.h>
@@ -23,8 +27,10 @@
 #include <vector>
 
 #include "tla_core/common/archive.h"
+#include "tla_core/common/error.h"
 #include "tla_core/run/components.h"
 #include "tla_core/run/checkpoint_schedule.h"
+#include "tla_core/run/clocked_sim.h"
 #include "tla_core/run/sim_driver.h"
 #include "tla_ros/conversions.h"
 #include "tla_ros/launch_end.h"
@@ -38,9 +44,12 @@ class SimNode {
  public:
   SimNode(ros::NodeHandle& nh, ros::NodeHandle& private_nh)
       : config_(load_node_config(nh)), health_(nh, "sim"), schedule_(config_.train.checkpoint_period()) {
-    in_manager_ = ros::this_node::getName() != private_nh.getNamespace();
+    // Who ends the launch when the run is complete: a sim in its own process; in a manager, the
+    // learner beside it, unless it is elsewhere (~ends_launch, join.launch).
+    private_nh.param("ends_launch", ends_launch_, ros::this_node::getName() == private_nh.getNamespace());
     driver_ = tla::make_sim_driver(config_.train);
     dt_ = driver_->train_env().dt();
+    if (!config_.train.sync) clocked_.emplace(*driver_);
     std::string ready_nodes = "slow_policy fast_policy switch learner";
     nh.param("ready_nodes", ready_nodes, ready_nodes);
     std::istringstream names(ready_nodes);
@@ -56,9 +65,18 @@ class SimNode {
     status_sub_ = nh.subscribe("learner/status", kControlQueue, &SimNode::on_learner_status, this);
     nh_ = nh;
     nh.setParam("resolved_config", config_.train.to_yaml());
+    if (clocked_ && wait_for_resume_) {
+      throw tla::InvalidInput("resume: the asynchronous mode takes no checkpoints; expected sync=true");
+    }
     ROS_INFO("sim: %s, %lu training steps, seed %lu, %s mode%s", config_.train.env.c_str(),
              static_cast<unsigned long>(config_.train.steps), static_cast<unsigned long>(config_.train.seed),
              config_.train.sync ? "sync" : "async", wait_for_resume_ ? ", resuming" : "");
+    if (clocked_) {
+      const double rate = config_.train.steps_per_second(dt_);
+      ROS_INFO("sim: async: a step every %.2f ms of wall time (%.1f Hz of env time x %.2f); actor group %d of %d",
+               1e3 / (rate * config_.train.time_scale), rate, config_.train.time_scale, config_.train.actor_group,
+               config_.train.actor_groups);
+    }
     start_timer_ = nh.createWallTimer(ros::WallDuration(0.05), &SimNode::try_start, this);
   }
 
@@ -85,6 +103,31 @@ class SimNode {
       ROS_INFO("sim: graph connected, starting");
       publish(driver_->start());
     }
+    if (clocked_) {
+      const double period = 1.0 / (config_.train.steps_per_second(dt_) * config_.train.time_scale);
+      tick_timer_ = nh_.createWallTimer(ros::WallDuration(period), &SimNode::on_tick, this);
+    }
+  }
+
+  // The asynchronous mode's step, at every tick.
+  void on_tick(const ros::WallTimerEvent&) {
+    tla::ClockedSim::Tick tick;
+    try {
+      tick = clocked_->tick();
+    } catch (const std::exception& e) {
+      // The held action is one the env took already: this is not the input's fault.
+      ROS_ERROR_THROTTLE(1.0, "sim: the step at the tick failed: %s", e.what());
+      return;
+    }
+    if (tick.events.empty()) return;
+    ++env_steps_;
+    if (driver_->finished()) {
+      tick_timer_.stop();
+      ROS_INFO("sim: %lu deadline misses, %lu late actions", static_cast<unsigned long>(clocked_->deadline_misses()),
+               static_cast<unsigned long>(clocked_->late_actions()));
+      say_finished();
+    }
+    publish(tick.events, tick.held_action);
   }
 
   void on_ready(const std_msgs::String::ConstPtr& msg) { waiting_for_.erase(msg->data); }
@@ -93,6 +136,11 @@ class SimNode {
   // rewind after the learner restarted (a newer generation).
   void on_resume(const ros::MessageEvent<const tla_msgs::SimState>& event) {
     if (!health_.from_owner(event, Owner::kLearner, "sim/resume")) return;
+    if (clocked_) {
+      health_.count_malformed();
+      ROS_ERROR("sim: ignored a resume point: the asynchronous mode does not go back to checkpoints");
+      return;
+    }
     const tla_msgs::SimState& msg = *event.getMessage();
     if (msg.generation <= generation_ && (started_ || resume_)) {
       health_.count_duplicate();
@@ -104,7 +152,7 @@ class SimNode {
 
   void on_learner_status(const ros::MessageEvent<const tla_msgs::LearnerStatus>& event) {
     if (!health_.from_owner(event, Owner::kLearner, "learner/status")) return;
-    if (!event.getMessage()->run_complete || in_manager_ || end_timer_.isValid()) return;
+    if (!event.getMessage()->run_complete || !ends_launch_ || end_timer_.isValid()) return;
     health_.stop_waiting();
     ROS_DEBUG("sim: the learner reports the run complete; ending the launch");
     // A moment later: the recorder and other listeners still take the last messages.
@@ -161,34 +209,53 @@ class SimNode {
       reject(e);
       return;
     }
+    if (clocked_) {
+      try {
+        clocked_->offer(action);  // an action after its deadline is counted, and dropped
+      } catch (const std::exception& e) {
+        reject(e);
+      }
+      return;
+    }
     if (last_stepped_ && last_stepped_->first == msg.episode && last_stepped_->second == msg.step) {
       health_.count_duplicate();  // the answer to an observation sent again
       return;
     }
+    std::vector<tla::SimEvent> events;
     try {
-      publish(driver_->on_action(action));
+      events = driver_->on_action(action);
     } catch (const std::exception& e) {
       reject(e);
       return;
     }
     last_stepped_ = std::make_pair(before.episode, static_cast<std::uint32_t>(before.step));
     ++env_steps_;
-    if (driver_->finished()) {
-      health_.stop_waiting();
-      const double wall = (ros::WallTime::now() - started_at_).toSec();
-      // The graph's speed, evaluation episodes included (scripts/graph_benchmark reads this line).
-      ROS_INFO("sim: run finished after %lu training steps; %lu env steps in %.3f s (%.1f env steps/s)",
-               static_cast<unsigned long>(driver_->total_steps()), static_cast<unsigned long>(env_steps_), wall,
-               static_cast<double>(env_steps_) / std::max(wall, 1e-9));
-    }
+    // Said before the last episode goes out: the learner's final table, which that episode
+    // brings, is the run's last line.
+    if (driver_->finished()) say_finished();
+    publish(events);
   }
 
-  void publish(const std::vector<tla::SimEvent>& events) {
+  void say_finished() {
+    health_.stop_waiting();
+    const double wall = (ros::WallTime::now() - started_at_).toSec();
+    // The graph's speed, evaluation episodes included (scripts/graph_benchmark reads this line).
+    ROS_INFO("sim: run finished after %lu training steps; %lu env steps in %.3f s (%.1f env steps/s)",
+             static_cast<unsigned long>(driver_->total_steps()), static_cast<unsigned long>(env_steps_), wall,
+             static_cast<double>(env_steps_) / std::max(wall, 1e-9));
+  }
+
+  // held: the action the sim applied at the step these events follow, when the switch's missed
+  // its deadline (the asynchronous mode); the step's observation says so.
+  void publish(const std::vector<tla::SimEvent>& events, const tla::Vector& held = tla::Vector()) {
+    bool first_observation = true;
     for (const auto& event : events) {
       if (const auto* obs = std::get_if<tla::Observation>(&event)) {
-        if (schedule_.due(*obs)) send_checkpoint(*obs);
+        if (!clocked_ && schedule_.due(*obs)) send_checkpoint(*obs);
         tla_msgs::Observation msg = to_msg(*obs);
         msg.generation = generation_;
+        if (first_observation) msg.held_action = to_floats(held);
+        first_observation = false;
         if (obs->act) last_observation_ = msg;
         publish_shared(observation_pub_, msg);
       } else {
@@ -201,7 +268,7 @@ class SimNode {
     rosgraph_msgs::Clock clock;
     clock.clock.fromSec(static_cast<double>(driver_->total_steps()) * dt_);
     publish_shared(clock_pub_, clock);
-    if (!driver_->finished()) {
+    if (!clocked_ && !driver_->finished()) {
       const tla::Observation& waiting = driver_->current();
       health_.wait_for("the action of episode " + std::to_string(waiting.episode) + " step " +
                            std::to_string(waiting.step),
@@ -245,6 +312,8 @@ class SimNode {
   NodeHealth health_;
   tla::CheckpointSchedule schedule_;
   std::unique_ptr<tla::SimDriver> driver_;
+  std::optional<tla::ClockedSim> clocked_;  // the asynchronous mode's, over driver_
+  ros::WallTimer tick_timer_;
   double dt_ = 0.0;
   bool started_ = false;
   bool wait_for_resume_ = false;
@@ -262,7 +331,7 @@ class SimNode {
   ros::Publisher observation_pub_, episode_pub_, checkpoint_pub_, clock_pub_;
   ros::Subscriber action_sub_, resume_sub_, status_sub_;
   ros::NodeHandle nh_;
-  bool in_manager_ = false;  // loaded as a nodelet: the learner ends the launch
+  bool ends_launch_ = false;  // once the learner reports the run complete
   ros::WallTimer end_timer_;
   ros::Subscriber ready_sub_;
   std::set<std::string> waiting_for_;  // nodes of ready_nodes not announced yet

@@ -6,6 +6,9 @@
 // then chooses how many steps to hold it. When the post-step observation arrives it publishes
 // the step's /tla/transition for the learner. An observation it has answered already (the sim
 // sends it again after a stall) gets the same gate state, action and transition again.
+// In the asynchronous mode the sim applies the held action to a step whose action missed its
+// deadline (the next observation's held_action): the switch ends that step with it (a window
+// not begun yet begins holding it, closed), and the step's transition carries it as executed.
 #include <tla_msgs/Action.h>
 #include <tla_msgs/GateState.h>
 #include <tla_msgs/Observation.h>
@@ -104,7 +107,20 @@ class SwitchNode {
       return;
     }
     tla::Observation& obs = *accepted;
+    tla::Vector held;
+    if (!msg.held_action.empty()) {
+      try {
+        held = checked_vector(msg.held_action, config_.action_dim, "held_action");
+      } catch (const std::exception& e) {
+        health_.count_malformed();
+        ROS_ERROR("switch: rejected observation (episode %lu step %u): %s", static_cast<unsigned long>(msg.episode),
+                  msg.step, e.what());
+        return;
+      }
+      if (current_ && current_->episode == obs.episode && current_->step + 1 == obs.step) end_with_held(held);
+    }
     if (auto record = switch_.complete(obs)) {
+      if (held.size() > 0) record->action = held;
       tla_msgs::Transition transition = to_msg(*record);
       transition.gate_version = weights_.version();
       transition.generation = generation_.current();
@@ -114,7 +130,30 @@ class SwitchNode {
     if (!obs.act) return;
     current_ = std::move(obs);
     gate_published_ = false;
+    window_begun_ = false;
     advance();
+  }
+
+  // The sim applied the held action at the current step (its deadline passed first): the step
+  // ends with it, and what comes late for it is left to expire.
+  void end_with_held(const tla::Vector& held) {
+    const tla::Observation& obs = *current_;
+    const StepKey key{obs.episode, static_cast<std::uint32_t>(obs.step)};
+    if (switch_.window_due(obs) && !window_begun_) {
+      if (repeats_) {
+        switch_.begin_window(obs, held, false, 1);
+      } else {
+        switch_.begin_window(obs, held, false);
+      }
+    }
+    if (!switch_.has_window(obs)) {
+      current_.reset();
+      return;
+    }
+    const tla::ExecutedAction executed = switch_.execute(obs, switch_.fast_active(obs) ? &held : nullptr);
+    executed_ = Executed{key, last_gate_, to_msg(executed, weights_.version())};
+    health_.stop_waiting();
+    current_.reset();
   }
 
   // A repeat of the observation handled last: the same answers again (the transition it
@@ -174,6 +213,7 @@ class SwitchNode {
           return;
         }
         choice = window_rule_.begin(switch_, *gate_policy_, weights_.network(), obs, *held);
+        window_begun_ = true;
         forget_held_action(key);
       } else if (!switch_.has_window(obs)) {
         ROS_ERROR_THROTTLE(1.0, "switch: episode %lu step %u has no slow window (missed window start); skipping",
@@ -250,6 +290,7 @@ class SwitchNode {
         return;
       }
       window_rule_.begin(switch_, *gate_policy_, weights_.network(), obs, *held);
+      window_begun_ = true;
       forget_held_action(key);
     }
     publish_action(key, switch_.execute(obs, nullptr));
@@ -284,6 +325,7 @@ class SwitchNode {
   Generation generation_;
   std::optional<tla::Observation> current_;
   bool gate_published_ = false;
+  bool window_begun_ = false;  // at the current step
   tla_msgs::GateState last_gate_;  // the current step's, once published
   // The answers to the last step executed and the last transition sent, for a repeat.
   struct Executed {

@@ -53,6 +53,9 @@ struct StepRecord {
   Vector next_state;
   bool terminal = false;
   bool truncated = false;
+  // The actor group whose step sequence it belongs to (several feed one learner in the
+  // asynchronous mode); each group's records arrive in step order.
+  std::uint32_t actor = 0;
 };
 
 }  // namespace tla

@@ -23,6 +23,7 @@ struct EpisodeSummary {
   std::uint64_t macs = 0;
   bool terminal = false;
   bool truncated = false;
+  int deadline_misses = 0;  // the asynchronous mode's: steps the sim applied the held action
 };
 
 class EpisodeMetrics {

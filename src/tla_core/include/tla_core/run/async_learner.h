@@ -30,6 +30,7 @@ struct LearnerSnapshot {
   Mlp gate;
   std::uint64_t version = 0;
   LearnerStats stats;
+  StoredTransitions stored;
 };
 
 struct AsyncStats {
@@ -51,6 +52,8 @@ class AsyncLearner {
   void push(const StepRecord& record, std::uint64_t behaviour_version);
   // The newest networks published (the learner's at the start, before any update).
   std::shared_ptr<const LearnerSnapshot> latest() const;
+  // The counts, ratio and lag as of the thread's last round (dropped: 0 until finish()).
+  AsyncStats progress() const;
   // Whether the thread stopped on an error (finish() rethrows it): the actor should stop pushing.
   bool failed() const { return failed_.load(); }
   // Stores everything pushed, stops and joins the thread. Rethrows what the thread threw.
@@ -63,6 +66,7 @@ class AsyncLearner {
   };
   void loop();
   void publish();
+  void update_progress();
   void stop();
 
   Learner& learner_;
@@ -73,6 +77,7 @@ class AsyncLearner {
   bool stopping_ = false;       // guarded by mutex_
   std::uint64_t pushed_count_ = 0;  // guarded by mutex_
   std::shared_ptr<const LearnerSnapshot> latest_;  // guarded by mutex_
+  AsyncStats progress_;                            // guarded by mutex_
   AsyncStats stats_;            // the thread's until it is joined
   std::exception_ptr failure_;  // the thread's until it is joined
   std::atomic<bool> failed_{false};

@@ -4,6 +4,14 @@
 // each, and which networks each observation wants (sync/handshake.h). The node converts
 // messages, calls in, and publishes what it is told to. With a weights directory it evaluates
 // saved weights instead of learning, and writes nothing of the training run's files.
+//
+// In the asynchronous mode (config sync=false) the learner runs on its own thread
+// (run/async_learner.h): transitions of any number of actor groups are pushed to it in each
+// group's order (one that does not follow its group's last is dropped, and the group's records
+// with it until its next episode starts), the node sends the newest weights whenever
+// weights_to_send() has them, and no checkpoints are taken. Once every training step is in (or
+// the final evaluation is), the thread stops and its last weights are sent: the ones the final
+// evaluation acts with and the run saves.
 #pragma once
 
 #include <cstdint>
@@ -14,20 +22,24 @@
 #include <set>
 #include <string>
 #include <tuple>
+#include <vector>
 
 #include "tla_core/common/observation.h"
 #include "tla_core/run/checkpoint_assembly.h"
 #include "tla_core/run/crash_point.h"
+#include "tla_core/run/async_learner.h"
 #include "tla_core/run/progress_line.h"
 #include "tla_core/run/run_journal.h"
 #include "tla_core/run/train_config.h"
 #include "tla_core/sync/handshake.h"
+#include "tla_core/tla/record_sequence.h"
 #include "tla_core/tla/learner.h"
 
 namespace tla {
 
 // What became of an input.
-enum class Input { kUsed, kDuplicate, kRejected };
+// kDropped: the asynchronous mode's, a transition that does not follow its group's last one.
+enum class Input { kUsed, kDuplicate, kRejected, kDropped };
 
 class LearnerRun {
  public:
@@ -60,7 +72,8 @@ class LearnerRun {
   };
   SimResume resume();
 
-  // A training step's transition; gate_version: the version its gate acted with.
+  // A training step's transition (of actor group record.actor); gate_version: the version its
+  // gate acted with.
   Input add_transition(const StepRecord& record, std::uint64_t gate_version);
   // The sim's part of the checkpoint at `step`: its state and the episodes it had published.
   void add_sim_part(std::uint64_t step, std::uint64_t episodes, std::string state);
@@ -75,8 +88,23 @@ class LearnerRun {
   };
   Wanted at_observation(const Observation& obs);
 
+  // The learner. In the asynchronous mode it is its thread's until the training has ended:
+  // read stats(), stored() and version() instead.
   const Learner& learner() const { return *learner_; }
-  std::uint64_t version() const { return learner_->version(); }
+  bool asynchronous() const { return !config_.sync && learning(); }
+  // The asynchronous mode: every training step is in, or the final evaluation has begun.
+  bool training_ended() const { return asynchronous() && !async_; }
+  std::uint64_t version() const;
+  LearnerStats stats() const;
+  StoredTransitions stored() const;
+  // The asynchronous mode: weights newer than the last returned, once each (null: none).
+  std::shared_ptr<const LearnerSnapshot> weights_to_send();
+  // The asynchronous mode's counts, ratio and lag (the final ones once the training ended);
+  // dropped: the transitions lost on the way (gaps in a group's steps) and those the sequence
+  // check dropped.
+  std::optional<AsyncStats> async_stats() const;
+  // Steps whose action missed its deadline, summed over the episodes recorded.
+  std::uint64_t deadline_misses() const { return deadline_misses_; }
   // Through which version each network stays current; saved weights, through every version.
   ValidThrough valid_through() const;
   bool learning() const { return options_.weights_dir.empty(); }
@@ -88,6 +116,9 @@ class LearnerRun {
 
  private:
   void learn(const StepRecord& record, std::uint64_t gate_version);
+  Input push(const StepRecord& record, std::uint64_t behaviour_version);
+  void end_training();
+  std::shared_ptr<const LearnerSnapshot> acting_weights() const;
   void try_checkpoint();
   void end_evaluation();
   double run_seconds() const { return wall_before_ + seconds_() - started_; }
@@ -114,6 +145,15 @@ class LearnerRun {
   std::uint64_t checkpoint_step_ = 0;
   std::uint64_t last_gate_version_ = 0;
   bool complete_ = false;
+  // The asynchronous mode's.
+  std::unique_ptr<AsyncLearner> async_;  // until the training has ended
+  std::optional<AsyncStats> async_final_;
+  std::vector<RecordSequence> sequences_;  // by actor group
+  std::uint64_t pushed_ = 0;
+  std::uint64_t dropped_ = 0;
+  std::shared_ptr<const LearnerSnapshot> sent_;  // the newest weights handed to the node
+  std::shared_ptr<const LearnerSnapshot> final_weights_;  // once the training has ended
+  std::uint64_t deadline_misses_ = 0;
 };
 
 }  // namespace tla

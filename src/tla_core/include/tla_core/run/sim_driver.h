@@ -27,6 +27,11 @@ struct SimConfig {
   bool sync = true;  // stamp observations with the weights version the policies must use
   int decision_budget = -1;     // Decision-Bounded MDP: decisions per episode, -1 unbounded
   double budget_penalty = 0.0;  // added to the reward of the step that spends the budget
+  // Several actor groups of one run (the asynchronous mode): group g counts the run's training
+  // steps g, g + groups, g + 2 groups, ... and its episodes the same way, so the counts of all
+  // groups together are the run's; only group 0 evaluates.
+  std::uint32_t actor_group = 0;
+  std::uint32_t actor_groups = 1;
 };
 
 using SimEvent = std::variant<Observation, EpisodeSummary>;
@@ -64,6 +69,7 @@ class SimDriver {
   void begin_train_episode();
   void publish_current(std::vector<SimEvent>& out);
   ActMode train_mode() const;
+  bool evaluates() const { return config_.actor_group == 0; }
 
   std::unique_ptr<Env> train_env_;
   std::unique_ptr<Env> eval_env_;

@@ -44,7 +44,17 @@ struct TrainConfig {
   std::vector<int> hidden = {400, 300};
   std::string gate_target = "slow_critic";
   bool zero_slow_action_when_fast = false;
+  // false: the asynchronous mode (not deterministic): the learner runs apart from the actors,
+  // at most updates_per_step updates per training step; the env steps at control_rate steps
+  // per second of env time (0: the env's own, 1/dt), time_scale env seconds per wall second.
   bool sync = true;
+  double updates_per_step = 1.0;
+  double control_rate = 0.0;
+  double time_scale = 1.0;
+  // Several actor groups feeding one learner (the asynchronous mode only): group actor_group of
+  // actor_groups runs with seed + actor_group; steps counts the training steps of all.
+  int actor_groups = 1;
+  int actor_group = 0;
   bool parallel_updates = true;  // each step's updates on two cores (same results)
   int decision_budget = -1;  // Decision-Bounded MDP: decisions per episode (-1: unbounded)
   double budget_penalty = 0.0;
@@ -73,6 +83,8 @@ struct TrainConfig {
   std::string to_yaml() const;
   static std::vector<std::string> keys();
 
+  // The asynchronous mode's steps per second of env time: control_rate, or the env's 1/dt.
+  double steps_per_second(double env_dt) const;
   LearnerConfig learner_config(float max_action) const;
   TabularConfig tabular_config() const;
   RewardConfig reward_config(float max_action) const;
@@ -99,6 +111,10 @@ struct RunArguments {
   std::vector<std::string> overrides;
 };
 TrainConfig resolve_run_config(const std::string& config_file, const RunArguments& arguments);
+// The config of actor group `group` joining a learner whose resolved config is learner_yaml
+// (TrainConfig::to_yaml): the learner's, with the group's index and seed + group. Throws
+// InvalidInput naming what does not fit (a sync run, a group outside actor_groups).
+TrainConfig group_config(const std::string& learner_yaml, int group);
 // Splits "a=1 b=2" or "a=1;b=2" into assignments.
 std::vector<std::string> split_overrides(const std::string& text);
 

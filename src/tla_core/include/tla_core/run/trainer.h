@@ -1,6 +1,6 @@
 // The in-process trainer: the sim driver, the slow, fast and gate policies, the switch and the
 // learner of the node graph, called in the graph's sync-mode order inside one process. In the
-// asynchronous mode (set_async) the learner runs on a thread of its own (run/async_learner.h)
+// asynchronous mode (the config's sync=false) the learner runs on a thread of its own (run/async_learner.h)
 // and the training steps keep a fixed rate (run/control_clock.h): not deterministic.
 #pragma once
 
@@ -39,11 +39,6 @@ struct TrainResult {
   std::uint64_t deadline_misses = 0;
 };
 
-struct AsyncOptions {
-  double updates_per_step = 1.0;  // the learner's limit: updates per training step stored
-  double control_rate = 0.0;      // training steps per second of env time; 0: the env's own, 1/dt
-  double time_scale = 1.0;        // env seconds per wall second
-};
 
 class Trainer {
  public:
@@ -57,9 +52,6 @@ class Trainer {
   // each one it skipped. Throws InvalidInput if the checkpoint is of another configuration.
   bool resume(const Log& log);
   void set_checkpoint_hook(CheckpointHook hook) { checkpoint_hook_ = std::move(hook); }
-  // Before run(): the asynchronous mode, which takes no checkpoints. Throws InvalidInput for the
-  // tabular agents, a resumed run, or a bad option (naming it).
-  void set_async(const AsyncOptions& options);
   TrainResult run(const Log& log);
   // Acts with the weights saved in dir (slow.bin, fast.bin, gate.bin), e.g. for a run of 0 steps
   // that only evaluates. Throws InvalidInput for a missing file or a shape that does not match.
@@ -90,7 +82,6 @@ class Trainer {
   std::vector<SimEvent> resumed_events_;  // what resume() left to act on
   bool resumed_ = false;
   double wall_before_ = 0.0;  // wall seconds the run had taken at the checkpoint it resumed from
-  std::optional<AsyncOptions> async_options_;
   std::unique_ptr<AsyncLearner> async_;                // during an asynchronous run
   std::shared_ptr<const LearnerSnapshot> networks_;     // the copies the current step acts with
 };

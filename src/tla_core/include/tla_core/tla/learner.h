@@ -49,6 +49,9 @@ class Learner {
   // agents learn from each step itself, in observe.
   virtual void store(const StepRecord& record);
   virtual void update_once();
+  // The checks of store on the record's values alone (dimensions, finite values), not on its
+  // order: safe to call while another thread stores and updates. Throws InvalidInput.
+  virtual void check_values(const StepRecord& record) const;
   // Replaces the parameters the policies act with (to evaluate saved weights; the critics and
   // optimiser state are not restored). Throws InvalidInput naming a shape that does not match.
   virtual void load(const Mlp& slow_actor, const Mlp& fast_actor, const Mlp& gate) = 0;

@@ -27,6 +27,7 @@ class TlaLearner final : public Learner {
   void observe(const StepRecord& record) override;
   void store(const StepRecord& record) override;
   void update_once() override;
+  void check_values(const StepRecord& record) const override;
   const LearnerStats& stats() const override { return stats_; }
   StoredTransitions stored() const override {
     return StoredTransitions{slow_buffer_.size(), fast_buffer_.size(), gate_buffer_.size()};
@@ -65,10 +66,15 @@ class TlaLearner final : public Learner {
   Rng slow_sampler_;
   Rng fast_sampler_;
   Rng gate_sampler_;
-  TransitionBuilder builder_;
-  RepetitionBuilder repetitions_;
+  // One actor group's records in order, and the transitions they build.
+  struct Stream {
+    RecordSequence sequence;
+    TransitionBuilder builder;
+    RepetitionBuilder repetitions;
+  };
+  Stream& stream(std::uint32_t actor);
+  std::vector<Stream> streams_;  // by actor; the first made at construction
   LearnerStats stats_;
-  RecordSequence sequence_;
   TransitionBatch slow_batch_;
   TransitionBatch fast_batch_;
   TransitionBatch gate_batch_;

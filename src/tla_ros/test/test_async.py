@@ -1,0 +1,131 @@
+#!/usr/bin/env python3
+"""The asynchronous mode through train.launch: the sim steps on the wall clock, every training
+step reaches the learner, which keeps to its update-to-data cap and reports its ratio, policy lag
+and deadline misses on /tla/learner/status; two actor groups feed one learner; and a clock too
+fast for the graph misses deadlines, holds actions and still ends with nothing dropped."""
+import csv
+import os
+import re
+import shutil
+import signal
+import socket
+import subprocess
+import tempfile
+import time
+import unittest
+
+ANSI = re.compile(r'\x1b\[[0-9;]*m')
+ASYNC_LINE = re.compile(r'async: (\d+) updates, ([0-9.]+) per step \(limit ([0-9.]+)\); policy lag (.*); '
+                        r'(\d+) deadline misses, (\d+) transitions dropped')
+SMALL = 'start_steps=300 eval_frequency=750 eval_episodes=2 hidden=[16,16] batch_size=16'
+
+
+def free_port():
+    with socket.socket() as s:
+        s.bind(('localhost', 0))
+        return s.getsockname()[1]
+
+
+class AsyncMode(unittest.TestCase):
+    def setUp(self):
+        self.root = tempfile.mkdtemp(prefix='tla_async_')
+        self.run_dir = os.path.join(self.root, 'run')
+
+    def tearDown(self):
+        shutil.rmtree(self.root, ignore_errors=True)
+
+    def launch(self, *args, watch_status=False):
+        port = free_port()
+        env = dict(os.environ, ROS_LOG_DIR=os.path.join(self.root, 'log'), ROS_MASTER_URI='http://localhost:%d' % port)
+        proc = subprocess.Popen(['roslaunch', '-p', str(port), 'tla_ros', 'train.launch', 'steps:=1500',
+                                 'run_dir:=' + self.run_dir, 'mode:=async', 'overrides:=' + SMALL] + list(args),
+                                stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env,
+                                start_new_session=True)
+        status = ''
+        if watch_status:
+            # What a user sees with rostopic echo: an asynchronous status with updates done.
+            deadline = time.time() + 120
+            while time.time() < deadline and proc.poll() is None:
+                echo = subprocess.run(['rostopic', 'echo', '-n', '1', '/tla/learner/status'], env=env, text=True,
+                                      stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, timeout=60)
+                if re.search(r'^updates: [1-9]', echo.stdout, re.M):
+                    status = echo.stdout
+                    break
+                time.sleep(0.5)
+        try:
+            out, _ = proc.communicate(timeout=240)
+        except subprocess.TimeoutExpired:
+            # Ctrl-C, then the whole group: no node is left behind holding the output.
+            os.killpg(proc.pid, signal.SIGINT)
+            try:
+                out, _ = proc.communicate(timeout=20)
+            except subprocess.TimeoutExpired:
+                os.killpg(proc.pid, signal.SIGKILL)
+                out, _ = proc.communicate()
+            self.fail('the launch did not end:\n' + ANSI.sub('', out)[-4000:])
+        lines = [ANSI.sub('', line).strip() for line in out.splitlines()]
+        return proc.returncode, '\n'.join(line for line in lines if line), status
+
+    def check_run(self, code, text):
+        self.assertEqual(code, 0, text[-3000:])
+        self.assertTrue(os.path.exists(os.path.join(self.run_dir, 'final_evaluation.txt')), text[-3000:])
+        found = ASYNC_LINE.search(text)
+        self.assertIsNotNone(found, text[-3000:])
+        updates, ratio, limit, _, misses, dropped = found.groups()
+        # Every training step stored, and no more updates than the cap allows after start_steps.
+        self.assertEqual(int(dropped), 0, text[-3000:])
+        self.assertLessEqual(int(updates), 1500 - 300)
+        self.assertGreater(int(updates), 0)
+        self.assertLessEqual(float(ratio), float(limit))
+        self.assertIn('1500 training steps in', text)
+        return int(misses)
+
+    def episodes(self):
+        with open(os.path.join(self.run_dir, 'episodes.csv')) as f:
+            return list(csv.DictReader(f))
+
+    def test_one_group_runs_on_the_clock_and_reports_its_ratio_and_lag(self):
+        code, text, status = self.launch('time_scale:=20', watch_status=True)
+        self.check_run(code, text)
+        self.assertRegex(text, r'sim: async: a step every 2\.50 ms of wall time \(20\.0 Hz of env time x 20\.00\)')
+        self.assertRegex(status, r'(?m)^asynchronous: True$', status)
+        ratio = float(re.search(r'(?m)^update_to_data: ([0-9.e-]+)$', status).group(1))
+        self.assertGreater(ratio, 0.0, status)
+        self.assertLessEqual(ratio, 1.0, status)
+        self.assertRegex(status, r'(?m)^policy_lag_histogram: "?mean [0-9.]+, max \d+ \(0: \d+', status)
+        self.assertRegex(status, r'(?m)^deadline_misses: \d+$', status)
+        self.assertRegex(status, r'(?m)^dropped: 0$', status)
+
+    def test_two_actor_groups_feed_one_learner(self):
+        code, text, _ = self.launch('time_scale:=20', 'actors:=2', 'nodelet:=false')
+        self.check_run(code, text)
+        rows = self.episodes()
+        training = [int(r['episode']) for r in rows if r['evaluation'] == '0']
+        evaluation = [int(r['episode']) for r in rows if r['evaluation'] == '1']
+        # Group g's episodes are g, g + 2, ...: both groups trained, and only group 0 evaluated.
+        self.assertTrue(any(e % 2 == 0 for e in training), training)
+        self.assertTrue(any(e % 2 == 1 for e in training), training)
+        self.assertTrue(evaluation and all(e % 2 == 0 for e in evaluation), evaluation)
+        self.assertEqual(len(set(int(r['episode']) for r in rows)), len(rows))
+
+    def test_a_clock_too_fast_for_the_graph_holds_actions_and_drops_nothing(self):
+        # 20 Hz x 2000: a step every 25 us, faster than the graph's round trip.
+        code, text, _ = self.launch('time_scale:=2000')
+        misses = self.check_run(code, text)
+        sim_misses = int(re.search(r'sim: (\d+) deadline misses', text).group(1))
+        self.assertGreater(misses, 0, text[-3000:])
+        # The learner counts those of the episodes that ended; the sim, every one.
+        self.assertLessEqual(misses, sim_misses)
+        # check_run found nothing dropped: the switch ended each held step in order, or the
+        # learner's sequence check would have dropped the rest of its episode.
+
+    def test_a_bad_mode_is_rejected_by_name(self):
+        done = subprocess.run(['roslaunch', '-p', str(free_port()), 'tla_ros', 'train.launch', 'mode:=fast',
+                               'run_dir:=' + self.run_dir],
+                              stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=120,
+                              env=dict(os.environ, ROS_LOG_DIR=os.path.join(self.root, 'log')))
+        self.assertIn('mode: expected sync or async', done.stdout)
+
+
+if __name__ == '__main__':
+    unittest.main()

@@ -7,23 +7,16 @@ import csv
 import os
 import re
 import shutil
-import signal
-import socket
 import subprocess
 import tempfile
 import time
 import unittest
 
-ANSI = re.compile(r'\x1b\[[0-9;]*m')
+from launch_process import finish, free_port
+
 ASYNC_LINE = re.compile(r'async: (\d+) updates, ([0-9.]+) per step \(limit ([0-9.]+)\); policy lag (.*); '
                         r'(\d+) deadline misses, (\d+) transitions dropped')
 SMALL = 'start_steps=300 eval_frequency=750 eval_episodes=2 hidden=[16,16] batch_size=16'
-
-
-def free_port():
-    with socket.socket() as s:
-        s.bind(('localhost', 0))
-        return s.getsockname()[1]
 
 
 class AsyncMode(unittest.TestCase):
@@ -52,19 +45,11 @@ class AsyncMode(unittest.TestCase):
                     status = echo.stdout
                     break
                 time.sleep(0.5)
-        try:
-            out, _ = proc.communicate(timeout=240)
-        except subprocess.TimeoutExpired:
-            # Ctrl-C, then the whole group: no node is left behind holding the output.
-            os.killpg(proc.pid, signal.SIGINT)
-            try:
-                out, _ = proc.communicate(timeout=20)
-            except subprocess.TimeoutExpired:
-                os.killpg(proc.pid, signal.SIGKILL)
-                out, _ = proc.communicate()
-            self.fail('the launch did not end:\n' + ANSI.sub('', out)[-4000:])
-        lines = [ANSI.sub('', line).strip() for line in out.splitlines()]
-        return proc.returncode, '\n'.join(line for line in lines if line), status
+        code, out = finish(proc, 240)
+        if code is None:
+            self.fail('the launch did not end:\n' + out[-4000:])
+        lines = [line.strip() for line in out.splitlines()]
+        return code, '\n'.join(line for line in lines if line), status
 
     def check_run(self, code, text):
         self.assertEqual(code, 0, text[-3000:])

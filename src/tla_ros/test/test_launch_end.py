@@ -6,21 +6,15 @@ nothing but roslaunch's own lines as it stops the processes: no warning, no erro
 import os
 import re
 import shutil
-import socket
 import subprocess
 import tempfile
 import unittest
 
+from launch_process import free_port, plain
+
 # roslaunch's own lines as it stops a launch (its parallel killers may print two on one line).
 ROSLAUNCH_STOPPING = re.compile(r'^((\[[^\]]+\] killing on exit)+|shutting down processing monitor\.\.\.|'
                                 r'\.\.\. shutting down processing monitor complete|done)$')
-ANSI = re.compile(r'\x1b\[[0-9;]*m|\x1b\][^\x07]*\x07')
-
-
-def free_port():
-    with socket.socket() as s:
-        s.bind(('localhost', 0))
-        return s.getsockname()[1]
 
 
 class LaunchEnd(unittest.TestCase):
@@ -37,7 +31,7 @@ class LaunchEnd(unittest.TestCase):
             ['roslaunch', '-p', str(free_port()), 'tla_ros', 'train.launch', 'steps:=600', 'run_dir:=' + run_dir,
              'overrides:=start_steps=200 eval_frequency=300 eval_episodes=2 hidden=[16,16] batch_size=16'] + list(args),
             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env, timeout=240)
-        lines = [ANSI.sub('', line).strip() for line in done.stdout.splitlines()]
+        lines = [line.strip() for line in plain(done.stdout).splitlines()]
         return done.returncode, [line for line in lines if line], run_dir
 
     def check_clean_end(self, *args):

@@ -79,6 +79,9 @@ class MultiMachine(unittest.TestCase):
                 self.skipTest('could not set up the network namespace (ip %s): %s' % (' '.join(args), done.stdout))
 
     def tearDown(self):
+        # Whatever outlived its launch (a rosout whose master has gone spins on a core): every
+        # process of the test names its log directory under root.
+        subprocess.run(['pkill', '-KILL', '-f', self.root], stderr=subprocess.DEVNULL)
         subprocess.run(['ip', 'netns', 'del', self.netns], stderr=subprocess.DEVNULL)  # takes the veth pair along
         subprocess.run(['ip', 'link', 'del', self.host_link], stderr=subprocess.DEVNULL)
         shutil.rmtree(self.root, ignore_errors=True)

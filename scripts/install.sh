@@ -9,6 +9,7 @@ set -euo pipefail
 packages=(
   build-essential cmake
   ros-core-dev rosbash python3-rostest python3-rosbag librosbag-dev
+  libsensor-msgs-dev libstd-srvs-dev python3-sensor-msgs python3-std-srvs
   libnodelet-dev libnodeletlib-dev libnodeletlib-tools pluginlib-dev
   libgtest-dev libbenchmark-dev libeigen3-dev libopenblas-dev libopenblas0-pthread
   libyaml-cpp-dev libcli11-dev libssl-dev zlib1g-dev libdnnl-dev

@@ -7,16 +7,18 @@ endif()
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
-find_package(catkin REQUIRED COMPONENTS roscpp rosbag rosgraph_msgs tla_msgs tla_core nodelet pluginlib std_msgs)
-catkin_package(CATKIN_DEPENDS roscpp rosbag rosgraph_msgs tla_msgs tla_core nodelet pluginlib std_msgs)
+find_package(catkin REQUIRED COMPONENTS roscpp rosbag rosgraph_msgs tla_msgs tla_core nodelet pluginlib std_msgs
+  sensor_msgs std_srvs)
+catkin_package(CATKIN_DEPENDS roscpp rosbag rosgraph_msgs tla_msgs tla_core nodelet pluginlib std_msgs sensor_msgs
+  std_srvs)
 
 add_library(tla_ros_common src/conversions.cpp src/node_config.cpp src/weights_cache.cpp src/topic_owners.cpp
-  src/node_health.cpp src/weights_publisher.cpp src/launch_end.cpp)
+  src/node_health.cpp src/weights_publisher.cpp src/launch_end.cpp src/robot_sim.cpp)
 target_include_directories(tla_ros_common PUBLIC include ${catkin_INCLUDE_DIRS})
 target_link_libraries(tla_ros_common PUBLIC ${catkin_LIBRARIES})
 add_dependencies(tla_ros_common ${catkin_EXPORTED_TARGETS})
 
-foreach(node sim slow_policy fast_policy switch learner recorder)
+foreach(node sim slow_policy fast_policy switch learner recorder robot_bridge)
   add_executable(${node} src/nodes/${node}_node.cpp)
   target_link_libraries(${node} tla_ros_common)
   install(TARGETS ${node} RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -25,7 +27,7 @@ endforeach()
 # The same node sources once more as nodelets (TLA_NODELET swaps each main for a plugin export).
 add_library(tla_nodelets
   src/nodes/sim_node.cpp src/nodes/slow_policy_node.cpp src/nodes/fast_policy_node.cpp
-  src/nodes/switch_node.cpp src/nodes/learner_node.cpp src/nodes/recorder_node.cpp)
+  src/nodes/switch_node.cpp src/nodes/learner_node.cpp src/nodes/recorder_node.cpp src/nodes/robot_bridge_node.cpp)
 target_sources(tla_nodelets PRIVATE src/nodelet.cpp)
 target_compile_definitions(tla_nodelets PRIVATE TLA_NODELET)
 target_link_libraries(tla_nodelets tla_ros_common)
@@ -67,6 +69,7 @@ if(CATKIN_ENABLE_TESTING)
   add_test(NAME launch_end_test COMMAND ${CATKIN_ENV} ${PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test/test_launch_end.py)
   add_test(NAME async_test COMMAND ${CATKIN_ENV} ${PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test/test_async.py)
   add_test(NAME multi_machine_test COMMAND ${CATKIN_ENV} ${PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test/test_multi_machine.py)
+  add_test(NAME deploy_test COMMAND ${CATKIN_ENV} ${PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test/test_deploy.py)
   add_test(NAME campaign_test COMMAND ${CATKIN_ENV} ${PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test/test_campaign.py)
   add_test(NAME campaign_slurm_test COMMAND ${CATKIN_ENV} ${PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test/test_campaign_slurm.py)
 endif()

@@ -17,4 +17,7 @@
   <class name="tla_ros/RecorderNodelet" type="tla_ros::RecorderNodelet" base_class_type="nodelet::Nodelet">
     <description>Writes the episode topics to a bag in the run directory.</description>
   </class>
+  <class name="tla_ros/RobotBridgeNodelet" type="tla_ros::RobotBridgeNodelet" base_class_type="nodelet::Nodelet">
+    <description>A deployed controller's link to a robot: its JointState in, commands out, the watchdog.</description>
+  </class>
 </library>

@@ -12,6 +12,8 @@
   <depend>tla_msgs</depend>
   <depend>tla_core</depend>
   <depend>std_msgs</depend>
+  <depend>sensor_msgs</depend>
+  <depend>std_srvs</depend>
   <depend>nodelet</depend>
   <depend>pluginlib</depend>
   <test_depend>rostest</test_depend>

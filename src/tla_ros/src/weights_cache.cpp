@@ -1,5 +1,9 @@
 #include "tla_ros/weights_cache.h"
 
+#include <limits>
+
+#include "tla_core/common/error.h"
+#include "tla_core/nn/network_file.h"
 #include "tla_ros/conversions.h"
 #include "tla_ros/queues.h"
 
@@ -8,7 +12,26 @@ namespace tla_ros {
 WeightsCache::WeightsCache(ros::NodeHandle& nh, const std::string& topic, tla::Mlp shape, NodeHealth& health,
                            std::function<void()> on_update)
     : network_(std::move(shape)), topic_(topic), health_(health), on_update_(std::move(on_update)) {
+  std::string weights_dir;
+  if (nh.getParam("deploy_weights_dir", weights_dir) && !weights_dir.empty()) {
+    load_deployed(weights_dir);
+    return;
+  }
   subscriber_ = nh.subscribe(topic, kWeightsSubscriberQueue, &WeightsCache::on_weights, this, ros::TransportHints().tcpNoDelay());
+}
+
+void WeightsCache::load_deployed(const std::string& weights_dir) {
+  const std::string agent = topic_.substr(topic_.rfind('/') + 1);
+  const std::string path = weights_dir + "/" + agent + ".bin";
+  const tla::Mlp saved = tla::load_network(path);
+  if (saved.layer_sizes() != network_.layer_sizes()) {
+    throw tla::InvalidInput("deploy_weights_dir: " + path + " holds layers " + tla::layer_sizes_text(saved.layer_sizes()) +
+                            "; expected " + tla::layer_sizes_text(network_.layer_sizes()) + " for the run's config");
+  }
+  const std::vector<float> parameters = saved.parameters();
+  network_.set_parameters(parameters.data(), parameters.size());
+  held_.hold(0, 0, std::numeric_limits<std::uint64_t>::max());
+  ROS_INFO("loaded the %s weights from %s", agent.c_str(), path.c_str());
 }
 
 const tla::Mlp& WeightsCache::network() {

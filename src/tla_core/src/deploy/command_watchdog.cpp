@@ -48,8 +48,12 @@ CommandWatchdog::Check CommandWatchdog::check(double now) {
   if (since < timeout_) return out;
   out.timed_out_now = !timed_out_;
   timed_out_ = true;
-  out.safe = safe_ == SafeCommand::kZeros ? Vector(Vector::Zero(low_.size())) : last_command_;
+  out.safe = safe_command();
   return out;
+}
+
+Vector CommandWatchdog::safe_command() const {
+  return safe_ == SafeCommand::kZeros ? Vector(Vector::Zero(low_.size())) : last_command_;
 }
 
 }  // namespace tla

@@ -80,6 +80,16 @@ ObservationAdapter ObservationAdapter::from_yaml_text(const std::string& text, i
       if (index < 0 || index != std::floor(index)) throw InvalidInput(at + ".index: expected an integer >= 0");
       entry.index = static_cast<int>(index);
     }
+    const std::string function = node["function"] ? node["function"].as<std::string>("") : "identity";
+    if (function == "identity") {
+      entry.function = Function::kIdentity;
+    } else if (function == "cos") {
+      entry.function = Function::kCos;
+    } else if (function == "sin") {
+      entry.function = Function::kSin;
+    } else {
+      throw InvalidInput(at + ".function: expected identity, cos or sin, got '" + function + "'");
+    }
     entry.scale = real(node["scale"], at + ".scale", 1.0);
     entry.offset = real(node["offset"], at + ".offset", 0.0);
     adapter.entries_.push_back(entry);
@@ -101,7 +111,8 @@ ObservationAdapter ObservationAdapter::from_yaml_file(const std::string& path, i
 
 float ObservationAdapter::scaled(const Entry& entry, double raw, const std::string& what) {
   if (!std::isfinite(raw)) throw InvalidInput(what + ": expected a finite number");
-  return static_cast<float>(entry.scale * raw + entry.offset);
+  const double value = entry.function == Function::kCos ? std::cos(raw) : entry.function == Function::kSin ? std::sin(raw) : raw;
+  return static_cast<float>(entry.scale * value + entry.offset);
 }
 
 Vector ObservationAdapter::from_joint_state(const std::vector<std::string>& names, const std::vector<double>& position,

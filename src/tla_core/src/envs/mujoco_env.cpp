@@ -43,6 +43,18 @@ MujocoEnv::~MujocoEnv() = default;
 
 double MujocoEnv::dt() const { return model_->opt.timestep * frame_skip_; }
 
+std::vector<JointReading> MujocoEnv::joints() const {
+  std::vector<JointReading> out;
+  for (int j = 0; j < model_->njnt; ++j) {
+    const int type = model_->jnt_type[j];
+    if (type != mjJNT_HINGE && type != mjJNT_SLIDE) continue;
+    const char* name = mj_id2name(model_.get(), mjOBJ_JOINT, j);
+    out.push_back({name ? name : "joint" + std::to_string(j), data_->qpos[model_->jnt_qposadr[j]],
+                   data_->qvel[model_->jnt_dofadr[j]]});
+  }
+  return out;
+}
+
 Vector MujocoEnv::reset(std::uint64_t seed) {
   rng_ = Rng(seed);
   return reset();

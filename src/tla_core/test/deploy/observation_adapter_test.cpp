@@ -7,6 +7,8 @@
 #include <string>
 
 #include "tla_core/common/error.h"
+#include "tla_core/envs/inverted_pendulum.h"
+#include "tla_core/envs/pendulum.h"
 
 namespace tla {
 namespace {
@@ -70,9 +72,54 @@ TEST(ObservationAdapter, RefusesABadAdapterByTheKeyAtFault) {
   expect_refused([] { ObservationAdapter::from_yaml_text("entries: [{field: position}]", 1); }, "entries[0].joint");
   expect_refused([] { ObservationAdapter::from_yaml_text("source: array\nentries: [{index: -1}]", 1); }, "entries[0].index");
   expect_refused([] { ObservationAdapter::from_yaml_text("entries: [{joint: a, scale: x}]", 1); }, "entries[0].scale");
+  expect_refused([] { ObservationAdapter::from_yaml_text("entries: [{joint: a, function: tan}]", 1); }, "entries[0].function");
   expect_refused([] { ObservationAdapter::from_yaml_text("entries: [{joint: a, offset: .inf}]", 1); }, "entries[0].offset");
   expect_refused([] { ObservationAdapter::from_yaml_text("[1, 2]", 1); }, "observation adapter: expected a mapping");
   expect_refused([] { ObservationAdapter::from_yaml_file("/nonexistent/adapter.yaml", 1); }, "observation adapter: cannot read");
+}
+
+// An env's joints (what the sim's robot mode publishes) through the adapter a user would write
+// give back the very observation the controller was trained on.
+Vector through_adapter(const ObservationAdapter& adapter, const std::vector<JointReading>& joints) {
+  std::vector<std::string> names;
+  std::vector<double> position, velocity;
+  for (const auto& joint : joints) {
+    names.push_back(joint.name);
+    position.push_back(joint.position);
+    velocity.push_back(joint.velocity);
+  }
+  return adapter.from_joint_state(names, position, velocity, {});
+}
+
+TEST(ObservationAdapter, RebuildsPendulumsObservationFromItsHingeWithCosAndSin) {
+  const ObservationAdapter adapter = ObservationAdapter::from_yaml_text(R"(
+entries:
+  - {joint: hinge, field: position, function: cos}
+  - {joint: hinge, field: position, function: sin}
+  - {joint: hinge, field: velocity}
+)", 3);
+  Pendulum env;
+  Vector obs = env.reset(3);
+  for (int step = 0; step < 20; ++step) {
+    ASSERT_EQ(through_adapter(adapter, env.joints()), obs) << "step " << step;
+    obs = env.step(Vector::Constant(1, 1.5f)).observation;
+  }
+}
+
+TEST(ObservationAdapter, RebuildsInvertedPendulumsObservationFromItsJoints) {
+  const ObservationAdapter adapter = ObservationAdapter::from_yaml_text(R"(
+entries:
+  - {joint: slider, field: position}
+  - {joint: hinge, field: position}
+  - {joint: slider, field: velocity}
+  - {joint: hinge, field: velocity}
+)", 4);
+  InvertedPendulum env;
+  Vector obs = env.reset(5);
+  for (int step = 0; step < 20; ++step) {
+    ASSERT_EQ(through_adapter(adapter, env.joints()), obs) << "step " << step;
+    obs = env.step(Vector::Constant(1, 0.3f)).observation;
+  }
 }
 
 }  // namespace tla

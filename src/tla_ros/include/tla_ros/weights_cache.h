@@ -1,6 +1,8 @@
 // The latest weights a policy node received for one agent, with their version and generation;
 // sync mode lets a node act only once it holds weights current at the version an observation
-// asks for. Only the learner's messages count (tla_ros/topic_owners.h).
+// asks for. Only the learner's messages count (tla_ros/topic_owners.h). A deployed controller
+// (deploy.launch sets deploy_weights_dir) has no learner: the node loads <agent>.bin from that
+// directory once, as version 0 current for every version, and subscribes to nothing.
 #pragma once
 
 #include <ros/ros.h>
@@ -17,7 +19,9 @@ namespace tla_ros {
 
 class WeightsCache {
  public:
-  // Subscribes to <topic>; on_update runs after each accepted message.
+  // Subscribes to <topic> (weights/<agent>); on_update runs after each accepted message. With
+  // the namespace's deploy_weights_dir set, loads the file instead; throws InvalidInput if it
+  // is missing or of another shape.
   WeightsCache(ros::NodeHandle& nh, const std::string& topic, tla::Mlp shape, NodeHealth& health,
                std::function<void()> on_update);
   // The learner sends a network again only once an update may have changed it, so the weights
@@ -33,6 +37,7 @@ class WeightsCache {
 
  private:
   void on_weights(const ros::MessageEvent<const tla_msgs::PolicyWeights>& event);
+  void load_deployed(const std::string& weights_dir);
 
   tla::Mlp network_;
   tla_msgs::PolicyWeights::ConstPtr pending_;  // accepted (checked), not yet in network_

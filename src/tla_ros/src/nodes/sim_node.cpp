@@ -10,6 +10,7 @@
 // instead (tla_core/run/clocked_sim.h): a step whose action has not come by its tick applies
 // the held action, says so in the next observation's held_action and counts a deadline miss
 // in /tla/episode; it takes no checkpoints and sends nothing again.
+// With ~mode:=robot it is a robot for a deployed controller instead (tla_ros/robot_sim.h).
 #include <rosgraph_msgs/Clock.h>
 #include <std_msgs/String.h>
 #include <tla_msgs/Action.h>
@@ -37,6 +38,7 @@
 #include "tla_ros/node_config.h"
 #include "tla_ros/node_health.h"
 #include "tla_ros/queues.h"
+#include "tla_ros/robot_sim.h"
 
 namespace tla_ros {
 
@@ -338,11 +340,31 @@ class SimNode {
   ros::WallTimer start_timer_;
 };
 
+// The sim of the graph (~mode graph, the default), or a robot (~mode robot).
+class SimProcess {
+ public:
+  SimProcess(ros::NodeHandle& nh, ros::NodeHandle& private_nh) {
+    std::string mode;
+    private_nh.param<std::string>("mode", mode, "graph");
+    if (mode == "graph") {
+      graph_.emplace(nh, private_nh);
+    } else if (mode == "robot") {
+      robot_.emplace(nh, private_nh);
+    } else {
+      throw tla::InvalidInput("~mode: expected graph or robot, got '" + mode + "'");
+    }
+  }
+
+ private:
+  std::optional<SimNode> graph_;
+  std::optional<RobotSim> robot_;
+};
+
 }  // namespace tla_ros
 
 #ifdef TLA_NODELET
 #include "tla_ros/nodelet.h"
-TLA_ROS_EXPORT_NODELET(SimNode)
+TLA_ROS_EXPORT_NODELET(SimNode)  // the robot mode runs as a process of its own
 #else
-int main(int argc, char** argv) { return tla_ros::run_node<tla_ros::SimNode>(argc, argv, "sim"); }
+int main(int argc, char** argv) { return tla_ros::run_node<tla_ros::SimProcess>(argc, argv, "sim"); }
 #endif

@@ -33,6 +33,8 @@ class CommandWatchdog {
   // At `now`, on the caller's timer.
   Check check(double now);
   bool timed_out() const { return timed_out_; }
+  // The configured safe command now: zeros, or the last command clipped.
+  Vector safe_command() const;
 
  private:
   double timeout_;

@@ -1,11 +1,13 @@
 // How a robot's message becomes the observation a trained controller acts on (deploy.launch):
 // which joints' fields of a sensor_msgs/JointState, or which entries of a
-// std_msgs/Float64MultiArray, in which order, each as scale × value + offset. From YAML:
+// std_msgs/Float64MultiArray, in which order, each as scale × f(value) + offset, where f is the
+// identity or, for an angle the controller saw as its cosine and sine, cos or sin. From YAML:
 //
 //   source: joint_state          # or: array
 //   entries:                     # one per observation entry, in the observation's order
 //     - {joint: slider, field: position}
 //     - {joint: hinge, field: velocity, scale: 0.5, offset: 0.1}
+//     - {joint: hinge, field: position, function: cos}
 //     - {index: 3}               # with source: array
 //
 // A value that is missing or not finite is refused with an InvalidInput naming it, and nothing
@@ -23,6 +25,7 @@ class ObservationAdapter {
  public:
   enum class Source { kJointState, kArray };
   enum class Field { kPosition, kVelocity, kEffort };
+  enum class Function { kIdentity, kCos, kSin };
 
   // state_dim: the trained controller's; the entries must be that many. Throws InvalidInput
   // naming the bad key (entries[i].field, ...).
@@ -42,6 +45,7 @@ class ObservationAdapter {
     std::string joint;  // joint_state sources
     Field field = Field::kPosition;
     int index = 0;  // array sources
+    Function function = Function::kIdentity;
     double scale = 1.0;
     double offset = 0.0;
   };

@@ -17,6 +17,14 @@ struct BoxSpec {
   int size() const { return static_cast<int>(low.size()); }
 };
 
+// One joint as a robot's sensor_msgs/JointState would report it (the sim's robot mode, whose
+// controller rebuilds the observation from these with an observation adapter).
+struct JointReading {
+  std::string name;
+  double position = 0.0;
+  double velocity = 0.0;
+};
+
 struct StepResult {
   Vector observation;
   double reward = 0.0;
@@ -52,6 +60,9 @@ class Env {
   // Throws InvalidInput for an action of the wrong size or with non-finite entries. The result
   // lives in the env and is overwritten by the next step: stepping allocates nothing.
   virtual const StepResult& step(const Vector& action) = 0;
+  // The env's current state as a robot's joints; empty for an env with no such reading (the
+  // gridworlds, LunarLander).
+  virtual std::vector<JointReading> joints() const { return {}; }
 };
 
 // Checks an action against a spec; throws InvalidInput naming what is wrong.

@@ -24,6 +24,8 @@ class MountainCar final : public GymClassicEnv {
   using GymClassicEnv::reset;
   Vector reset() override;
   const StepResult& step(const Vector& action) override;
+  // One joint, "car": its position along the valley and its velocity.
+  std::vector<JointReading> joints() const override { return {{"car", position_, velocity_}}; }
 
   // For tests: place the car in a known state.
   void set_state(double position, double velocity);

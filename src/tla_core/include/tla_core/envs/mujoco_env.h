@@ -34,6 +34,9 @@ class MujocoEnv : public Env {
   std::string random_state() const override { return rng_.state(); }
   void set_random_state(const std::string& state) override { rng_.set_state(state); }
   const StepResult& step(const Vector& action) override;
+  // The model's hinge and slide joints by name, with their qpos and qvel (free and ball joints,
+  // of more than one coordinate, are left out: a JointState has one value per joint).
+  std::vector<JointReading> joints() const override;
 
   static constexpr int kMaxSteps = 1000;
   const mjModel_* model() const { return model_.get(); }

@@ -32,6 +32,8 @@ class Pendulum final : public GymClassicEnv {
   using GymClassicEnv::reset;
   Vector reset() override;
   const StepResult& step(const Vector& action) override;
+  // One joint, "hinge": the angle from upright (not wrapped) and its rate.
+  std::vector<JointReading> joints() const override { return {{"hinge", theta_, theta_dot_}}; }
 
   // For tests: place the pendulum in a known state.
   void set_state(double theta, double theta_dot);

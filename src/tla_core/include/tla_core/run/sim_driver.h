@@ -61,6 +61,8 @@ class SimDriver {
   // Episode summaries returned so far (a resumed driver counts those before its checkpoint).
   std::uint64_t episodes_ended() const { return episodes_ended_; }
   const Env& train_env() const { return *train_env_; }
+  // The env the current observation comes from: the evaluation env during an evaluation.
+  const Env& acting_env() const { return evaluating_ ? *eval_env_ : *train_env_; }
 
  private:
   Observation make_observation(const Vector& state, int step, ActMode mode, std::uint64_t episode) const;

@@ -24,9 +24,7 @@ RobotSim::RobotSim(ros::NodeHandle& nh, ros::NodeHandle& private_nh) : config_(l
   }
   clocked_.emplace(*driver_);
   private_nh.param("ends_launch", ends_launch_, true);
-  std::string new_episode_service;
-  private_nh.param<std::string>("new_episode_service", new_episode_service, "");
-  if (!new_episode_service.empty()) new_episode_ = nh.serviceClient<std_srvs::Trigger>(new_episode_service);
+  private_nh.param<std::string>("new_episode_service", new_episode_service_, "");
   const double dt = driver_->train_env().dt();
   period_ = 1.0 / (config_.train.steps_per_second(dt) * config_.train.time_scale);
   joints_pub_ = nh.advertise<sensor_msgs::JointState>("robot/joint_states", kPerStepQueue);
@@ -98,11 +96,13 @@ void RobotSim::on_tick(const ros::WallTimerEvent&) {
     }
     return;
   }
-  if (episode_ended && new_episode_.isValid()) {
+  if (episode_ended && !new_episode_service_.empty()) {
+    // Persistent: a call at each reset without a new connection each time (made again if it broke).
+    if (!new_episode_.isValid()) new_episode_ = nh_.serviceClient<std_srvs::Trigger>(new_episode_service_, true);
     std_srvs::Trigger call;
     if (!new_episode_.call(call)) {
       ROS_WARN("sim: robot mode: %s did not answer; the controller goes on in its episode",
-               new_episode_.getService().c_str());
+               new_episode_service_.c_str());
     }
   }
   if (!tick.events.empty()) publish_joints();

@@ -140,7 +140,9 @@ TrainResult Trainer::run(const Log& log) {
         clock->wait_for_tick();
       }
     }
-    handle(sim_->on_action(act(to_act)));
+    const ExecutedAction action = act(to_act);
+    if (step_hook_) step_hook_(to_act, action, sim_->acting_env());
+    handle(sim_->on_action(action));
     const std::optional<double> last_eval =
         journal_.recorder().evaluations().empty()
             ? std::nullopt

@@ -62,6 +62,28 @@ TEST(Trainer, EpisodesCountDecisionsOfTheTlaSchedule) {
   EXPECT_GT(with_fast, 0);  // warm-up opens the gate at random
 }
 
+TEST(Trainer, TheStepHookSeesEveryStepActedOnWithItsActionAndEnv) {
+  TrainConfig config = small_config(4);
+  config.steps = 0;  // an evaluation only: two 200-step episodes
+  Trainer trainer(config, "");
+  std::vector<int> steps;
+  int fast = 0;
+  trainer.set_step_hook([&](const Observation& obs, const ExecutedAction& action, const Env& env) {
+    EXPECT_EQ(obs.mode, ActMode::kEval);
+    EXPECT_EQ(action.step, obs.step);
+    EXPECT_EQ(env.name(), "Pendulum-v1");
+    steps.push_back(obs.step);
+    fast += action.fast;
+  });
+  const TrainResult r = trainer.run([](const std::string&) {});
+  ASSERT_EQ(steps.size(), 400u);
+  EXPECT_EQ(steps[0], 0);
+  EXPECT_EQ(steps[199], 199);
+  EXPECT_EQ(steps[200], 0);
+  ASSERT_EQ(r.episodes.size(), 2u);
+  EXPECT_EQ(fast, r.episodes[0].fast_steps + r.episodes[1].fast_steps);
+}
+
 
 
 // Each step's updates spread over two threads change nothing: same episodes, same weights, for

@@ -15,6 +15,7 @@
 
 #include <memory>
 #include <optional>
+#include <string>
 
 #include "tla_core/run/clocked_sim.h"
 #include "tla_core/run/sim_driver.h"
@@ -44,6 +45,7 @@ class RobotSim {
   ros::NodeHandle nh_;
   ros::Publisher joints_pub_, episode_pub_;
   ros::Subscriber command_sub_;
+  std::string new_episode_service_;
   ros::ServiceClient new_episode_;
   ros::WallTimer start_timer_, tick_timer_, end_timer_;
 };

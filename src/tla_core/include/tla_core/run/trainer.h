@@ -52,6 +52,10 @@ class Trainer {
   // each one it skipped. Throws InvalidInput if the checkpoint is of another configuration.
   bool resume(const Log& log);
   void set_checkpoint_hook(CheckpointHook hook) { checkpoint_hook_ = std::move(hook); }
+  // Called at every step, with the observation acted on, the action chosen for it and the env
+  // it comes from, before the env steps (render_episode draws its frames here).
+  using StepHook = std::function<void(const Observation&, const ExecutedAction&, const Env&)>;
+  void set_step_hook(StepHook hook) { step_hook_ = std::move(hook); }
   TrainResult run(const Log& log);
   // Acts with the weights saved in dir (slow.bin, fast.bin, gate.bin), e.g. for a run of 0 steps
   // that only evaluates. Throws InvalidInput for a missing file or a shape that does not match.
@@ -79,6 +83,7 @@ class Trainer {
   RunJournal journal_;
   CheckpointSchedule schedule_;
   CheckpointHook checkpoint_hook_;
+  StepHook step_hook_;
   std::vector<SimEvent> resumed_events_;  // what resume() left to act on
   bool resumed_ = false;
   double wall_before_ = 0.0;  // wall seconds the run had taken at the checkpoint it resumed from

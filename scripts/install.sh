@@ -13,7 +13,7 @@ packages=(
   libnodelet-dev libnodeletlib-dev libnodeletlib-tools pluginlib-dev
   libgtest-dev libbenchmark-dev libeigen3-dev libopenblas-dev libopenblas0-pthread
   libyaml-cpp-dev libcli11-dev libssl-dev zlib1g-dev libdnnl-dev
-  libmujoco-dev libqhull-dev libgl-dev libbox2d-dev
+  libmujoco-dev libqhull-dev libgl-dev libbox2d-dev libosmesa6-dev ffmpeg
   python3-numpy python3-matplotlib python3-torch
 )
 if [ "${1:-}" = tests ]; then

@@ -56,9 +56,7 @@ class EpisodeFrames {
     if (!renderer_) start(*mujoco);
     if (obs.step > 0) episode_return_ += obs.reward;
     decisions_ += action.decision;
-    fast_steps_ += action.fast;
     timeline_.push_back({action.fast ? kFastColour : kSlowColour});
-    steps_ = obs.step + 1;
     const bool still_here = still_ && obs.step == still_step_;
     if (obs.step % stride_ != 0 && !still_here) return;
     const std::vector<unsigned char>& frame = renderer_->render(mujoco->data(), overlay(env, obs, action));
@@ -66,7 +64,9 @@ class EpisodeFrames {
     if (still_here) still_->write(frame);
   }
 
-  void finish() {
+  // summary: the episode's, as the run recorded it (its return includes the last step's reward,
+  // which no frame shows: the last frame is of the state that step starts from).
+  void finish(const tla::EpisodeSummary& summary) {
     if (!video_) {
       throw tla::InvalidInput("--episode: the evaluation has no episode " + std::to_string(options_.episode));
     }
@@ -76,7 +76,7 @@ class EpisodeFrames {
                 options_.width, options_.height, fps_, still_ ? " and the still " : "",
                 still_ ? options_.still.c_str() : "");
     std::printf("render_episode: episode %d: return %.2f over %d steps, %d decisions, %d steps with the gate open\n",
-                options_.episode, episode_return_, steps_, decisions_, fast_steps_);
+                options_.episode, summary.episode_return, summary.length, summary.decisions, summary.fast_steps);
   }
 
  private:
@@ -119,9 +119,7 @@ class EpisodeFrames {
   int still_step_ = -1;
   double fps_ = 0.0;
   int length_ = 0;
-  int steps_ = 0;
   int decisions_ = 0;
-  int fast_steps_ = 0;
   double episode_return_ = 0.0;
   std::vector<tla_ros::OffscreenRenderer::Cell> timeline_;
 };
@@ -136,8 +134,15 @@ int render(const Options& options) {
   trainer.set_step_hook([&](const tla::Observation& obs, const tla::ExecutedAction& action, const tla::Env& env) {
     frames.on_step(obs, action, env);
   });
-  trainer.run([](const std::string&) {});
-  frames.finish();
+  const tla::TrainResult result = trainer.run([](const std::string&) {});
+  std::vector<tla::EpisodeSummary> evaluation;
+  for (const auto& episode : result.episodes) {
+    if (episode.evaluation) evaluation.push_back(episode);
+  }
+  if (static_cast<int>(evaluation.size()) <= options.episode) {
+    throw tla::InvalidInput("--episode: the evaluation has no episode " + std::to_string(options.episode));
+  }
+  frames.finish(evaluation[static_cast<std::size_t>(options.episode)]);
   return 0;
 }
 

@@ -65,9 +65,9 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* model, int width, int height
   // Follow the root body from the side, far enough to see the whole robot.
   gl.camera.type = mjCAMERA_TRACKING;
   gl.camera.trackbodyid = gl.model->nbody > 1 ? 1 : 0;
-  gl.camera.distance = std::max(2.0, 1.6 * gl.model->stat.extent);
+  gl.camera.distance = std::max(2.5, 1.2 * gl.model->stat.extent);
   gl.camera.azimuth = 90.0;
-  gl.camera.elevation = -15.0;
+  gl.camera.elevation = -10.0;
   bottom_up_.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 3);
   frame_.resize(bottom_up_.size());
 }

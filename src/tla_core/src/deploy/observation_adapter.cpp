@@ -6,6 +6,8 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include "tla_core/common/error.h"
 
@@ -34,6 +36,21 @@ double real(const YAML::Node& node, const std::string& key, double fallback) {
   } catch (const YAML::Exception&) {
     throw InvalidInput(key + ": expected a number, got '" + node.as<std::string>("") + "'");
   }
+}
+
+// One of `choices` by name (the first when the key is absent); InvalidInput names the key and
+// lists them otherwise.
+template <typename Value>
+Value choice(const YAML::Node& node, const std::string& key, const std::vector<std::pair<std::string, Value>>& choices) {
+  const std::string name = node ? node.as<std::string>("") : choices.front().first;
+  for (const auto& [known, value] : choices) {
+    if (name == known) return value;
+  }
+  std::string expected;
+  for (std::size_t i = 0; i < choices.size(); ++i) {
+    expected += (i == 0 ? "" : i + 1 == choices.size() ? " or " : ", ") + choices[i].first;
+  }
+  throw InvalidInput(key + ": expected " + expected + ", got '" + name + "'");
 }
 
 }  // namespace
@@ -65,31 +82,15 @@ ObservationAdapter ObservationAdapter::from_yaml_text(const std::string& text, i
     if (adapter.source_ == Source::kJointState) {
       entry.joint = node["joint"] ? node["joint"].as<std::string>("") : "";
       if (entry.joint.empty()) throw InvalidInput(at + ".joint: expected a joint name");
-      const std::string field = node["field"] ? node["field"].as<std::string>("") : "position";
-      if (field == "position") {
-        entry.field = Field::kPosition;
-      } else if (field == "velocity") {
-        entry.field = Field::kVelocity;
-      } else if (field == "effort") {
-        entry.field = Field::kEffort;
-      } else {
-        throw InvalidInput(at + ".field: expected position, velocity or effort, got '" + field + "'");
-      }
+      entry.field = choice<Field>(node["field"], at + ".field",
+                           {{"position", Field::kPosition}, {"velocity", Field::kVelocity}, {"effort", Field::kEffort}});
     } else {
       const double index = real(node["index"], at + ".index", -1.0);
       if (index < 0 || index != std::floor(index)) throw InvalidInput(at + ".index: expected an integer >= 0");
       entry.index = static_cast<int>(index);
     }
-    const std::string function = node["function"] ? node["function"].as<std::string>("") : "identity";
-    if (function == "identity") {
-      entry.function = Function::kIdentity;
-    } else if (function == "cos") {
-      entry.function = Function::kCos;
-    } else if (function == "sin") {
-      entry.function = Function::kSin;
-    } else {
-      throw InvalidInput(at + ".function: expected identity, cos or sin, got '" + function + "'");
-    }
+    entry.function = choice<Function>(node["function"], at + ".function",
+                            {{"identity", Function::kIdentity}, {"cos", Function::kCos}, {"sin", Function::kSin}});
     entry.scale = real(node["scale"], at + ".scale", 1.0);
     entry.offset = real(node["offset"], at + ".offset", 0.0);
     adapter.entries_.push_back(entry);

@@ -1,10 +1,11 @@
 // render_episode: one evaluation episode of a trained MuJoCo run, rendered offscreen to a video.
 //   rosrun tla_ros render_episode RUN_DIR [--episode K] [--out FILE.mp4|.gif] [--still FILE.png]
-// The run's final weights act deterministically on the run's evaluation env (the start states
-// of evaluate.launch: episode K of the evaluation, seeded seed + 100). Each frame says which
-// layer chose the action (the slow layer repeating its window's action, or the fast layer with
-// the gate open), the decisions so far and the return; the strip along the bottom is the gate's
-// timeline, one cell per step.
+//       [--weights RUN_DIR/checkpoints/step_N]
+// The run's final weights (or a checkpoint's) act deterministically on the run's evaluation env
+// (the start states of evaluate.launch: episode K of the evaluation, seeded seed + 100). Each
+// frame says which layer chose the action (the slow layer repeating its window's action, or the
+// fast layer with the gate open), the decisions so far and the return; the strip along the
+// bottom is the gate's timeline, one cell per step.
 #include <CLI/CLI.hpp>
 #include <mujoco/mujoco.h>
 
@@ -30,6 +31,7 @@ constexpr std::array<float, 3> kFastColour = {1.0f, 0.55f, 0.1f};
 
 struct Options {
   std::string run_dir;
+  std::string weights;  // default: RUN_DIR/weights
   int episode = 0;
   std::string out;
   std::string still;
@@ -129,7 +131,7 @@ int render(const Options& options) {
                                               "eval_episodes=" + std::to_string(options.episode + 1)};
   const tla::TrainConfig config = tla::resolve_config(options.run_dir + "/config.yaml", overrides);
   tla::Trainer trainer(config, "");
-  trainer.load_weights(options.run_dir + "/weights");
+  trainer.load_weights(options.weights.empty() ? options.run_dir + "/weights" : options.weights);
   EpisodeFrames frames(options, tla::to_string(config.algo));
   trainer.set_step_hook([&](const tla::Observation& obs, const tla::ExecutedAction& action, const tla::Env& env) {
     frames.on_step(obs, action, env);
@@ -153,6 +155,8 @@ int main(int argc, char** argv) {
                "which layer acted at each step and the decisions so far."};
   Options options;
   app.add_option("run_dir", options.run_dir, "run directory (config.yaml, weights/)")->required()->check(CLI::ExistingDirectory);
+  app.add_option("--weights", options.weights, "the weights to act with (default RUN_DIR/weights; a checkpoint: "
+                 "RUN_DIR/checkpoints/step_N)")->check(CLI::ExistingDirectory);
   app.add_option("--episode", options.episode, "which evaluation episode (0: the first start state)")->check(CLI::NonNegativeNumber);
   app.add_option("--out", options.out, "the video: .mp4 or .gif (default RUN_DIR/episode<K>.mp4)");
   app.add_option("--still", options.still, "also write one frame as a PNG");

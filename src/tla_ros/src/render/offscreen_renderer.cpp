@@ -56,6 +56,7 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* model, int width, int height
   gl.model->vis.global.offwidth = width;
   gl.model->vis.global.offheight = height;
   gl.data = mj_makeData(gl.model);
+  for (int g = 0; g < gl.model->ngeom; ++g) has_floor_ = has_floor_ || gl.model->geom_type[g] == mjGEOM_PLANE;
   mjv_defaultCamera(&gl.camera);
   mjv_defaultOption(&gl.option);
   mjv_makeScene(gl.model, &gl.scene, kMaxGeoms);
@@ -81,7 +82,7 @@ const std::vector<unsigned char>& OffscreenRenderer::render(const mjData* data, 
   mjv_updateScene(gl.model, gl.data, &gl.option, nullptr, &gl.camera, mjCAT_ALL, &gl.scene);
   // Marks across the floor every metre, alternately dark and light, around the robot.
   const double x0 = std::floor(gl.data->qpos[0] / kMarkSpacing) * kMarkSpacing;
-  for (int i = -8; i <= 8 && gl.scene.ngeom < gl.scene.maxgeom; ++i) {
+  for (int i = -8; i <= 8 && has_floor_ && gl.scene.ngeom < gl.scene.maxgeom; ++i) {
     const mjtNum size[3] = {0.02, 1.5, 0.001};
     const mjtNum pos[3] = {x0 + i * kMarkSpacing, 0.0, 0.001};
     const mjtNum mat[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};

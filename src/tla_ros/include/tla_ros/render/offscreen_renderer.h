@@ -1,6 +1,6 @@
 // Draws a MuJoCo task's state into an RGB image with no display: a software OpenGL context
 // (OSMesa), MuJoCo's renderer on its offscreen buffer, a camera tracking the robot's root body,
-// distance marks on the floor (so that forward motion shows against the tracking camera), and an
+// distance marks on a floor plane (so that forward motion shows against the tracking camera), and an
 // overlay of what the controller did: text in the top corners and a strip along the bottom with
 // one cell per step of the episode, coloured by the layer that acted.
 #pragma once
@@ -43,6 +43,7 @@ class OffscreenRenderer {
   struct Gl;  // the OSMesa context and MuJoCo's visualisation structures
   int width_;
   int height_;
+  bool has_floor_ = false;  // the distance marks go on a floor plane only
   std::unique_ptr<Gl> gl_;
   std::vector<unsigned char> bottom_up_;
   std::vector<unsigned char> frame_;

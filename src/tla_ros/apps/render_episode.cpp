@@ -64,6 +64,8 @@ class EpisodeFrames {
     const std::vector<unsigned char>& frame = renderer_->render(mujoco->data(), overlay(env, obs, action));
     if (obs.step % stride_ == 0) video_->write(frame);
     if (still_here) still_->write(frame);
+    if (still_) last_frame_ = frame;
+    last_step_ = obs.step;
   }
 
   // summary: the episode's, as the run recorded it (its return includes the last step's reward,
@@ -73,10 +75,16 @@ class EpisodeFrames {
       throw tla::InvalidInput("--episode: the evaluation has no episode " + std::to_string(options_.episode));
     }
     video_->close();
+    std::string still_note;
+    if (still_ && still_->frames() == 0) {
+      // The episode ended before the still's step: its last frame stands in.
+      still_->write(last_frame_);
+      still_note = " (the episode ended first: its last frame, step " + std::to_string(last_step_) + ")";
+    }
     if (still_) still_->close();
-    std::printf("render_episode: wrote %s (%d frames, %dx%d, %.1f fps)%s%s\n", out_.c_str(), video_->frames(),
+    std::printf("render_episode: wrote %s (%d frames, %dx%d, %.1f fps)%s%s%s\n", out_.c_str(), video_->frames(),
                 options_.width, options_.height, fps_, still_ ? " and the still " : "",
-                still_ ? options_.still.c_str() : "");
+                still_ ? options_.still.c_str() : "", still_note.c_str());
     std::printf("render_episode: episode %d: return %.2f over %d steps, %d decisions, %d steps with the gate open\n",
                 options_.episode, summary.episode_return, summary.length, summary.decisions, summary.fast_steps);
   }
@@ -124,6 +132,8 @@ class EpisodeFrames {
   int decisions_ = 0;
   double episode_return_ = 0.0;
   std::vector<tla_ros::OffscreenRenderer::Cell> timeline_;
+  std::vector<unsigned char> last_frame_;  // for a still whose step the episode did not reach
+  int last_step_ = 0;
 };
 
 int render(const Options& options) {

@@ -59,6 +59,14 @@ class RenderEpisode(unittest.TestCase):
         # The text box at the top left is drawn over the scene.
         self.assertGreater(float(image[:30, :60, :3].std()), 0.05)
 
+    def test_a_still_past_the_episodes_end_is_its_last_frame(self):
+        still = os.path.join(self.root, 'late.png')
+        out = self.render('--out', os.path.join(self.root, 'late.mp4'), '--still', still, '--still-step', '100000',
+                          '--width', '160', '--height', '120')
+        self.assertEqual(out.returncode, 0, out.stdout)
+        self.assertIn('(the episode ended first: its last frame, step ', out.stdout)
+        self.assertEqual(matplotlib.image.imread(still).shape[:2], (120, 160))
+
     def test_refuses_an_unknown_format_and_a_missing_episode(self):
         out = self.render('--out', os.path.join(self.root, 'x.avi'))
         self.assertEqual(out.returncode, 1)

@@ -93,8 +93,13 @@ class Deploy(unittest.TestCase):
         try:
             probe = subprocess.run([os.path.join(HERE, 'deploy_probe.py')], env=env, text=True, timeout=120,
                                    stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+            # What the monitor shows of the graph now: the robot gone quiet, the safe action out.
+            screen = subprocess.run(['rosrun', 'tla_ros', 'monitor', '--once', '--wait', '2.5'], env=env, text=True,
+                                    timeout=60, stdout=subprocess.PIPE, stderr=subprocess.STDOUT).stdout
         finally:
             _, out = finish(deploy, 0)
+        self.assertIn('deploy: enabled  TIMED OUT (safe command)  observations ', screen)
+        self.assertIn('rejected 3', screen)
         self.assertEqual(probe.returncode, 0, probe.stdout + out[-3000:])
         seen = json.loads(probe.stdout.strip().splitlines()[-1])
         good = seen['good']

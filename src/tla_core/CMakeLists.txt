@@ -50,6 +50,7 @@ add_library(tla_core
   src/envs/ant.cpp
   src/envs/lunar_lander.cpp
   src/envs/registry.cpp
+  src/envs/c_api.cpp
   src/nn/gemm.cpp
   src/nn/mlp.cpp
   src/nn/fused_passes.cpp
@@ -149,7 +150,7 @@ install(TARGETS tla_core tla_train pendulum_optimum env_benchmark learner_benchm
 install(DIRECTORY include/tla_core DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  set(TLA_CORE_TESTS common/rng common/gym_random_state common/archive common/durable_file common/handoff common/worker_thread common/flush_denormals common/finite envs/env envs/pendulum envs/mountain_car envs/decision_budget envs/gridworld envs/inverted_pendulum envs/inverted_double_pendulum envs/hopper envs/walker2d envs/half_cheetah envs/ant envs/lunar_lander nn/gemm nn/mlp nn/fused_passes nn/packed_mlp nn/adam nn/network_file replay/replay_buffer agents/td3 agents/gate_q
+  set(TLA_CORE_TESTS common/rng common/gym_random_state common/archive common/durable_file common/handoff common/worker_thread common/flush_denormals common/finite envs/env envs/pendulum envs/mountain_car envs/decision_budget envs/gridworld envs/inverted_pendulum envs/inverted_double_pendulum envs/hopper envs/walker2d envs/half_cheetah envs/ant envs/lunar_lander envs/c_api nn/gemm nn/mlp nn/fused_passes nn/packed_mlp nn/adam nn/network_file replay/replay_buffer agents/td3 agents/gate_q
       agents/actor_policy agents/gate_policy agents/q_table agents/tabular_policy tla/algorithm tla/network_use tla/switch tla/window_rule tla/transition_builder tla/repetition_builder tla/tla_learner tla/tabular_learner metrics/decisions metrics/episode_metrics metrics/evaluation metrics/policy_lag
       run/sim_driver run/train_config run/trainer run/run_recorder run/run_state run/checkpoint_store run/checkpoint_assembly run/progress_line run/run_journal run/learner_run sync/handshake sync/update_budget run/async_learner run/control_clock run/clocked_sim deploy/observation_adapter deploy/command_watchdog deploy/robot_bridge metrics/latency analysis/pendulum_optimum)
   # Its reference chains, like the passes, keep a product and an add apart.
@@ -174,4 +175,7 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(bench_torch_reference_test tla_core gtest_main)
   target_compile_definitions(bench_torch_reference_test PRIVATE
     TLA_TORCH_REFERENCE="${CMAKE_CURRENT_SOURCE_DIR}/bench/torch_reference.py")
+  # bench/torch_td3_env.py, a PyTorch TD3 on our envs through envs/c_api.h (libtla_core.so from catkin's environment).
+  add_test(NAME bench_torch_td3_env_test
+    COMMAND ${CATKIN_ENV} ${PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test/bench/test_torch_td3_env.py)
 endif()

@@ -1,0 +1,222 @@
+#!/usr/bin/env python3
+"""A TD3 in PyTorch, written from shared/reference/reference-implementation.md (the authors' code's
+settings: 400-300 ReLU networks, Adam 3e-4, batch 256, gamma 0.99, Polyak 0.005, target noise 0.2
+clipped at 0.5, the actor and targets every 2nd update, exploration N(0, 0.1), uniform random actions
+for the first start steps), training on our envs through their C interface (tla_core/envs/c_api.h).
+
+It is the independent check of a result of our TD3: the same algorithm, the same env, another
+implementation and other random streams. Per seed it prints the final evaluation (10 deterministic
+episodes on the env seeded seed + 100: mean return and length), how many distinct actions it took
+and the share of its steps whose action is saturated (tanh rounded to exactly +-1, where the gradient
+through it is 0). The last line counts the seeds whose evaluation episodes last under --short steps
+on average (on InvertedDoublePendulum: the actor pushes the cart to one side and the poles fall).
+
+  python3 src/tla_core/bench/torch_td3_env.py --env InvertedDoublePendulum-v2 --seeds 0-19 --steps 3000
+
+Needs python3-torch and the workspace's libtla_core.so (source devel/setup.bash, or --library).
+"""
+import argparse
+import copy
+import ctypes
+import sys
+
+import numpy as np
+
+
+class EnvError(Exception):
+    pass
+
+
+class Env:
+    """One of our envs through the C interface."""
+    _lib = None
+
+    @classmethod
+    def load(cls, library):
+        lib = ctypes.CDLL(library)
+        lib.tla_env_new.restype = ctypes.c_void_p
+        lib.tla_env_new.argtypes = [ctypes.c_char_p, ctypes.c_char_p, ctypes.c_size_t]
+        lib.tla_env_free.argtypes = [ctypes.c_void_p]
+        for name in ('tla_env_observation_size', 'tla_env_action_size', 'tla_env_max_episode_steps'):
+            getattr(lib, name).argtypes = [ctypes.c_void_p]
+        lib.tla_env_action_bounds.argtypes = [ctypes.c_void_p, ctypes.c_void_p, ctypes.c_void_p]
+        lib.tla_env_reset.argtypes = [ctypes.c_void_p, ctypes.c_ulonglong, ctypes.c_int, ctypes.c_void_p,
+                                      ctypes.c_char_p, ctypes.c_size_t]
+        lib.tla_env_step.argtypes = [ctypes.c_void_p, ctypes.c_void_p, ctypes.c_int, ctypes.c_void_p,
+                                     ctypes.POINTER(ctypes.c_double), ctypes.POINTER(ctypes.c_int),
+                                     ctypes.POINTER(ctypes.c_int), ctypes.c_char_p, ctypes.c_size_t]
+        cls._lib = lib
+
+    def __init__(self, name):
+        self._error = ctypes.create_string_buffer(512)
+        self._handle = self._lib.tla_env_new(name.encode(), self._error, len(self._error))
+        if not self._handle:
+            raise EnvError(self._error.value.decode())
+        self.observation_size = self._lib.tla_env_observation_size(self._handle)
+        self.action_size = self._lib.tla_env_action_size(self._handle)
+        self.action_low = np.zeros(self.action_size, dtype=np.float32)
+        self.action_high = np.zeros(self.action_size, dtype=np.float32)
+        self._lib.tla_env_action_bounds(self._handle, self.action_low.ctypes.data, self.action_high.ctypes.data)
+        self._observation = np.zeros(self.observation_size, dtype=np.float32)
+        self._reward, self._terminal, self._truncated = ctypes.c_double(), ctypes.c_int(), ctypes.c_int()
+
+    def __del__(self):
+        if getattr(self, '_handle', None):
+            self._lib.tla_env_free(self._handle)
+
+    def reset(self, seed=None):
+        if self._lib.tla_env_reset(self._handle, seed or 0, seed is not None, self._observation.ctypes.data,
+                                   self._error, len(self._error)):
+            raise EnvError(self._error.value.decode())
+        return self._observation.copy()
+
+    def step(self, action):
+        action = np.ascontiguousarray(action, dtype=np.float32)
+        if self._lib.tla_env_step(self._handle, action.ctypes.data, action.size, self._observation.ctypes.data,
+                                  ctypes.byref(self._reward), ctypes.byref(self._terminal),
+                                  ctypes.byref(self._truncated), self._error, len(self._error)):
+            raise EnvError(self._error.value.decode())
+        return self._observation.copy(), self._reward.value, bool(self._terminal.value), bool(self._truncated.value)
+
+
+def networks(torch, observation_size, action_size):
+    nn = torch.nn
+
+    def mlp(n_in, n_out):
+        return nn.Sequential(nn.Linear(n_in, 400), nn.ReLU(), nn.Linear(400, 300), nn.ReLU(), nn.Linear(300, n_out))
+
+    actor = mlp(observation_size, action_size)  # pre-activation; the action is tanh of it
+    critics = nn.ModuleList([mlp(observation_size + action_size, 1) for _ in range(2)])
+    return actor, critics
+
+
+def train(torch, env_name, seed, steps, start_steps):
+    F = torch.nn.functional
+    torch.manual_seed(seed)
+    rng = np.random.default_rng(seed)
+    env = Env(env_name)
+    max_action = float(env.action_high[0])  # the reference's envs have one symmetric bound
+    actor, critics = networks(torch, env.observation_size, env.action_size)
+    actor_target, critics_target = copy.deepcopy(actor), copy.deepcopy(critics)
+    actor_optimizer = torch.optim.Adam(actor.parameters(), lr=3e-4)
+    critic_optimizer = torch.optim.Adam(critics.parameters(), lr=3e-4)
+    states = np.zeros((steps, env.observation_size), np.float32)
+    actions = np.zeros((steps, env.action_size), np.float32)
+    rewards = np.zeros((steps, 1), np.float32)
+    next_states = np.zeros_like(states)
+    not_done = np.zeros((steps, 1), np.float32)
+
+    state, updates = env.reset(seed), 0
+    for t in range(steps):
+        if t < start_steps:
+            action = rng.uniform(env.action_low, env.action_high)
+        else:
+            with torch.no_grad():
+                action = max_action * torch.tanh(actor(torch.from_numpy(state)[None]))[0].numpy()
+            action = np.clip(action + rng.normal(0.0, 0.1 * max_action, env.action_size), -max_action, max_action)
+        next_state, reward, terminal, truncated = env.step(action)
+        states[t], actions[t], rewards[t], next_states[t] = state, action, reward, next_state
+        not_done[t] = 0.0 if terminal else 1.0  # the time limit bootstraps
+        state = env.reset() if terminal or truncated else next_state
+        if t < start_steps:
+            continue
+        updates += 1
+        index = rng.integers(0, t + 1, 256)
+        s, a, r, s2, nd = (torch.from_numpy(x[index]) for x in (states, actions, rewards, next_states, not_done))
+        with torch.no_grad():
+            noise = (torch.randn_like(a) * 0.2 * max_action).clamp(-0.5 * max_action, 0.5 * max_action)
+            a2 = (max_action * torch.tanh(actor_target(s2)) + noise).clamp(-max_action, max_action)
+            sa2 = torch.cat([s2, a2], 1)
+            target = r + nd * 0.99 * torch.min(critics_target[0](sa2), critics_target[1](sa2))
+        sa = torch.cat([s, a], 1)
+        critic_loss = F.mse_loss(critics[0](sa), target) + F.mse_loss(critics[1](sa), target)
+        critic_optimizer.zero_grad()
+        critic_loss.backward()
+        critic_optimizer.step()
+        if updates % 2 == 0:
+            actor_loss = -critics[0](torch.cat([s, max_action * torch.tanh(actor(s))], 1)).mean()
+            actor_optimizer.zero_grad()
+            actor_loss.backward()
+            actor_optimizer.step()
+            with torch.no_grad():
+                for net, target_net in ((actor, actor_target), (critics, critics_target)):
+                    for p, p_target in zip(net.parameters(), target_net.parameters()):
+                        p_target.mul_(0.995).add_(0.005 * p)
+    return actor
+
+
+def evaluate(torch, env_name, seed, actor, episodes=10):
+    env = Env(env_name)
+    max_action = float(env.action_high[0])
+    returns, lengths, executed, saturated = [], [], [], 0
+    observation = env.reset(seed + 100)
+    for episode in range(episodes):
+        if episode:
+            observation = env.reset()
+        total, length, done = 0.0, 0, False
+        while not done:
+            with torch.no_grad():
+                squashed = torch.tanh(actor(torch.from_numpy(observation)[None]))[0].numpy()
+            saturated += int(np.all(np.abs(squashed) == 1.0))
+            action = max_action * squashed
+            executed.append(tuple(action.tolist()))
+            observation, reward, terminal, truncated = env.step(action)
+            total += reward
+            length += 1
+            done = terminal or truncated
+        returns.append(total)
+        lengths.append(length)
+    return float(np.mean(returns)), float(np.mean(lengths)), len(set(executed)), saturated / len(executed)
+
+
+def seed_list(text):
+    seeds = []
+    for part in text.split(','):
+        low, _, high = part.partition('-')
+        if not low.isdigit() or (high and not high.isdigit()):
+            raise argparse.ArgumentTypeError("expected seeds like '0-19' or '3,4,6', got '%s'" % text)
+        seeds.extend(range(int(low), int(high or low) + 1))
+    return seeds
+
+
+def main(argv):
+    parser = argparse.ArgumentParser(description=__doc__.split('\n\n')[0],
+                                     formatter_class=argparse.RawDescriptionHelpFormatter,
+                                     epilog=__doc__.split('\n\n', 1)[1])
+    parser.add_argument('--env', default='InvertedDoublePendulum-v2')
+    parser.add_argument('--seeds', type=seed_list, default=seed_list('0-19'), help="e.g. 0-19 or 3,4,6 (default 0-19)")
+    parser.add_argument('--steps', type=int, default=3000, help='training steps per seed (default 3000)')
+    parser.add_argument('--start-steps', type=int, default=1000, help='uniform random actions first (default 1000)')
+    parser.add_argument('--short', type=float, default=5.0,
+                        help='a seed counts as failed when its evaluation episodes last fewer steps on average (default 5)')
+    parser.add_argument('--library', default='libtla_core.so', help='the workspace\'s tla_core library')
+    args = parser.parse_args(argv)
+    if args.steps <= args.start_steps or args.start_steps < 1:
+        parser.error('--steps: expected more than --start-steps (%d) and --start-steps >= 1, got %d'
+                     % (args.start_steps, args.steps))
+    import torch
+    torch.set_num_threads(1)
+    try:
+        Env.load(args.library)
+        Env(args.env)  # an unknown name fails here, before any training
+    except (OSError, EnvError) as e:
+        print('torch_td3_env: %s' % e, file=sys.stderr)
+        return 2
+    print('torch_td3_env env=%s steps=%d start_steps=%d torch=%s' % (args.env, args.steps, args.start_steps,
+                                                                    torch.__version__))
+    failed = []
+    for seed in args.seeds:
+        actor = train(torch, args.env, seed, args.steps, args.start_steps)
+        mean_return, mean_length, distinct, saturated = evaluate(torch, args.env, seed, actor)
+        if mean_length < args.short:
+            failed.append(seed)
+        print('seed %d return %.2f length %.1f distinct_actions %d saturated %.3f%s' % (
+            seed, mean_return, mean_length, distinct, saturated, ' short' if mean_length < args.short else ''),
+              flush=True)
+    print('short %d of %d seeds (evaluation episodes under %g steps): %s' % (
+        len(failed), len(args.seeds), args.short, ' '.join(map(str, failed)) or '-'))
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main(sys.argv[1:]))

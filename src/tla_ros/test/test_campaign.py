@@ -142,6 +142,18 @@ class Campaign(unittest.TestCase):
             self.assertEqual(f.read(), g.read(), 'docs/results.md is not the report of results/: '
                              'run `rosrun tla_ros campaign report`')
 
+    def test_only_takes_the_runs_its_globs_match(self):
+        dry = self.campaign('only', '--only', 'Pendulum-v1/*/seed4', 'Gridworld*/seed0', '--dry-run')
+        out = dry.communicate(timeout=60)[0]
+        self.assertEqual(dry.returncode, 0, out)
+        self.assertIn('2 runs, 0 finished, 2 to run', out)
+        listed = [line.split(':')[0].strip() for line in out.splitlines() if line.startswith('  ')]
+        self.assertEqual(listed, ['Gridworld-Slalom/tla_tabular/seed0', 'Pendulum-v1/tla/seed4'])
+        bad = self.campaign('only', '--only', 'Pendulum-v1/*', 'Hopper*', '--dry-run')
+        out = bad.communicate(timeout=60)[0]
+        self.assertEqual(bad.returncode, 2, out)
+        self.assertIn("--only: no run of %s matches 'Hopper*'" % self.spec, out)
+
     def test_a_bad_spec_is_refused(self):
         with open(self.spec, 'w') as f:
             f.write('groups:\n  - envs: [Pendulum-v1]\n    algos: [tla]\n    seeds: -1\n')

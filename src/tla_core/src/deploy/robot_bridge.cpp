@@ -1,15 +1,22 @@
 #include "tla_core/deploy/robot_bridge.h"
 
+#include <string>
 #include <utility>
 
 #include "tla_core/common/error.h"
 
 namespace tla {
 
-RobotBridge::RobotBridge(CommandWatchdog watchdog, bool enabled) : watchdog_(std::move(watchdog)), enabled_(enabled) {}
+RobotBridge::RobotBridge(CommandWatchdog watchdog, bool enabled, int max_episode_steps)
+    : watchdog_(std::move(watchdog)), enabled_(enabled), max_episode_steps_(max_episode_steps) {
+  if (max_episode_steps_ < 1) {
+    throw InvalidInput("max_episode_steps: expected at least 1, got " + std::to_string(max_episode_steps_));
+  }
+}
 
 Observation RobotBridge::observe(const Vector& state, double now) {
   if (watchdog_.observed(now)) episode_started_ = false;
+  if (episode_started_ && step_ + 1 >= max_episode_steps_) episode_started_ = false;
   if (episode_started_) {
     ++step_;
   } else {

@@ -34,6 +34,23 @@ TEST(RobotBridge, NumbersObservationsAsOneDeterministicEpisode) {
   EXPECT_EQ(next.step, 0);
 }
 
+TEST(RobotBridge, StartsANewEpisodeAfterMaxEpisodeStepsSoStepNumbersCannotOverflow) {
+  RobotBridge b(CommandWatchdog(0.5, CommandWatchdog::SafeCommand::kHoldLast, one(-2), one(2)), true, 3);
+  for (int step = 0; step < 3; ++step) EXPECT_EQ(b.observe(one(0), 1.0 + 0.01 * step).step, step);
+  EXPECT_TRUE(b.on_action(0, 2, one(1), false, 1.025));
+  const Observation next = b.observe(one(0), 1.03);
+  EXPECT_EQ(next.episode, 1u);
+  EXPECT_EQ(next.step, 0);
+  EXPECT_FALSE(b.on_action(0, 2, one(1), false, 1.031));  // the old episode's step is late now
+  EXPECT_TRUE(b.on_action(1, 0, one(1), false, 1.032));
+  EXPECT_EQ(b.observe(one(0), 1.04).step, 1);
+}
+
+TEST(RobotBridge, RefusesAMaxEpisodeStepsBelowOne) {
+  EXPECT_THROW(RobotBridge(CommandWatchdog(0.5, CommandWatchdog::SafeCommand::kHoldLast, one(-2), one(2)), true, 0),
+               InvalidInput);
+}
+
 TEST(RobotBridge, SendsTheNewestStepsActionClippedOnceAndDropsLateOnes) {
   RobotBridge b = bridge();
   b.observe(one(0), 1.0);

@@ -17,11 +17,16 @@ namespace tla {
 
 class RobotBridge {
  public:
-  RobotBridge(CommandWatchdog watchdog, bool enabled);
+  // Step numbers are ints here and uint32 on the topics: a robot that never times out would
+  // overflow them (2^31 steps is 25 days at 1 kHz), so an episode ends after this many steps.
+  static constexpr int kMaxEpisodeSteps = 1 << 30;
+
+  RobotBridge(CommandWatchdog watchdog, bool enabled, int max_episode_steps = kMaxEpisodeSteps);
 
   // A robot observation (already adapted) at `now`: the observation the policies act on. After
-  // a watchdog timeout, or when asked (new_episode), it starts a new episode at step 0, so that
-  // the controller's windows start afresh rather than hold an action from before.
+  // a watchdog timeout, when asked (new_episode), or after max_episode_steps steps, it starts a
+  // new episode at step 0, so that the controller's windows start afresh rather than hold an
+  // action from before.
   Observation observe(const Vector& state, double now);
   void new_episode() { episode_started_ = false; }
 
@@ -48,6 +53,7 @@ class RobotBridge {
  private:
   CommandWatchdog watchdog_;
   bool enabled_;
+  int max_episode_steps_;
   bool episode_started_ = false;
   std::uint64_t episode_ = 0;
   int step_ = 0;  // of the newest observation

@@ -10,11 +10,11 @@ MountainCarContinuous-v0-unbounded:
   td3:     {return: 0, return_std: 0, auc: 0.19, repetition: 9.08, jerk: 0.1, decisions: 999, mmacs: 120.98}
   temporl: {return: 84.56, return_std: 28.27, auc: 0.64, repetition: 75.99, jerk: 1.12, decisions: 116.47, mmacs: 28.60}
   tla:     {return: 93.88, return_std: 0.75, auc: 0.82, repetition: 91.4, jerk: 1.11, decisions: 10.6, mmacs: 2.54}
-InvertedPendulum-v2:
+InvertedPendulum-v2: &inverted_pendulum
   td3:     {return: 1000, return_std: 0, auc: 0.97, repetition: 1.12, jerk: 1.11, decisions: 1000, mmacs: 121.90}
   temporl: {return: 984.21, return_std: 47.37, auc: 0.77, repetition: 45.97, jerk: 1.62, decisions: 532.57, mmacs: 131.01}
   tla:     {return: 1000, return_std: 0, auc: 0.96, repetition: 88.82, jerk: 0.12, decisions: 111.79, mmacs: 26.05}
-InvertedDoublePendulum-v2:
+InvertedDoublePendulum-v2: &inverted_double_pendulum
   td3:     {return: 9359.82, return_std: 0.07, auc: 0.96, repetition: 0.95, jerk: 0.1, decisions: 1000, mmacs: 124.70}
   temporl: {return: 9352.61, return_std: 2.20, auc: 0.94, repetition: 14.9, jerk: 0.61, decisions: 850.95, mmacs: 213.59}
   tla:     {return: 9356.67, return_std: 1.23, auc: 0.92, repetition: 75.22, jerk: 0.14, decisions: 247.76, mmacs: 57.46}
@@ -34,3 +34,7 @@ HalfCheetah-v2:
   td3:     {return: 10352.58, return_std: 947.69, auc: 0.79, repetition: 5.64, jerk: 0.8, decisions: 1000, mmacs: 128.60}
   temporl: {return: 6627.74, return_std: 2500.78, auc: 0.50, repetition: 14.07, jerk: 0.65, decisions: 889.57, mmacs: 230.13}
   tla:     {return: 9571.99, return_std: 1816.02, auc: 0.58, repetition: 18.05, jerk: 0.67, decisions: 831.42, mmacs: 182.35}
+# Tier 3's cells at the paper's 1,000,000 steps (campaigns/tier3.yaml): the paper's figures are
+# for that budget, so the same ones.
+InvertedPendulum-v2-1M: *inverted_pendulum
+InvertedDoublePendulum-v2-1M: *inverted_double_pendulum

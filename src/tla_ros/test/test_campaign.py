@@ -6,6 +6,7 @@ with the rest from their checkpoints, and ends on the same files as the campaign
 a bad spec ends with exit status 2. No ROS master needed."""
 import filecmp
 import os
+import re
 import shutil
 import signal
 import subprocess
@@ -153,6 +154,22 @@ class Campaign(unittest.TestCase):
         out = bad.communicate(timeout=60)[0]
         self.assertEqual(bad.returncode, 2, out)
         self.assertIn("--only: no run of %s matches 'Hopper*'" % self.spec, out)
+
+    def test_the_shipped_specs_expand_into_runs(self):
+        """Every spec in campaigns/ (the tiers, the labelled experiments) expands into runs, each with
+        its config: a dry run on an empty results directory exits 0 and lists them all to start."""
+        campaigns = os.path.normpath(os.path.join(os.path.dirname(SCRIPT), '..', 'campaigns'))
+        specs = [n for n in sorted(os.listdir(campaigns)) if n.endswith('.yaml') and n != 'paper_results.yaml']
+        self.assertIn('tier3.yaml', specs)
+        for name in specs:
+            dry = subprocess.run([sys.executable, SCRIPT, os.path.join(campaigns, name), '--dry-run',
+                                  '--runs-dir', os.path.join(self.root, name), '--results-dir',
+                                  os.path.join(self.root, 'no_results')], capture_output=True, text=True, timeout=60)
+            self.assertEqual(dry.returncode, 0, name + ': ' + dry.stdout + dry.stderr)
+            counted = re.search(r'(\d+) runs, 0 finished, (\d+) to run', dry.stdout)
+            self.assertIsNotNone(counted, name + ': ' + dry.stdout)
+            self.assertEqual(counted.group(1), counted.group(2), name)
+            self.assertEqual(dry.stdout.count(': start'), int(counted.group(1)), name + ': ' + dry.stdout)
 
     def test_a_bad_spec_is_refused(self):
         with open(self.spec, 'w') as f:

@@ -120,15 +120,17 @@ def frozen_copy(net):
     return target
 
 
-def act(torch, net, state):
-    return MAX_ACTION * torch.tanh(net(state))
+def act(torch, net, state, max_action=MAX_ACTION):
+    return max_action * torch.tanh(net(state))
 
 
 class Td3:
     """The actor, the twin critics, their targets (copies) and one Adam per trained network, as Td3 holds."""
 
-    def __init__(self, torch, state_dim, action_dim, hidden=HIDDEN, policy_noise=POLICY_NOISE, polyak=POLYAK):
+    def __init__(self, torch, state_dim, action_dim, hidden=HIDDEN, policy_noise=POLICY_NOISE, polyak=POLYAK,
+                 max_action=MAX_ACTION):
         self.torch = torch
+        self.max_action = max_action  # the env's bound (bench/torch_td3_env.py); the benchmark's is 1
         self.policy_noise = policy_noise
         self.polyak = polyak
         self.actor = mlp(torch, state_dim, action_dim, hidden)
@@ -154,10 +156,11 @@ class Td3:
         self.iterations += 1
         with torch.no_grad():
             # y = r + not_done * discount * min(Q1', Q2')(s', clip(pi'(s') + clip(noise)))
-            next_action = act(torch, self.actor_target, next_state)
-            noise = (torch.randn_like(next_action) * (self.policy_noise * MAX_ACTION)).clamp_(
-                -NOISE_CLIP * MAX_ACTION, NOISE_CLIP * MAX_ACTION)
-            next_action = (next_action + noise).clamp_(-MAX_ACTION, MAX_ACTION)
+            bound = self.max_action
+            next_action = act(torch, self.actor_target, next_state, bound)
+            noise = (torch.randn_like(next_action) * (self.policy_noise * bound)).clamp_(-NOISE_CLIP * bound,
+                                                                                         NOISE_CLIP * bound)
+            next_action = (next_action + noise).clamp_(-bound, bound)
             joint = torch.cat((next_state, next_action), dim=1)
             target = reward + not_done * DISCOUNT * torch.min(self.critic1_target(joint), self.critic2_target(joint))
 
@@ -172,7 +175,7 @@ class Td3:
 
         if self.iterations % POLICY_FREQUENCY != 0:
             return critic_loss.detach(), None
-        actor_loss = -self.critic1(torch.cat((state, act(torch, self.actor, state)), dim=1)).mean()
+        actor_loss = -self.critic1(torch.cat((state, act(torch, self.actor, state, self.max_action)), dim=1)).mean()
         actor_optimizer.zero_grad(set_to_none=True)
         # Gradients for the actor's parameters only: Td3 passes the critic's input gradient back
         # and computes no weight gradient for the critic in this step, and so does autograd here.
@@ -198,7 +201,7 @@ class Gate:
         torch = self.torch
         state, action, next_state, reward, not_done = batch
         with torch.no_grad():
-            next_action = act(torch, bootstrap.actor_target, next_state)
+            next_action = act(torch, bootstrap.actor_target, next_state, bootstrap.max_action)
             next_value = bootstrap.critic1_target(torch.cat((next_state, next_action), dim=1))
             target = reward + not_done * DISCOUNT * next_value
         # MSE on the chosen output only; the other output gets no gradient.

@@ -3,24 +3,29 @@
 settings: 400-300 ReLU networks, Adam 3e-4, batch 256, gamma 0.99, Polyak 0.005, target noise 0.2
 clipped at 0.5, the actor and targets every 2nd update, exploration N(0, 0.1), uniform random actions
 for the first start steps), training on our envs through their C interface (tla_core/envs/c_api.h).
+The update is bench/torch_reference.py's Td3, the one bench_torch_reference_test checks against ours.
 
 It is the independent check of a result of our TD3: the same algorithm, the same env, another
 implementation and other random streams. Per seed it prints the final evaluation (10 deterministic
-episodes on the env seeded seed + 100: mean return and length), how many distinct actions it took
-and the share of its steps whose action is saturated (tanh rounded to exactly +-1, where the gradient
+episodes on the env seeded seed + 100: mean return, length and jerk per step as
+metrics/episode_metrics.h counts it), how many distinct actions it took and the share of its steps whose action is saturated (tanh rounded to exactly +-1, where the gradient
 through it is 0). The last line counts the seeds whose evaluation episodes last under --short steps
 on average (on InvertedDoublePendulum: the actor pushes the cart to one side and the poles fall).
 
   python3 src/tla_core/bench/torch_td3_env.py --env InvertedDoublePendulum-v2 --seeds 0-19 --steps 3000
+  python3 src/tla_core/bench/torch_td3_env.py --seeds 0 --steps 100000 --eval-every 5000  # a learning curve
 
 Needs python3-torch and the workspace's libtla_core.so (source devel/setup.bash, or --library).
 """
 import argparse
-import copy
 import ctypes
+import os
 import sys
 
 import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import torch_reference  # noqa: E402  (beside this file)
 
 
 class EnvError(Exception):
@@ -79,94 +84,68 @@ class Env:
         return self._observation.copy(), self._reward.value, bool(self._terminal.value), bool(self._truncated.value)
 
 
-def networks(torch, observation_size, action_size):
-    nn = torch.nn
-
-    def mlp(n_in, n_out):
-        return nn.Sequential(nn.Linear(n_in, 400), nn.ReLU(), nn.Linear(400, 300), nn.ReLU(), nn.Linear(300, n_out))
-
-    actor = mlp(observation_size, action_size)  # pre-activation; the action is tanh of it
-    critics = nn.ModuleList([mlp(observation_size + action_size, 1) for _ in range(2)])
-    return actor, critics
-
-
-def train(torch, env_name, seed, steps, start_steps):
-    F = torch.nn.functional
+def train(torch, env_name, seed, steps, start_steps, eval_every=0, on_evaluation=None):
+    """The trained actor; with eval_every, on_evaluation(step, actor) after every eval_every steps before the last."""
     torch.manual_seed(seed)
     rng = np.random.default_rng(seed)
     env = Env(env_name)
     max_action = float(env.action_high[0])  # the reference's envs have one symmetric bound
-    actor, critics = networks(torch, env.observation_size, env.action_size)
-    actor_target, critics_target = copy.deepcopy(actor), copy.deepcopy(critics)
-    actor_optimizer = torch.optim.Adam(actor.parameters(), lr=3e-4)
-    critic_optimizer = torch.optim.Adam(critics.parameters(), lr=3e-4)
+    agent = torch_reference.Td3(torch, env.observation_size, env.action_size, max_action=max_action)
     states = np.zeros((steps, env.observation_size), np.float32)
     actions = np.zeros((steps, env.action_size), np.float32)
     rewards = np.zeros((steps, 1), np.float32)
     next_states = np.zeros_like(states)
     not_done = np.zeros((steps, 1), np.float32)
 
-    state, updates = env.reset(seed), 0
+    state = env.reset(seed)
     for t in range(steps):
         if t < start_steps:
             action = rng.uniform(env.action_low, env.action_high)
         else:
             with torch.no_grad():
-                action = max_action * torch.tanh(actor(torch.from_numpy(state)[None]))[0].numpy()
+                action = torch_reference.act(torch, agent.actor, torch.from_numpy(state)[None], max_action)[0].numpy()
             action = np.clip(action + rng.normal(0.0, 0.1 * max_action, env.action_size), -max_action, max_action)
         next_state, reward, terminal, truncated = env.step(action)
         states[t], actions[t], rewards[t], next_states[t] = state, action, reward, next_state
         not_done[t] = 0.0 if terminal else 1.0  # the time limit bootstraps
         state = env.reset() if terminal or truncated else next_state
+        if eval_every and (t + 1) % eval_every == 0 and t + 1 < steps:
+            on_evaluation(t + 1, agent.actor)
         if t < start_steps:
             continue
-        updates += 1
-        index = rng.integers(0, t + 1, 256)
+        index = rng.integers(0, t + 1, torch_reference.BATCH)
         s, a, r, s2, nd = (torch.from_numpy(x[index]) for x in (states, actions, rewards, next_states, not_done))
-        with torch.no_grad():
-            noise = (torch.randn_like(a) * 0.2 * max_action).clamp(-0.5 * max_action, 0.5 * max_action)
-            a2 = (max_action * torch.tanh(actor_target(s2)) + noise).clamp(-max_action, max_action)
-            sa2 = torch.cat([s2, a2], 1)
-            target = r + nd * 0.99 * torch.min(critics_target[0](sa2), critics_target[1](sa2))
-        sa = torch.cat([s, a], 1)
-        critic_loss = F.mse_loss(critics[0](sa), target) + F.mse_loss(critics[1](sa), target)
-        critic_optimizer.zero_grad()
-        critic_loss.backward()
-        critic_optimizer.step()
-        if updates % 2 == 0:
-            actor_loss = -critics[0](torch.cat([s, max_action * torch.tanh(actor(s))], 1)).mean()
-            actor_optimizer.zero_grad()
-            actor_loss.backward()
-            actor_optimizer.step()
-            with torch.no_grad():
-                for net, target_net in ((actor, actor_target), (critics, critics_target)):
-                    for p, p_target in zip(net.parameters(), target_net.parameters()):
-                        p_target.mul_(0.995).add_(0.005 * p)
-    return actor
+        agent.update(s, a, s2, r, nd)
+    return agent.actor
 
 
 def evaluate(torch, env_name, seed, actor, episodes=10):
     env = Env(env_name)
     max_action = float(env.action_high[0])
-    returns, lengths, executed, saturated = [], [], [], 0
+    returns, lengths, jerks, executed, saturated = [], [], [], [], 0
     observation = env.reset(seed + 100)
     for episode in range(episodes):
         if episode:
             observation = env.reset()
-        total, length, done = 0.0, 0, False
+        total, length, change, previous, done = 0.0, 0, 0.0, None, False
         while not done:
             with torch.no_grad():
                 squashed = torch.tanh(actor(torch.from_numpy(observation)[None]))[0].numpy()
             saturated += int(np.all(np.abs(squashed) == 1.0))
             action = max_action * squashed
             executed.append(tuple(action.tolist()))
+            if previous is not None:  # as metrics/episode_metrics.h: the first step has no jerk
+                change += float(np.mean(np.abs(action - previous)))
+            previous = action
             observation, reward, terminal, truncated = env.step(action)
             total += reward
             length += 1
             done = terminal or truncated
         returns.append(total)
         lengths.append(length)
-    return float(np.mean(returns)), float(np.mean(lengths)), len(set(executed)), saturated / len(executed)
+        jerks.append(change / length)
+    return (float(np.mean(returns)), float(np.mean(lengths)), float(np.mean(jerks)), len(set(executed)),
+            saturated / len(executed))
 
 
 def seed_list(text):
@@ -189,8 +168,13 @@ def main(argv):
     parser.add_argument('--start-steps', type=int, default=1000, help='uniform random actions first (default 1000)')
     parser.add_argument('--short', type=float, default=5.0,
                         help='a seed counts as failed when its evaluation episodes last fewer steps on average (default 5)')
+    parser.add_argument('--eval-every', type=int, default=0,
+                        help='also evaluate every N training steps, a "seed S step N ..." line each (default 0: '
+                             'only at the end); the evaluations draw nothing from the training\'s streams')
     parser.add_argument('--library', default='libtla_core.so', help='the workspace\'s tla_core library')
     args = parser.parse_args(argv)
+    if args.eval_every < 0:
+        parser.error('--eval-every: expected a step count >= 0, got %d' % args.eval_every)
     if args.steps <= args.start_steps or args.start_steps < 1:
         parser.error('--steps: expected more than --start-steps (%d) and --start-steps >= 1, got %d'
                      % (args.start_steps, args.steps))
@@ -206,12 +190,17 @@ def main(argv):
                                                                     torch.__version__))
     failed = []
     for seed in args.seeds:
-        actor = train(torch, args.env, seed, args.steps, args.start_steps)
-        mean_return, mean_length, distinct, saturated = evaluate(torch, args.env, seed, actor)
+        def report(step, actor, seed=seed):
+            mean_return, mean_length, jerk, distinct, saturated = evaluate(torch, args.env, seed, actor)
+            print('seed %d step %d return %.2f length %.1f jerk %.3f distinct_actions %d saturated %.3f' % (
+                seed, step, mean_return, mean_length, jerk, distinct, saturated), flush=True)
+
+        actor = train(torch, args.env, seed, args.steps, args.start_steps, args.eval_every, report)
+        mean_return, mean_length, jerk, distinct, saturated = evaluate(torch, args.env, seed, actor)
         if mean_length < args.short:
             failed.append(seed)
-        print('seed %d return %.2f length %.1f distinct_actions %d saturated %.3f%s' % (
-            seed, mean_return, mean_length, distinct, saturated, ' short' if mean_length < args.short else ''),
+        print('seed %d return %.2f length %.1f jerk %.3f distinct_actions %d saturated %.3f%s' % (
+            seed, mean_return, mean_length, jerk, distinct, saturated, ' short' if mean_length < args.short else ''),
               flush=True)
     print('short %d of %d seeds (evaluation episodes under %g steps): %s' % (
         len(failed), len(args.seeds), args.short, ' '.join(map(str, failed)) or '-'))

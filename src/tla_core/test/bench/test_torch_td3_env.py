@@ -19,15 +19,20 @@ def run(*args):
 
 class TorchTd3Env(unittest.TestCase):
     def test_a_short_run_trains_and_evaluates(self):
-        result = run('--env', 'Pendulum-v1', '--seeds', '0,1', '--steps', '300', '--start-steps', '200')
+        result = run('--env', 'Pendulum-v1', '--seeds', '0,1', '--steps', '300', '--start-steps', '200',
+                     '--eval-every', '100')
         self.assertEqual(result.returncode, 0, result.stderr)
-        rows = re.findall(r'^seed (\d+) return (-?[\d.]+) length ([\d.]+) distinct_actions (\d+) saturated ([\d.]+)',
-                          result.stdout, re.M)
+        row = r'return (-?[\d.]+) length ([\d.]+) jerk ([\d.]+) distinct_actions (\d+) saturated ([\d.]+)'
+        rows = re.findall(r'^seed (\d+) ' + row, result.stdout, re.M)
         self.assertEqual([r[0] for r in rows], ['0', '1'], result.stdout)
-        for _, ret, length, distinct, saturated in rows:
-            # Pendulum: 200 steps, each costing between 0 and about 16.3
+        # The evaluations along the way: after 100 and 200 steps (300 is the final one).
+        curve = re.findall(r'^seed (\d+) step (\d+) ' + row, result.stdout, re.M)
+        self.assertEqual([(r[0], r[1]) for r in curve], [('0', '100'), ('0', '200'), ('1', '100'), ('1', '200')])
+        for ret, length, jerk, distinct, saturated in [r[1:] for r in rows] + [r[2:] for r in curve]:
+            # Pendulum: 200 steps, each costing between 0 and about 16.3; actions in [-2, 2]
             self.assertEqual(float(length), 200.0)
             self.assertTrue(-200 * 16.3 <= float(ret) <= 0.0, ret)
+            self.assertTrue(0.0 <= float(jerk) <= 4.0, jerk)
             self.assertGreater(int(distinct), 1)
             self.assertTrue(0.0 <= float(saturated) <= 1.0)
         self.assertIn('short 0 of 2 seeds', result.stdout)
@@ -42,6 +47,9 @@ class TorchTd3Env(unittest.TestCase):
         result = run('--seeds', '1-x')
         self.assertEqual(result.returncode, 2)
         self.assertIn('--seeds', result.stderr)
+        result = run('--eval-every', '-5')
+        self.assertEqual(result.returncode, 2)
+        self.assertIn('--eval-every: expected a step count >= 0', result.stderr)
         result = run('--steps', '100', '--start-steps', '200')
         self.assertEqual(result.returncode, 2)
         self.assertIn('--steps: expected more than --start-steps (200)', result.stderr)

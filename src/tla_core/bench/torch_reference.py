@@ -50,8 +50,8 @@ MAX_ACTION = 1.0  # as learner_benchmark's TD3
 LEARNING_RATE = 3e-4
 DISCOUNT = 0.99  # TD3's and the gate's
 POLYAK = 0.005  # the TD3 targets'; the gate's target is the slow TD3's
-POLICY_NOISE = 0.2  # times MAX_ACTION
-NOISE_CLIP = 0.5  # times MAX_ACTION
+POLICY_NOISE = 0.2  # times the action bound (Td3.max_action, MAX_ACTION by default)
+NOISE_CLIP = 0.5  # times the action bound
 POLICY_FREQUENCY = 2
 EXIT_NO_TORCH = 3
 

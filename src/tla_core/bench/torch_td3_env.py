@@ -1,16 +1,20 @@
 #!/usr/bin/env python3
-"""A TD3 in PyTorch, written from shared/reference/reference-implementation.md (the authors' code's
-settings: 400-300 ReLU networks, Adam 3e-4, batch 256, gamma 0.99, Polyak 0.005, target noise 0.2
-clipped at 0.5, the actor and targets every 2nd update, exploration N(0, 0.1), uniform random actions
-for the first start steps), training on our envs through their C interface (tla_core/envs/c_api.h).
-The update is bench/torch_reference.py's Td3, the one bench_torch_reference_test checks against ours.
+"""A PyTorch TD3 with the authors' code's settings (shared/reference/reference-implementation.md:
+400-300 ReLU networks, Adam 3e-4, batch 256, gamma 0.99, Polyak 0.005, target noise 0.2 clipped at
+0.5, the actor and targets every 2nd update, exploration N(0, 0.1), uniform random actions for the
+first start steps), training on our envs through their C interface (tla_core/envs/c_api.h).
+The update is bench/torch_reference.py's Td3, which bench_torch_reference_test checks against our
+td3.cpp pass for pass; the loop around it (exploration, replay, sampling) is written here.
 
-It is the independent check of a result of our TD3: the same algorithm, the same env, another
-implementation and other random streams. Per seed it prints the final evaluation (10 deterministic
-episodes on the env seeded seed + 100: mean return, length and jerk per step as
-metrics/episode_metrics.h counts it), how many distinct actions it took and the share of its steps whose action is saturated (tanh rounded to exactly +-1, where the gradient
-through it is 0). The last line counts the seeds whose evaluation episodes last under --short steps
-on average (on InvertedDoublePendulum: the actor pushes the cart to one side and the poles fall).
+It checks a result of our TD3 with the same algorithm and env in another implementation (PyTorch's
+kernels, autograd and Adam) with other random streams. Per seed it prints the final evaluation (10
+deterministic episodes on the env seeded seed + 100: mean return, length, and jerk per step as
+metrics/episode_metrics.h counts it), how many distinct actions it took and the share of its steps
+whose action is saturated (tanh rounded to exactly +-1, where the gradient through it is 0). With
+--eval-every N, the same line for the actor after every N steps ("step N": N steps taken, the
+update of step N not yet, so one update short of a --steps N run). The last line counts the seeds
+whose evaluation episodes last under --short steps on average (on InvertedDoublePendulum: the
+actor pushes the cart to one side and the poles fall).
 
   python3 src/tla_core/bench/torch_td3_env.py --env InvertedDoublePendulum-v2 --seeds 0-19 --steps 3000
   python3 src/tla_core/bench/torch_td3_env.py --seeds 0 --steps 100000 --eval-every 5000  # a learning curve
@@ -109,6 +113,7 @@ def train(torch, env_name, seed, steps, start_steps, eval_every=0, on_evaluation
         states[t], actions[t], rewards[t], next_states[t] = state, action, reward, next_state
         not_done[t] = 0.0 if terminal else 1.0  # the time limit bootstraps
         state = env.reset() if terminal or truncated else next_state
+        # Before step t's update: where the published curves were taken, so they stay reproducible.
         if eval_every and (t + 1) % eval_every == 0 and t + 1 < steps:
             on_evaluation(t + 1, agent.actor)
         if t < start_steps:

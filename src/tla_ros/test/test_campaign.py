@@ -178,6 +178,12 @@ class Campaign(unittest.TestCase):
         out = bad.communicate(timeout=60)[0]
         self.assertEqual(bad.returncode, 2, out)
         self.assertIn('seeds: expected a count >= 1', out)
+        with open(self.spec, 'w') as f:
+            f.write('groups:\n  - envs: [Pendulum-v1]\n    algos: [tla, td3-ea]\n    seeds: 1\n')
+        bad = self.campaign('bad')
+        out = bad.communicate(timeout=60)[0]
+        self.assertEqual(bad.returncode, 2, out)
+        self.assertIn('algos: unknown td3-ea; expected some of tla, td3, td3_ea', out)
 
 
 if __name__ == '__main__':

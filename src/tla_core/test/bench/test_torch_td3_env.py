@@ -19,15 +19,22 @@ def run(*args):
 
 class TorchTd3Env(unittest.TestCase):
     def test_a_short_run_trains_and_evaluates(self):
-        result = run('--env', 'Pendulum-v1', '--seeds', '0,1', '--steps', '300', '--start-steps', '200',
-                     '--eval-every', '100')
+        args = ['--env', 'Pendulum-v1', '--seeds', '0,1', '--steps', '300', '--start-steps', '100']
+        result = run(*args, '--eval-every', '100')
         self.assertEqual(result.returncode, 0, result.stderr)
         row = r'return (-?[\d.]+) length ([\d.]+) jerk ([\d.]+) distinct_actions (\d+) saturated ([\d.]+)'
         rows = re.findall(r'^seed (\d+) ' + row, result.stdout, re.M)
         self.assertEqual([r[0] for r in rows], ['0', '1'], result.stdout)
-        # The evaluations along the way: after 100 and 200 steps (300 is the final one).
+        # The evaluations along the way: after 100 steps (no update yet) and 200 (99 updates); 300
+        # is the final one. They differ: the actor learned between them.
         curve = re.findall(r'^seed (\d+) step (\d+) ' + row, result.stdout, re.M)
         self.assertEqual([(r[0], r[1]) for r in curve], [('0', '100'), ('0', '200'), ('1', '100'), ('1', '200')])
+        self.assertNotEqual(curve[0][2], curve[1][2])
+        # Evaluating along the way takes nothing from the training's random streams.
+        plain = run(*args)
+        self.assertEqual(plain.returncode, 0, plain.stderr)
+        self.assertEqual(re.findall(r'^seed \d+ return .*$', plain.stdout, re.M),
+                         re.findall(r'^seed \d+ return .*$', result.stdout, re.M))
         for ret, length, jerk, distinct, saturated in [r[1:] for r in rows] + [r[2:] for r in curve]:
             # Pendulum: 200 steps, each costing between 0 and about 16.3; actions in [-2, 2]
             self.assertEqual(float(length), 200.0)

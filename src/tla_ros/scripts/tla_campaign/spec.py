@@ -6,6 +6,8 @@ import yaml
 HERE = os.path.dirname(os.path.realpath(__file__))
 CONFIG_DIR = os.path.normpath(os.path.join(HERE, '..', '..', 'config'))
 GROUP_KEYS = ('envs', 'algos', 'seeds', 'config', 'variant', 'overrides')
+# tla_train's --algo names (tla_core/src/tla/algorithm.cpp): a typo fails here, not hours into a campaign.
+ALGOS = ('tla', 'td3', 'td3_ea', 'temporl', 'q', 'q_ea', 'tla_tabular')
 
 
 class SpecError(Exception):
@@ -69,6 +71,10 @@ def load_spec(path):
         for key in ('envs', 'algos'):
             if not isinstance(group.get(key), list) or not group[key]:
                 raise SpecError('%s: %s: expected a non-empty list' % (where, key))
+        unknown = [a for a in group['algos'] if a not in ALGOS]
+        if unknown:
+            raise SpecError('%s: algos: unknown %s; expected some of %s' % (where, ', '.join(map(str, unknown)),
+                                                                          ', '.join(ALGOS)))
         overrides = group.get('overrides') or {}
         if not isinstance(overrides, dict):
             raise SpecError('%s: overrides: expected a mapping of config keys' % where)

@@ -17,8 +17,8 @@ namespace tla {
 
 class RobotBridge {
  public:
-  // Step numbers are ints here and uint32 on the topics: a robot that never times out would
-  // overflow them (2^31 steps is 25 days at 1 kHz), so an episode ends after this many steps.
+  // Step numbers are ints: a robot that never times out would overflow one after 2^31 steps (25
+  // days at 1 kHz), so an episode ends after this many, a round number well inside the range.
   static constexpr int kMaxEpisodeSteps = 1 << 30;
 
   RobotBridge(CommandWatchdog watchdog, bool enabled, int max_episode_steps = kMaxEpisodeSteps);

@@ -172,19 +172,15 @@ class Campaign(unittest.TestCase):
             self.assertEqual(dry.stdout.count(': start'), int(counted.group(1)), name + ': ' + dry.stdout)
 
     def test_a_bad_spec_is_refused(self):
-        with open(self.spec, 'w') as f:
-            f.write('groups:\n  - envs: [Pendulum-v1]\n    algos: [tla]\n    seeds: -1\n')
-        bad = self.campaign('bad')
-        out = bad.communicate(timeout=60)[0]
-        self.assertEqual(bad.returncode, 2, out)
-        self.assertIn('seeds: expected a count >= 1', out)
-        with open(self.spec, 'w') as f:
-            f.write('groups:\n  - envs: [Pendulum-v1]\n    algos: [tla, td3-ea]\n    seeds: 1\n')
-        bad = self.campaign('bad')
-        out = bad.communicate(timeout=60)[0]
-        self.assertEqual(bad.returncode, 2, out)
-        self.assertIn('algos: unknown td3-ea; expected some of tla, td3, td3_ea', out)
-
+        for group, message in (('algos: [tla]\n    seeds: -1', 'seeds: expected a count >= 1'),
+                               ('algos: [tla, td3-ea]\n    seeds: 1',
+                                'algos: unknown td3-ea; expected some of tla, td3, td3_ea')):
+            with open(self.spec, 'w') as f:
+                f.write('groups:\n  - envs: [Pendulum-v1]\n    %s\n' % group)
+            bad = self.campaign('bad')
+            out = bad.communicate(timeout=60)[0]
+            self.assertEqual(bad.returncode, 2, out)
+            self.assertIn(message, out)
 
 if __name__ == '__main__':
     unittest.main()

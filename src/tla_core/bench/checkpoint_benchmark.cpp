@@ -98,7 +98,8 @@ int main(int argc, char** argv) {
   const auto write = [&](const char* what) {
     const auto started = std::chrono::steady_clock::now();
     const std::string state =
-        tla::save_run_state(tla::RunStateHeader{config.to_yaml(), total_step, 0.0, "sim"}, *learner, recorder);
+        tla::save_run_state(tla::RunStateHeader{config.to_yaml(), total_step, 0.0, "sim"}, *learner,
+                            tla::OpenEpisodes::kRefused, recorder);
     store.write(total_step, state, learner->replay());
     const double took = seconds_since(started);
     std::printf("%-44s %8.3f s   state.bin %6.1f MB   resume/ now %7.1f MB\n", what, took,

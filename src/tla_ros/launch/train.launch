@@ -14,10 +14,10 @@
   <arg name="required" default="true" doc="end the launch when a node of the graph stops"/>
   <arg name="nodelet" default="true" doc="run the graph in one nodelet manager (zero-copy messages); false: one process per node"/>
   <arg name="resume" default="false" doc="go on from run_dir's newest checkpoint, with the run's own config.yaml (the config arguments are not used); a run without a checkpoint starts from the beginning"/>
-  <arg name="respawn" default="true" doc="with nodelet:=false: restart the learner if it dies; it goes on from the newest checkpoint"/>
+  <arg name="respawn" default="true" doc="with nodelet:=false: restart the learner if it dies; it goes on from the newest checkpoint (sync: with the graph sent back there; async: with the sims where they are)"/>
   <arg name="stall_timeout" default="5.0" doc="seconds a node waits for its next input before it warns (the sim then sends its observation again)"/>
 
-  <arg name="mode" default="sync" doc="sync: lock-step, bit for bit tla_train; async: the sim steps on the wall clock at control_rate x time_scale and never waits, the learner updates apart (not deterministic; no checkpoints)"/>
+  <arg name="mode" default="sync" doc="sync: lock-step, bit for bit tla_train; async: the sim steps on the wall clock at control_rate x time_scale and never waits, the learner updates apart (not deterministic; a restarted learner goes on from its checkpoint with the sims where they are, resume:=true is sync's)"/>
   <arg name="updates_per_step" default="1" doc="async: the learner's cap, updates per training step (the update-to-data ratio)"/>
   <arg name="control_rate" default="0" doc="async: env steps per second of env time (0: the env's own, 1/dt)"/>
   <arg name="time_scale" default="1" doc="async: env seconds per wall second (10: ten times real time)"/>
@@ -43,7 +43,7 @@
       <arg name="nodelet" value="$(arg nodelet)"/>
       <arg name="required" value="$(arg required)"/>
       <arg name="record" value="$(arg record)"/>
-      <arg name="respawn" value="$(eval respawn and mode == 'sync')"/>
+      <arg name="respawn" value="$(arg respawn)"/>
       <arg name="actor" value="$(eval int(actors) == 1)"/>
       <arg name="actor_groups" value="$(arg actors)"/>
     </include>

@@ -2,6 +2,8 @@
 
 #include <utility>
 
+#include "tla_core/common/error.h"
+
 namespace tla {
 
 AsyncLearner::AsyncLearner(Learner& learner, UpdateBudget budget) : learner_(learner), budget_(budget) {
@@ -30,7 +32,23 @@ void AsyncLearner::publish() {
       LearnerSnapshot{learner_.slow_actor(), learner_.fast_actor(), learner_.gate_network(), learner_.version(),
                       learner_.stats(), learner_.stored()});
   const std::lock_guard<std::mutex> lock(mutex_);
+  networks->version += version_offset_;
   latest_ = std::move(networks);
+}
+
+std::uint64_t AsyncLearner::version_offset() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return version_offset_;
+}
+
+void AsyncLearner::continue_versions_after(std::uint64_t held) {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  if (held < latest_->version) return;
+  const std::uint64_t step = held + 1 - latest_->version;
+  version_offset_ += step;
+  auto renumbered = std::make_shared<LearnerSnapshot>(*latest_);
+  renumbered->version += step;
+  latest_ = std::move(renumbered);
 }
 
 AsyncStats AsyncLearner::progress() const {
@@ -53,21 +71,28 @@ void AsyncLearner::loop() {
     std::vector<Pushed> batch;
     for (;;) {
       bool stopping = false;
+      const std::function<void(Learner&)>* task = nullptr;
+      std::uint64_t offset = 0;
       {
         std::unique_lock<std::mutex> lock(mutex_);
-        // Sleep only when there is nothing to store and the budget allows no update.
+        // Sleep only when there is nothing to store or run and the budget allows no update.
         wake_.wait(lock, [&] {
-          return stopping_ || !pushed_.empty() ||
+          return stopping_ || task_ || !pushed_.empty() ||
                  budget_.may_update(learner_.stats().updates, learner_.stats().transitions);
         });
+        // Taken together: the steps pushed before a task are in this batch or were stored before.
         batch.swap(pushed_);
         stopping = stopping_;
+        task = task_;
+        offset = version_offset_;
       }
       for (const Pushed& p : batch) {
-        stats_.lag.add(learner_.version(), p.behaviour_version);
+        stats_.lag.add(learner_.version() + offset, p.behaviour_version);
         learner_.store(p.record);
+        ++stored_;
       }
       batch.clear();
+      if (task) run_task(*task);
       if (stopping) break;
       // One round: as many updates as the budget allows now, then a new copy for the actor.
       bool updated = false;
@@ -75,7 +100,7 @@ void AsyncLearner::loop() {
         learner_.update_once();
         updated = true;
         const std::lock_guard<std::mutex> lock(mutex_);
-        if (!pushed_.empty() || stopping_) break;  // store the new steps first
+        if (!pushed_.empty() || stopping_ || task_) break;  // store the new steps, or run the task, first
       }
       if (updated) publish();
       update_progress();
@@ -84,6 +109,46 @@ void AsyncLearner::loop() {
     failure_ = std::current_exception();
     failed_ = true;
   }
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    exited_ = true;
+  }
+  task_done_.notify_all();
+}
+
+void AsyncLearner::run_task(const std::function<void(Learner&)>& task) {
+  std::exception_ptr failure;
+  try {
+    task(learner_);
+  } catch (...) {
+    failure = std::current_exception();
+  }
+  publish();
+  update_progress();
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    task_ = nullptr;
+    task_failure_ = failure;
+  }
+  task_done_.notify_all();
+}
+
+void AsyncLearner::run_parked(const std::function<void(Learner&)>& task) {
+  std::exception_ptr failure;
+  {
+    std::unique_lock<std::mutex> lock(mutex_);
+    if (exited_ || stopping_) throw InvalidInput("learner: its thread has stopped; expected it running");
+    task_ = &task;
+    wake_.notify_one();
+    task_done_.wait(lock, [&] { return task_ == nullptr || exited_; });
+    if (task_) {  // the thread ended on an error before it took the task
+      task_ = nullptr;
+      throw InvalidInput("learner: its thread stopped on an error; expected it running");
+    }
+    failure = task_failure_;
+    task_failure_ = nullptr;
+  }
+  if (failure) std::rethrow_exception(failure);
 }
 
 void AsyncLearner::stop() {
@@ -103,7 +168,8 @@ AsyncStats AsyncLearner::finish() {
   stats_.update_to_data = budget_.ratio(stats_.updates, stats_.transitions);
   {
     const std::lock_guard<std::mutex> lock(mutex_);
-    stats_.dropped = pushed_count_ - stats_.transitions;
+    // Not the learner's count: a learner restored from a checkpoint holds transitions of before.
+    stats_.dropped = pushed_count_ - stored_;
   }
   return stats_;
 }

@@ -39,8 +39,16 @@ LearnerRun::LearnerRun(const TrainConfig& config, Options options, Events events
 }
 
 LearnerRun::SimResume LearnerRun::resume() {
-  if (asynchronous()) throw InvalidInput("resume: the asynchronous mode takes no checkpoints; expected sync=true");
-  const std::optional<RunStateHeader> header = journal_.resume(*learner_, events_.warn);
+  std::optional<RunStateHeader> header;
+  if (asynchronous()) {
+    if (pushed_ > 0 || !async_) throw InvalidInput("resume: expected before the first transition");
+    // The learner is the thread's: it restores it between two updates.
+    async_->run_parked([&](Learner& learner) { header = journal_.resume(learner, events_.warn); });
+    if (header) pushed_ = header->step;
+    resumed_ = header.has_value();
+  } else {
+    header = journal_.resume(*learner_, events_.warn);
+  }
   SimResume point;
   const RunRecorder& recorder = journal_.recorder();
   if (header) {
@@ -49,16 +57,17 @@ LearnerRun::SimResume LearnerRun::resume() {
     point.step = header->step;
     point.episodes = recorder.episodes().size();
     point.state = header->sim_state;
-    events_.info("generation " + std::to_string(options_.generation) + " goes on from " +
-                 journal_.checkpoint_state_path(header->step) + " (" + std::to_string(header->step) +
-                 " training steps, " + std::to_string(recorder.evaluations().size()) + " evaluations)");
+    const std::string who = asynchronous() ? std::string("the learner") : "generation " + std::to_string(options_.generation);
+    events_.info(who + " goes on from " + journal_.checkpoint_state_path(header->step) + " (" +
+                 std::to_string(header->step) + " training steps, " + std::to_string(recorder.evaluations().size()) +
+                 " evaluations)" + (asynchronous() ? "; the sims go on where they are" : ""));
   } else {
     events_.info("generation " + std::to_string(options_.generation) + ": no checkpoint in " +
                  journal_.checkpoint_directory() + ", the run starts from the beginning");
   }
   for (const auto& episode : recorder.episodes()) recorded_episodes_.insert(episode.episode);
   // This process's rate: the learner now holds the transitions before the checkpoint.
-  progress_.emplace(learner_->stats().transitions, config_.steps, learner_->stats());
+  progress_.emplace(stats().transitions, config_.steps, stats());
   return point;
 }
 
@@ -116,19 +125,43 @@ Input LearnerRun::push(const StepRecord& record, std::uint64_t behaviour_version
     return Input::kDropped;
   }
   sequence.accept(record);
+  // The policies act with the weights of the learner before this one: go on from their version.
+  if (resumed_ && behaviour_version >= async_->latest()->version) async_->continue_versions_after(behaviour_version);
   async_->push(record, behaviour_version);
-  if (++pushed_ >= config_.steps) end_training();
+  if (++pushed_ >= config_.steps) {
+    end_training();
+  } else if (config_.checkpoint_period() > 0 && pushed_ % config_.checkpoint_period() == 0) {
+    write_async_checkpoint();
+  }
   return Input::kUsed;
+}
+
+// The asynchronous mode's checkpoint at the pushed step count: the learner, once its thread has
+// stored every step pushed, and the run's files, with no sim part (the sims never go back).
+void LearnerRun::write_async_checkpoint() {
+  const std::uint64_t step = pushed_;
+  try {
+    std::string line;
+    async_->run_parked([&](Learner& learner) {
+      line = journal_.write_checkpoint(step, run_seconds(), "", learner, OpenEpisodes::kDropped, options_.crash_hook);
+    });
+    checkpoint_step_ = step;
+    events_.info(line);
+  } catch (const std::exception& e) {
+    // The run goes on; the previous checkpoint stays the one to resume from.
+    events_.error("could not write the checkpoint at " + std::to_string(step) + " steps: " + e.what());
+  }
 }
 
 // Stops the learner's thread; its last weights go out next and are the ones the run saves.
 void LearnerRun::end_training() {
   if (!async_) return;
+  const std::uint64_t offset = async_->version_offset();
   async_final_ = async_->finish();
   async_final_->dropped += dropped_;
   async_.reset();
   final_weights_ = std::make_shared<LearnerSnapshot>(LearnerSnapshot{learner_->slow_actor(), learner_->fast_actor(),
-                                                                     learner_->gate_network(), learner_->version(),
+                                                                     learner_->gate_network(), learner_->version() + offset,
                                                                      learner_->stats(), learner_->stored()});
 }
 
@@ -187,7 +220,8 @@ void LearnerRun::try_checkpoint() {
   events_.checkpoint_waits("");
   const std::uint64_t step = complete->step;
   try {
-    events_.info(journal_.write_checkpoint(step, run_seconds(), complete->sim_state, *learner_, options_.crash_hook));
+    events_.info(journal_.write_checkpoint(step, run_seconds(), complete->sim_state, *learner_, OpenEpisodes::kRefused,
+                                                   options_.crash_hook));
     checkpoint_step_ = step;
   } catch (const std::exception& e) {
     // The run goes on; the previous checkpoint stays the one to resume from.

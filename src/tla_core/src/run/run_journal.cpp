@@ -68,10 +68,10 @@ std::string RunJournal::finish(const Mlp& slow, const Mlp& fast, const Mlp& gate
 }
 
 std::string RunJournal::write_checkpoint(std::uint64_t step, double wall_seconds, const std::string& sim_state,
-                                         Learner& learner, const CheckpointStageHook& hook) {
+                                         Learner& learner, OpenEpisodes open, const CheckpointStageHook& hook) {
   if (!checkpoints_) throw InvalidInput("checkpoint: the run has no run directory");
   const auto started = std::chrono::steady_clock::now();
-  const std::string state = save_run_state(RunStateHeader{config_yaml_, step, wall_seconds, sim_state}, learner, recorder_);
+  const std::string state = save_run_state(RunStateHeader{config_yaml_, step, wall_seconds, sim_state}, learner, open, recorder_);
   recorder_.sync();
   CheckpointStore::StageHook stage_hook;
   if (hook) stage_hook = [&hook, step](const char* stage) { hook(step, stage); };

@@ -39,14 +39,15 @@ bool same_config(const std::string& saved, const std::string& current) {
 
 }  // namespace
 
-std::string save_run_state(const RunStateHeader& header, const Learner& learner, const RunRecorder& recorder) {
+std::string save_run_state(const RunStateHeader& header, const Learner& learner, OpenEpisodes open,
+                           const RunRecorder& recorder) {
   ArchiveWriter out;
   out.tag(kTag);
   out.string(header.config_yaml);
   out.u64(header.step);
   out.f64(header.wall_seconds);
   out.string(header.sim_state);
-  learner.save(out);
+  learner.save(out, open);
   recorder.save(out);
   return out.release();
 }

@@ -39,7 +39,7 @@ Trainer::Trainer(const TrainConfig& config, const std::string& run_dir)
 void Trainer::write_checkpoint(std::uint64_t step, double wall_seconds, const Log& log) {
   ArchiveWriter sim;
   sim_->save(sim);
-  log(journal_.write_checkpoint(step, wall_seconds, sim.release(), *learner_, checkpoint_hook_));
+  log(journal_.write_checkpoint(step, wall_seconds, sim.release(), *learner_, OpenEpisodes::kRefused, checkpoint_hook_));
   schedule_.taken(step);
 }
 

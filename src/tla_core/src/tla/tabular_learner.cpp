@@ -29,14 +29,14 @@ void TabularLearner::load(const Mlp& slow_actor, const Mlp& fast_actor, const Ml
   copy_parameters(gate, gate_, "gate");
 }
 
-void TabularLearner::save(ArchiveWriter& out) const {
+void TabularLearner::save(ArchiveWriter& out, OpenEpisodes open) const {
   if (!builder_.idle()) throw InvalidInput("checkpoint: the learner is inside an episode (checkpoints fall between episodes)");
   out.tag("tabular learner");
   slow_.save(out);
   fast_.save(out);
   gate_.save(out);
   stats_.save(out);
-  sequence_.save(out);
+  (open == OpenEpisodes::kDropped ? RecordSequence() : sequence_).save(out);
   for (const std::size_t count : {stored_.slow, stored_.fast, stored_.gate}) out.u64(count);
 }
 

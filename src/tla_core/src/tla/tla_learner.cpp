@@ -91,10 +91,13 @@ std::vector<NamedBuffer> TlaLearner::replay() {
   return buffers;
 }
 
-void TlaLearner::save(ArchiveWriter& out) const {
-  if (streams_.size() > 1) throw InvalidInput("checkpoint: a learner of several actor groups takes none");
+void TlaLearner::save(ArchiveWriter& out, OpenEpisodes open) const {
+  const bool dropped = open == OpenEpisodes::kDropped;
+  if (streams_.size() > 1 && !dropped) {
+    throw InvalidInput("checkpoint: a learner of several actor groups takes one only with the episodes in progress dropped");
+  }
   const Stream& only = streams_.front();
-  if (!only.builder.idle() || !only.repetitions.idle()) {
+  if (!dropped && (!only.builder.idle() || !only.repetitions.idle())) {
     throw InvalidInput("checkpoint: the learner is inside an episode (checkpoints fall between episodes)");
   }
   out.tag("tla learner");
@@ -103,7 +106,8 @@ void TlaLearner::save(ArchiveWriter& out) const {
   gate_.save(out);
   for (const Rng* sampler : {&slow_sampler_, &fast_sampler_, &gate_sampler_}) out.string(sampler->state());
   stats_.save(out);
-  only.sequence.save(out);
+  // Dropped: as a stream just started, which takes its group up at an episode's start.
+  (dropped ? RecordSequence() : only.sequence).save(out);
 }
 
 void TlaLearner::restore(ArchiveReader& in) {

@@ -68,6 +68,49 @@ TEST(AsyncLearner, AStepTheLearnerRejectsStopsTheThreadAndFinishSaysWhy) {
   EXPECT_THROW(async.finish(), InvalidInput);
 }
 
+// What a checkpoint needs: the learner, between two updates, with every step pushed stored.
+TEST(AsyncLearner, ATaskRunParkedSeesEveryStepPushedBeforeItAndItsErrorComesBack) {
+  const auto learner = make_learner(small_config());
+  AsyncLearner async(*learner, UpdateBudget(1.0, 20));
+  for (int round = 1; round <= 3; ++round) {
+    for (std::uint64_t t = 0; t < 40; ++t) async.push(record(40 * (round - 1) + t), 0);
+    std::uint64_t seen = 0;
+    async.run_parked([&](Learner& parked) { seen = parked.stats().transitions; });
+    EXPECT_EQ(seen, 40u * round);
+  }
+  EXPECT_THROW(async.run_parked([](Learner&) { throw InvalidInput("disk full"); }), InvalidInput);
+  async.push(record(120), 0);  // the thread goes on
+  EXPECT_EQ(async.finish().transitions, 121u);
+  EXPECT_THROW(async.run_parked([](Learner&) {}), InvalidInput);  // stopped
+}
+
+TEST(AsyncLearner, ATaskAfterTheThreadFailedIsRefusedNotLeftWaiting) {
+  const auto learner = make_learner(small_config());
+  AsyncLearner async(*learner, UpdateBudget(1.0, 20));
+  StepRecord wrong = record(0);
+  wrong.state = Vector::Zero(4);
+  async.push(wrong, 0);
+  EXPECT_THROW(async.run_parked([](Learner&) {}), InvalidInput);
+}
+
+// A learner that went on from a dead one's checkpoint publishes after the versions the policies hold.
+TEST(AsyncLearner, VersionsGoOnAfterTheOnesThePoliciesHold) {
+  const auto learner = make_learner(small_config());
+  AsyncLearner async(*learner, UpdateBudget(1.0, 20));
+  EXPECT_EQ(async.latest()->version, 0u);
+  async.continue_versions_after(10);
+  EXPECT_EQ(async.latest()->version, 11u);
+  async.continue_versions_after(5);  // older than what goes out: nothing changes
+  EXPECT_EQ(async.latest()->version, 11u);
+  for (std::uint64_t t = 0; t < 60; ++t) async.push(record(t), 11);
+  for (int i = 0; i < 2000 && async.latest()->version < 51; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  EXPECT_EQ(async.latest()->version, 51u);  // the 40 updates the budget allows, after 11
+  EXPECT_EQ(async.finish().updates, 40u);
+  EXPECT_EQ(async.version_offset(), 11u);
+}
+
 TEST(AsyncLearner, TheTabularAgentsHaveNoAsynchronousMode) {
   const TrainConfig config = resolve_config("", {"env=Gridworld-Straight", "algo=q", "steps=100"});
   const auto learner = make_learner(config);

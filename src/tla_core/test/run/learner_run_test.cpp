@@ -2,12 +2,15 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <filesystem>
 #include <limits>
+#include <thread>
 #include <vector>
 
 #include "tla_core/common/durable_file.h"
 #include "tla_core/common/error.h"
+#include "tla_core/run/components.h"
 #include "pendulum_records.h"
 
 namespace tla {
@@ -206,7 +209,6 @@ TEST(LearnerRun, AsynchronousGroupsFeedTheThreadAndTheSentWeightsAreTheSaved) {
   Told told;
   LearnerRun run(config, options(dir), told.events(), clock_at_zero);
   ASSERT_TRUE(run.asynchronous());
-  EXPECT_THROW(run.resume(), InvalidInput);
   ASSERT_NE(run.weights_to_send(), nullptr);  // the first weights, version 0
   EXPECT_EQ(run.weights_to_send(), nullptr);  // and once only
   // Group g's step k: the run's step 2k + g, in 5-step episodes of its own.
@@ -250,7 +252,104 @@ TEST(LearnerRun, AsynchronousGroupsFeedTheThreadAndTheSentWeightsAreTheSaved) {
   EXPECT_EQ(told.completed, 1);
   EXPECT_EQ(run.deadline_misses(), 4u);
   EXPECT_EQ(read_file(dir + "/weights/fast.bin"), read_file(dir + "/checkpoints/step_20/fast.bin"));
-  EXPECT_FALSE(fs::exists(dir + "/resume"));  // no checkpoints
+  // A checkpoint every 5 transitions pushed (the dropped ones are not).
+  EXPECT_TRUE(told.errors.empty()) << told.errors.front();
+  EXPECT_TRUE(fs::exists(dir + "/resume/step_15/state.bin"));
+  EXPECT_FALSE(fs::exists(dir + "/resume/step_20"));  // the end is no checkpoint
+  fs::remove_all(dir);
+}
+
+// Waits for the learner's thread to reach `updates`.
+void wait_for_updates(const LearnerRun& run, std::uint64_t updates) {
+  for (int i = 0; i < 4000 && run.async_stats()->updates < updates; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ASSERT_EQ(run.async_stats()->updates, updates);
+}
+
+// A learner that dies in the asynchronous mode loses only what came after its last checkpoint:
+// started again, it goes on from the learner and the records there, with the sims that kept
+// running, each taken up at its next episode's start.
+TEST(LearnerRun, AnAsynchronousLearnerStartedAgainGoesOnFromItsCheckpoint) {
+  const std::string dir = temp_dir("async_resume");
+  TrainConfig config = small_config();
+  config.sync = false;
+  config.start_steps = 2;
+  config.updates_per_step = 1.0;
+  {
+    Told told;
+    LearnerRun run(config, options(dir), told.events(), clock_at_zero);
+    for (std::uint64_t t = 0; t < 9; ++t) ASSERT_EQ(run.add_transition(record(t), 0), Input::kUsed);
+    wait_for_updates(run, 7);  // all the budget allows before the 10th step
+    EXPECT_EQ(run.add_episode(episode(0, 5, false)), Input::kUsed);
+    ASSERT_EQ(run.add_transition(record(9), 0), Input::kUsed);
+    EXPECT_EQ(run.checkpoint_step(), 10u);
+    ASSERT_TRUE(fs::exists(dir + "/resume/step_10/state.bin"));
+    EXPECT_EQ(run.add_episode(episode(1, 10, false)), Input::kUsed);  // after the checkpoint
+    for (std::uint64_t t = 10; t < 12; ++t) ASSERT_EQ(run.add_transition(record(t), 0), Input::kUsed);
+  }  // the learner dies here, its thread with it
+
+  Told told;
+  LearnerRun again(config, options(dir, 1), told.events(), clock_at_zero);
+  const LearnerRun::SimResume point = again.resume();
+  EXPECT_EQ(point.step, 10u);
+  EXPECT_EQ(point.episodes, 1u);
+  EXPECT_EQ(point.state, "");  // the sims go on where they are
+  EXPECT_EQ(again.stats().transitions, 10u);
+  // 7, or 8 if the thread took the 10th step and updated once before the checkpoint.
+  const std::uint64_t updates = again.stats().updates;
+  EXPECT_TRUE(updates == 7u || updates == 8u) << updates;
+  const std::shared_ptr<const LearnerSnapshot> restored = again.weights_to_send();
+  ASSERT_NE(restored, nullptr);
+  EXPECT_EQ(restored->version, updates);
+  EXPECT_NE(restored->slow.parameters(), make_learner(config)->slow_actor().parameters());
+  EXPECT_THROW(again.resume(), InvalidInput);  // once, before the first transition
+  EXPECT_EQ(again.add_episode(episode(0, 5, false)), Input::kDuplicate);  // in the checkpoint
+  EXPECT_EQ(again.add_episode(episode(1, 10, false)), Input::kUsed);      // lost with the learner
+  // The sim is in episode 2 by now: taken up at episode 3's start. Its policies act with the
+  // dead learner's version 50: this one's weights go out as 51 on.
+  constexpr std::uint64_t held = 50;
+  EXPECT_EQ(again.add_transition(record(13), held), Input::kDropped);
+  for (std::uint64_t t = 15; t < 24; ++t) ASSERT_EQ(again.add_transition(record(t), held), Input::kUsed);
+  const std::shared_ptr<const LearnerSnapshot> renumbered = again.weights_to_send();
+  ASSERT_NE(renumbered, nullptr);
+  EXPECT_GE(renumbered->version, held + 1);
+  EXPECT_FALSE(again.training_ended());  // 19 of 20
+  EXPECT_EQ(again.add_transition(record(24), held), Input::kUsed);
+  EXPECT_TRUE(again.training_ended());
+  EXPECT_EQ(again.async_stats()->transitions, 20u);
+  EXPECT_EQ(again.async_stats()->dropped, 1u);  // step 13, not the checkpoint's 10 transitions
+  const std::shared_ptr<const LearnerSnapshot> last = again.weights_to_send();
+  ASSERT_NE(last, nullptr);
+  // The learner's updates renumbered from its version when the first transition came, 7 or 8.
+  const std::uint64_t offset = last->version - again.async_stats()->updates;
+  EXPECT_TRUE(offset == held + 1 - 7 || offset == held + 1 - 8) << offset;
+  // The lag counts from the renumbered versions (the learner's own, 7 or 8, are behind 50: lag 0).
+  EXPECT_GE(again.async_stats()->lag.max(), 1u);
+  EXPECT_LE(again.async_stats()->lag.max(), last->version - held);
+  EXPECT_TRUE(fs::exists(dir + "/resume/step_15/state.bin"));
+  fs::remove_all(dir);
+}
+
+// A checkpoint that cannot be written is named, and the run goes on from where it was.
+TEST(LearnerRun, AnAsynchronousCheckpointThatFailsIsNamedAndTheRunGoesOn) {
+  const std::string dir = temp_dir("async_failed_checkpoint");
+  TrainConfig config = small_config();
+  config.sync = false;
+  LearnerRun::Options o = options(dir);
+  o.crash_hook = [](std::uint64_t step, const char*) {
+    if (step == 5) throw InvalidInput("disk full");
+  };
+  Told told;
+  LearnerRun run(config, o, told.events(), clock_at_zero);
+  for (std::uint64_t t = 0; t < 12; ++t) ASSERT_EQ(run.add_transition(record(t), 0), Input::kUsed);
+  ASSERT_EQ(told.errors.size(), 1u);
+  EXPECT_NE(told.errors.front().find("could not write the checkpoint at 5 steps: disk full"), std::string::npos)
+      << told.errors.front();
+  EXPECT_EQ(run.checkpoint_step(), 10u);
+  for (std::uint64_t t = 12; t < 20; ++t) ASSERT_EQ(run.add_transition(record(t), 0), Input::kUsed);
+  EXPECT_TRUE(run.training_ended());
+  EXPECT_EQ(run.async_stats()->transitions, 20u);
   fs::remove_all(dir);
 }
 

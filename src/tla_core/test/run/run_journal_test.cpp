@@ -65,7 +65,7 @@ TEST(RunJournal, WithoutARunDirectoryItWritesNothing) {
   EXPECT_TRUE(journal.add_episode(evaluation_episode(1, 20, -3.0), 1.0, *learner));
   EXPECT_TRUE(journal.ended());
   EXPECT_NE(journal.finish(*learner).find("-2.00"), std::string::npos);
-  EXPECT_THROW(journal.write_checkpoint(20, 1.0, "", *learner), InvalidInput);
+  EXPECT_THROW(journal.write_checkpoint(20, 1.0, "", *learner, OpenEpisodes::kRefused), InvalidInput);
 }
 
 // A checkpoint's journal and learner come back as they were, in a journal built anew.
@@ -77,7 +77,7 @@ TEST(RunJournal, ResumesFromItsNewestCheckpoint) {
     RunJournal journal(config, dir);
     journal.add_episode(evaluation_episode(0, 10, -100.0), 1.0, *learner);
     journal.add_episode(evaluation_episode(1, 10, -200.0), 2.0, *learner);
-    const std::string line = journal.write_checkpoint(10, 2.5, "sim bytes", *learner);
+    const std::string line = journal.write_checkpoint(10, 2.5, "sim bytes", *learner, OpenEpisodes::kRefused);
     EXPECT_EQ(line.rfind("checkpoint at 10 steps: " + dir + "/resume/step_10 (state ", 0), 0u) << line;
   }
   RunJournal again(config, dir);

@@ -25,7 +25,7 @@ RunStateHeader restored(const std::string& saved) {
   const TrainConfig config = small_config();
   const auto learner = make_learner(config);
   const RunRecorder recorder(config.eval_episodes, config.return_range(), "");
-  const std::string bytes = save_run_state(RunStateHeader{saved, 10, 1.5, "sim bytes"}, *learner, recorder);
+  const std::string bytes = save_run_state(RunStateHeader{saved, 10, 1.5, "sim bytes"}, *learner, OpenEpisodes::kRefused, recorder);
   const auto fresh = make_learner(config);
   RunRecorder fresh_recorder(config.eval_episodes, config.return_range(), "");
   return restore_run_state(bytes, "state.bin", config.to_yaml(), *fresh, fresh_recorder);

@@ -164,9 +164,44 @@ TEST(TlaLearner, InterleavedActorGroupsBuildTheWindowsEachAlone) {
   StepRecord new_group = record(9, 3, 7);
   new_group.actor = 2;
   EXPECT_THROW(interleaved.store(new_group), InvalidInput);
-  // A learner of several groups takes no checkpoint.
+  // A learner of several groups takes a checkpoint only with the episodes in progress dropped.
+  ArchiveWriter refused;
+  EXPECT_THROW(interleaved.save(refused, OpenEpisodes::kRefused), InvalidInput);
+}
+
+// The asynchronous mode's checkpoint, taken inside the episodes of two groups: restored, the
+// learner has what was stored and updated, and takes each group up at its next episode's start.
+TEST(TlaLearner, ACheckpointWithTheOpenEpisodesDroppedTakesEachGroupUpAtItsNextEpisode) {
+  TlaLearner original(3, 1, 2.0f, small_config(), 0);
+  for (int t = 0; t < 5; ++t) {
+    original.observe(record(2 * t, t, 0));
+    StepRecord other = record(2 * t + 1, t, 1);
+    other.actor = 1;
+    original.store(other);
+  }
+  ArchiveWriter inside;
+  EXPECT_THROW(original.save(inside, OpenEpisodes::kRefused), InvalidInput);
   ArchiveWriter out;
-  EXPECT_THROW(interleaved.save(out), InvalidInput);
+  original.save(out, OpenEpisodes::kDropped);
+  const std::string bytes = out.release();
+  TlaLearner restored(3, 1, 2.0f, small_config(), 0);
+  ArchiveReader in(bytes, "checkpoint");
+  restored.restore(in);
+  EXPECT_EQ(restored.stats().transitions, original.stats().transitions);
+  EXPECT_EQ(restored.version(), original.version());
+  EXPECT_GT(restored.version(), 0u);
+  EXPECT_EQ(restored.gate_network().parameters(), original.gate_network().parameters());
+  EXPECT_EQ(restored.fast_buffer().size(), 0u);  // the transitions are the checkpoint store's
+  // Group 0 is taken up at its next episode's start, not where it was.
+  EXPECT_THROW(restored.store(record(10, 5, 0)), InvalidInput);
+  StepRecord group_one = record(11, 5, 1);
+  group_one.actor = 1;
+  EXPECT_THROW(restored.store(group_one), InvalidInput);
+  restored.store(record(12, 0, 2));
+  group_one = record(13, 0, 3);
+  group_one.actor = 1;
+  restored.store(group_one);
+  EXPECT_EQ(restored.stats().transitions, original.stats().transitions + 2);
 }
 
 TEST(TlaLearner, RejectsABadBatchSize) {

@@ -12,7 +12,8 @@
 // In the asynchronous mode (sync=false) its updates run on a thread of their own, the newest
 // weights go out at most weights_rate times a second, and with actor_groups > 1 it takes the
 // transitions and episodes of every group (the namespaces in ~actor_namespaces, by default
-// /actor_0 ... /actor_{N-1}); only the first group evaluates.
+// /actor_0 ... /actor_{N-1}); only the first group evaluates. Its checkpoints hold no sim part:
+// restarted, it goes on from the newest with the sims that kept running.
 #include <tla_msgs/EpisodeStats.h>
 #include <tla_msgs/LearnerStatus.h>
 #include <tla_msgs/Observation.h>
@@ -45,11 +46,12 @@ class LearnerNode {
     options.run_dir = config_.run_dir;
     private_nh.param<std::string>("weights_dir", options.weights_dir, "");  // private: evaluate.launch sets it
     // Each start of this node counts (roslaunch keeps the parameter when it restarts the node):
-    // a restart goes on from the newest checkpoint, in the next generation of the run.
+    // a restart goes on from the newest checkpoint, in the next generation of the run. The
+    // asynchronous mode's sims never go back, so its generation stays the sims' first.
     int incarnation = 0;
     private_nh.param("incarnation", incarnation, 0);
     private_nh.setParam("incarnation", incarnation + 1);
-    options.generation = generation_ = static_cast<std::uint32_t>(incarnation);
+    options.generation = generation_ = config_.train.sync ? static_cast<std::uint32_t>(incarnation) : 0;
     health_.set_generation(generation_);
     nh.param("run_complete", options.complete, false);
     std::string crash_at;  // fault injection for the tests (run/crash_point.h)
@@ -69,7 +71,8 @@ class LearnerNode {
       double weights_rate = 50.0;
       private_nh.param("weights_rate", weights_rate, weights_rate);
       if (!(weights_rate > 0.0)) throw tla::InvalidInput("~weights_rate: expected a rate > 0 in Hz");
-      if (resume || incarnation > 0) run_->resume();  // says why it cannot
+      if (resume) throw tla::InvalidInput("resume: the asynchronous mode's sims do not go back to a checkpoint; expected sync=true (a learner restarted by roslaunch goes on from its own)");
+      if (incarnation > 0) run_->resume();
       send_newest();
       weights_timer_ = nh.createWallTimer(ros::WallDuration(1.0 / weights_rate), [this](const ros::WallTimerEvent&) { send_newest(); });
     } else if (run_->learning()) {

@@ -9,7 +9,8 @@
 // In the asynchronous mode (sync=false) it steps on a wall timer at control_rate × time_scale
 // instead (tla_core/run/clocked_sim.h): a step whose action has not come by its tick applies
 // the held action, says so in the next observation's held_action and counts a deadline miss
-// in /tla/episode; it takes no checkpoints and sends nothing again.
+// in /tla/episode; it sends nothing again and never goes back: the learner's checkpoints there
+// have no sim part, and a restarted learner takes the sims up where they are.
 // With ~mode:=robot it is a robot for a deployed controller instead (tla_ros/robot_sim.h).
 #include <rosgraph_msgs/Clock.h>
 #include <std_msgs/String.h>
@@ -68,7 +69,7 @@ class SimNode {
     nh_ = nh;
     nh.setParam("resolved_config", config_.train.to_yaml());
     if (clocked_ && wait_for_resume_) {
-      throw tla::InvalidInput("resume: the asynchronous mode takes no checkpoints; expected sync=true");
+      throw tla::InvalidInput("resume: the asynchronous mode's sims do not go back to a checkpoint; expected sync=true");
     }
     ROS_INFO("sim: %s, %lu training steps, seed %lu, %s mode%s", config_.train.env.c_str(),
              static_cast<unsigned long>(config_.train.steps), static_cast<unsigned long>(config_.train.seed),

@@ -8,10 +8,14 @@
 // In the asynchronous mode (config sync=false) the learner runs on its own thread
 // (run/async_learner.h): transitions of any number of actor groups are pushed to it in each
 // group's order (one that does not follow its group's last is dropped, and the group's records
-// with it until its next episode starts), the node sends the newest weights whenever
-// weights_to_send() has them, and no checkpoints are taken. Once every training step is in (or
-// the final evaluation is), the thread stops and its last weights are sent: the ones the final
-// evaluation acts with and the run saves.
+// with it until its next episode starts), and the node sends the newest weights whenever
+// weights_to_send() has them. Every checkpoint period of transitions pushed, the thread parks
+// while the learner and the run's files are written, with no sim part: the sims never go back.
+// A learner started again goes on from there with the sims that kept running: the transitions
+// and episodes since that checkpoint are lost, and each group is taken up at its next episode's
+// start; its weights go out as the versions after those the policies hold. Once every training
+// step is in (or the final evaluation is), the thread stops and its last weights are sent: the
+// ones the final evaluation acts with and the run saves.
 #pragma once
 
 #include <cstdint>
@@ -64,7 +68,8 @@ class LearnerRun {
   LearnerRun(const TrainConfig& config, Options options, Events events, std::function<double()> seconds);
 
   // Where the sim goes on from: the newest whole checkpoint, with the learner and the run's files
-  // as they were there, or the start of the run if there is none.
+  // as they were there, or the start of the run if there is none. The asynchronous mode's has no
+  // sim state (the sims go on where they are); it is called before the first transition.
   struct SimResume {
     std::uint64_t step = 0;
     std::uint64_t episodes = 0;
@@ -118,6 +123,7 @@ class LearnerRun {
   void learn(const StepRecord& record, std::uint64_t gate_version);
   Input push(const StepRecord& record, std::uint64_t behaviour_version);
   void end_training();
+  void write_async_checkpoint();
   std::shared_ptr<const LearnerSnapshot> acting_weights() const;
   void try_checkpoint();
   void end_evaluation();
@@ -150,6 +156,7 @@ class LearnerRun {
   std::optional<AsyncStats> async_final_;
   std::vector<RecordSequence> sequences_;  // by actor group
   std::uint64_t pushed_ = 0;
+  bool resumed_ = false;  // went on from a checkpoint of the run's earlier learner
   std::uint64_t dropped_ = 0;
   std::shared_ptr<const LearnerSnapshot> sent_;  // the newest weights handed to the node
   std::shared_ptr<const LearnerSnapshot> final_weights_;  // once the training has ended

@@ -44,10 +44,11 @@ class RunJournal {
   std::string finish(const Learner& learner);
   std::string finish(const Mlp& slow, const Mlp& fast, const Mlp& gate);
 
-  // Writes the checkpoint at `step` (the sim's part: SimDriver::save's bytes) and returns its
-  // log line. Throws what the store throws; the previous checkpoint stays the one to resume from.
+  // Writes the checkpoint at `step` (the sim's part: SimDriver::save's bytes; open: Learner::save's)
+  // and returns its log line. Throws what the store throws; the previous checkpoint stays the one
+  // to resume from.
   std::string write_checkpoint(std::uint64_t step, double wall_seconds, const std::string& sim_state,
-                               Learner& learner, const CheckpointStageHook& hook = {});
+                               Learner& learner, OpenEpisodes open, const CheckpointStageHook& hook = {});
   // The run as it was at the newest whole checkpoint: the learner and the recorder restored, the
   // header (step, wall time, the sim's part) returned; none if there is no checkpoint (logs the
   // ones skipped). Throws InvalidInput if the checkpoint is of another configuration.

@@ -20,7 +20,8 @@ struct RunStateHeader {
   std::string sim_state;  // SimDriver::save's bytes
 };
 
-std::string save_run_state(const RunStateHeader& header, const Learner& learner, const RunRecorder& recorder);
+std::string save_run_state(const RunStateHeader& header, const Learner& learner, OpenEpisodes open,
+                           const RunRecorder& recorder);
 
 // Reads a state.bin (source names it in errors): checks it is of the run configured by
 // config_yaml, restores learner and recorder (just built from that config) and returns the

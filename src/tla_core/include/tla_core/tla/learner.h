@@ -30,6 +30,9 @@ struct StoredTransitions {
 extern const char* const kNoAsyncMode;
 
 // What the trainer and the learner node need of any algorithm's learner.
+// What a checkpoint does with the episodes a learner is inside (Learner::save).
+enum class OpenEpisodes { kRefused, kDropped };
+
 class Learner {
  public:
   virtual ~Learner() = default;
@@ -57,11 +60,14 @@ class Learner {
   virtual void load(const Mlp& slow_actor, const Mlp& fast_actor, const Mlp& gate) = 0;
   std::uint64_t version() const { return stats().updates; }
 
-  // A checkpoint's part, taken between episodes (throws InvalidInput inside one): everything the
-  // learner needs to go on exactly as it would have, but the replay buffers' transitions, which
-  // the checkpoint store writes beside it from replay(). restore expects a learner just built
-  // from the same config, and throws InvalidInput naming what does not match.
-  virtual void save(ArchiveWriter& out) const = 0;
+  // A checkpoint's part: everything the learner needs to go on, but the replay buffers'
+  // transitions, which the checkpoint store writes beside it from replay(). With kRefused (the
+  // synchronous mode's) it is taken between episodes, throws InvalidInput inside one, and goes on
+  // exactly as the learner would have. With kDropped (the asynchronous mode's, whose sims never
+  // go back) it leaves out the episodes in progress: the learner restored takes each actor
+  // group up at its next episode's start. restore expects a learner just built from the same
+  // config, and throws InvalidInput naming what does not match.
+  virtual void save(ArchiveWriter& out, OpenEpisodes open) const = 0;
   virtual void restore(ArchiveReader& in) = 0;
   // The replay buffers a checkpoint holds, by name (none for the tabular agents).
   virtual std::vector<NamedBuffer> replay() { return {}; }

@@ -36,7 +36,7 @@ class TabularLearner final : public Learner {
   const Mlp& gate_network() const override { return gate_; }
   void count_rejected() override { ++stats_.rejected; }
   void load(const Mlp& slow_actor, const Mlp& fast_actor, const Mlp& gate) override;
-  void save(ArchiveWriter& out) const override;
+  void save(ArchiveWriter& out, OpenEpisodes open) const override;
   void restore(ArchiveReader& in) override;
 
  private:

@@ -44,7 +44,7 @@ class TlaLearner final : public Learner {
   const ReplayBuffer& slow_buffer() const { return slow_buffer_; }
   const ReplayBuffer& fast_buffer() const { return fast_buffer_; }
   const ReplayBuffer& gate_buffer() const { return gate_buffer_; }
-  void save(ArchiveWriter& out) const override;
+  void save(ArchiveWriter& out, OpenEpisodes open) const override;
   void restore(ArchiveReader& in) override;
   // The buffers of the agents that learn.
   std::vector<NamedBuffer> replay() override;

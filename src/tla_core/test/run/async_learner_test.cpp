@@ -64,7 +64,9 @@ TEST(AsyncLearner, AStepTheLearnerRejectsStopsTheThreadAndFinishSaysWhy) {
   StepRecord wrong = record(0);
   wrong.state = Vector::Zero(4);
   async.push(wrong, 0);
-  while (!async.failed()) std::this_thread::yield();
+  // A task for the stopped thread is refused, not left waiting.
+  EXPECT_THROW(async.run_parked([](Learner&) {}), InvalidInput);
+  EXPECT_TRUE(async.failed());
   EXPECT_THROW(async.finish(), InvalidInput);
 }
 
@@ -82,15 +84,6 @@ TEST(AsyncLearner, ATaskRunParkedSeesEveryStepPushedBeforeItAndItsErrorComesBack
   async.push(record(120), 0);  // the thread goes on
   EXPECT_EQ(async.finish().transitions, 121u);
   EXPECT_THROW(async.run_parked([](Learner&) {}), InvalidInput);  // stopped
-}
-
-TEST(AsyncLearner, ATaskAfterTheThreadFailedIsRefusedNotLeftWaiting) {
-  const auto learner = make_learner(small_config());
-  AsyncLearner async(*learner, UpdateBudget(1.0, 20));
-  StepRecord wrong = record(0);
-  wrong.state = Vector::Zero(4);
-  async.push(wrong, 0);
-  EXPECT_THROW(async.run_parked([](Learner&) {}), InvalidInput);
 }
 
 // A learner that went on from a dead one's checkpoint publishes after the versions the policies hold.

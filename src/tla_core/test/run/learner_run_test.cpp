@@ -29,6 +29,14 @@ TrainConfig small_config() {
                              "start_steps=10", "replay_capacity=100", "checkpoint_every=5"});
 }
 
+// The asynchronous mode's: the learner on its thread, one update per step stored.
+TrainConfig async_config() {
+  TrainConfig config = small_config();
+  config.sync = false;
+  config.updates_per_step = 1.0;
+  return config;
+}
+
 StepRecord record(std::uint64_t total) { return pendulum_record(total); }
 
 EpisodeSummary episode(std::uint64_t id, std::uint64_t at, bool evaluation, double ret = -100.0) {
@@ -201,11 +209,8 @@ TEST(LearnerRun, ARunWithoutARunDirectoryIsRejected) {
 // thread, and the weights sent last are the ones the final evaluation records and the run saves.
 TEST(LearnerRun, AsynchronousGroupsFeedTheThreadAndTheSentWeightsAreTheSaved) {
   const std::string dir = temp_dir("async");
-  TrainConfig config = small_config();
-  config.sync = false;
+  TrainConfig config = async_config();
   config.actor_groups = 2;
-  config.steps = 20;
-  config.updates_per_step = 1.0;
   Told told;
   LearnerRun run(config, options(dir), told.events(), clock_at_zero);
   ASSERT_TRUE(run.asynchronous());
@@ -272,10 +277,8 @@ void wait_for_updates(const LearnerRun& run, std::uint64_t updates) {
 // running, each taken up at its next episode's start.
 TEST(LearnerRun, AnAsynchronousLearnerStartedAgainGoesOnFromItsCheckpoint) {
   const std::string dir = temp_dir("async_resume");
-  TrainConfig config = small_config();
-  config.sync = false;
+  TrainConfig config = async_config();
   config.start_steps = 2;
-  config.updates_per_step = 1.0;
   {
     Told told;
     LearnerRun run(config, options(dir), told.events(), clock_at_zero);
@@ -334,8 +337,7 @@ TEST(LearnerRun, AnAsynchronousLearnerStartedAgainGoesOnFromItsCheckpoint) {
 // A checkpoint that cannot be written is named, and the run goes on from where it was.
 TEST(LearnerRun, AnAsynchronousCheckpointThatFailsIsNamedAndTheRunGoesOn) {
   const std::string dir = temp_dir("async_failed_checkpoint");
-  TrainConfig config = small_config();
-  config.sync = false;
+  const TrainConfig config = async_config();
   LearnerRun::Options o = options(dir);
   o.crash_hook = [](std::uint64_t step, const char*) {
     if (step == 5) throw InvalidInput("disk full");
@@ -355,8 +357,7 @@ TEST(LearnerRun, AnAsynchronousCheckpointThatFailsIsNamedAndTheRunGoesOn) {
 
 TEST(LearnerRun, AnAsynchronousTransitionWithBadValuesIsRejectedAndTheThreadGoesOn) {
   const std::string dir = temp_dir("async_bad");
-  TrainConfig config = small_config();
-  config.sync = false;
+  const TrainConfig config = async_config();
   Told told;
   LearnerRun run(config, options(dir), told.events(), clock_at_zero);
   StepRecord bad = record(0);

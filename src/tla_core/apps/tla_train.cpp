@@ -85,7 +85,7 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   app.add_flag("--async", async_mode,
                "asynchronous mode, the same as --set sync=false: the learner on a thread of its own, training "
-               "steps at a fixed rate (not deterministic; no checkpoints)")
+               "steps at a fixed rate (not deterministic; --resume goes on from its checkpoints, not as the run would have)")
       ->excludes("--resume", "--eval-only");
   app.add_option("--updates-per-step", updates_per_step,
                  "with --async: the learner's limit, updates per training step stored (--set updates_per_step=; "

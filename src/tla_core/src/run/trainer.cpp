@@ -39,14 +39,24 @@ Trainer::Trainer(const TrainConfig& config, const std::string& run_dir)
 void Trainer::write_checkpoint(std::uint64_t step, double wall_seconds, const Log& log) {
   ArchiveWriter sim;
   sim_->save(sim);
-  log(journal_.write_checkpoint(step, wall_seconds, sim.release(), *learner_, OpenEpisodes::kRefused, checkpoint_hook_));
+  const std::string sim_state = sim.release();
+  std::string line;
+  const auto write = [&](Learner& learner) {
+    line = journal_.write_checkpoint(step, wall_seconds, sim_state, learner, OpenEpisodes::kRefused, checkpoint_hook_);
+  };
+  // The asynchronous learner is its thread's: the thread writes it, parked with every step stored.
+  if (async_) {
+    async_->run_parked(write);
+  } else {
+    write(*learner_);
+  }
+  log(line);
   schedule_.taken(step);
 }
 
 bool Trainer::resume(const Log& log) {
   if (!journal_.writes()) throw InvalidInput("resume: the run has no run directory");
   if (resumed_) throw InvalidInput("resume: called twice");
-  if (!config_.sync) throw InvalidInput("resume: the asynchronous mode takes no checkpoints; expected sync=true");
   const std::optional<RunStateHeader> header = journal_.resume(*learner_, log);
   if (!header) {
     log("resume: no checkpoint in " + journal_.checkpoint_directory() + ", the run starts from the beginning");
@@ -119,7 +129,7 @@ TrainResult Trainer::run(const Log& log) {
           }
         }
         if (obs->act) to_act = *obs;
-        if (!async_ && journal_.writes() && schedule_.due(*obs)) write_checkpoint(obs->total_steps, run_seconds(), log);
+        if (journal_.writes() && schedule_.due(*obs)) write_checkpoint(obs->total_steps, run_seconds(), log);
       } else {
         const auto& episode = std::get<EpisodeSummary>(event);
         if (auto line = journal_.add_episode(episode, run_seconds(), slow_actor(), fast_actor(), gate_network())) {

@@ -195,12 +195,39 @@ TEST(TrainerAsync, BadOptionsAndTheTabularAgentsAreRejectedByName) {
   rejects({"env=Gridworld-Straight", "algo=q"}, "tabular");
 }
 
-TEST(TrainerAsync, AnAsynchronousRunDoesNotResume) {
+// A run that stops at a checkpoint's write (a crash there) goes on from the one before and ends
+// with every evaluation once.
+TEST(TrainerAsync, ARunStoppedMidwayGoesOnFromItsCheckpointAndFinishes) {
+  const std::string dir = (std::filesystem::temp_directory_path() / "tla_trainer_async_resume").string();
+  std::filesystem::remove_all(dir);
   TrainConfig config = small_config(0);
   config.sync = false;
-  const std::string dir = (std::filesystem::temp_directory_path() / "tla_trainer_async_resume").string();
-  Trainer trainer(config, dir);
-  EXPECT_THROW(trainer.resume([](const std::string&) {}), InvalidInput);
+  config.time_scale = 100.0;
+  config.checkpoint_every = 200;
+  const auto quiet = [](const std::string&) {};
+  {
+    Trainer trainer(config, dir);
+    trainer.set_checkpoint_hook([](std::uint64_t step, const char*) {
+      if (step >= 400) throw InvalidInput("stopped at the checkpoint of " + std::to_string(step) + " steps");
+    });
+    EXPECT_THROW(trainer.run(quiet), InvalidInput);
+  }
+  Trainer again(config, dir);
+  std::vector<std::string> lines;
+  ASSERT_TRUE(again.resume([&](const std::string& line) { lines.push_back(line); }));
+  ASSERT_FALSE(lines.empty());
+  EXPECT_NE(lines.back().find("resume: from"), std::string::npos) << lines.back();
+  // The checkpoint at 200 steps, Pendulum's first episode end after checkpoint_every.
+  EXPECT_NE(lines.back().find("(200 training steps, 1 evaluations)"), std::string::npos) << lines.back();
+  EXPECT_EQ(again.learner().stats().transitions, 200u);
+  const TrainResult result = again.run(quiet);
+  ASSERT_TRUE(result.async);
+  EXPECT_EQ(result.learner.transitions, 700u);  // the checkpoint's and the rest's, none twice
+  ASSERT_EQ(result.evaluations.size(), 3u);
+  EXPECT_EQ(result.evaluations[0].total_steps, 0u);
+  EXPECT_EQ(result.evaluations[1].total_steps, 350u);
+  EXPECT_EQ(result.evaluations[2].total_steps, 700u);
+  EXPECT_TRUE(std::filesystem::exists(dir + "/final_evaluation.txt"));
   std::filesystem::remove_all(dir);
 }
 

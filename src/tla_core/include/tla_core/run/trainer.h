@@ -1,7 +1,9 @@
 // The in-process trainer: the sim driver, the slow, fast and gate policies, the switch and the
 // learner of the node graph, called in the graph's sync-mode order inside one process. In the
 // asynchronous mode (the config's sync=false) the learner runs on a thread of its own (run/async_learner.h)
-// and the training steps keep a fixed rate (run/control_clock.h): not deterministic.
+// and the training steps keep a fixed rate (run/control_clock.h): not deterministic. Its
+// checkpoints are sync mode's, the learner's thread parked while they are written, and a run
+// resumed from one goes on from there, but not as the run would have.
 #pragma once
 
 #include <functional>

@@ -114,7 +114,7 @@ class AsyncMode(unittest.TestCase):
         overrides = 'start_steps=300 eval_frequency=1000 eval_episodes=2 hidden=[16,16] batch_size=16 checkpoint_every=500'
         log_path = os.path.join(self.root, 'launch.log')
         with open(log_path, 'w') as log:
-            proc = subprocess.Popen(['roslaunch', '-p', str(port), 'tla_ros', 'train.launch', 'steps:=3000',
+            proc = subprocess.Popen(['roslaunch', '-p', str(port), 'tla_ros', 'train.launch', 'steps:=4000',
                                      'run_dir:=' + self.run_dir, 'mode:=async', 'time_scale:=5', 'nodelet:=false',
                                      'overrides:=' + overrides],
                                     stdout=log, stderr=subprocess.STDOUT, text=True, env=env, start_new_session=True)
@@ -145,7 +145,7 @@ class AsyncMode(unittest.TestCase):
         # One evaluation may have ended while no learner listened; the others are there once each.
         self.assertEqual(evaluated, sorted(set(evaluated)))
         self.assertEqual(evaluated[0], 0)
-        self.assertEqual(evaluated[-1], 3000)
+        self.assertEqual(evaluated[-1], 4000)
         # The restarted learner went on taking checkpoints.
         steps = [int(name[len('step_'):]) for name in os.listdir(os.path.join(self.run_dir, 'resume'))
                  if name.startswith('step_')]

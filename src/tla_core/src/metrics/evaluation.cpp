@@ -53,6 +53,9 @@ double normalised_auc(const std::vector<EvaluationResult>& curve, const ReturnRa
 
 bool EvaluationCollector::add(const EpisodeSummary& episode) {
   if (!episode.evaluation) return false;
+  // An evaluation some of whose episodes never came (the asynchronous mode's learner restarted
+  // in it): the next one's first episode drops it rather than completing it.
+  if (!pending_.empty() && pending_.front().total_steps != episode.total_steps) pending_.clear();
   pending_.push_back(episode);
   if (static_cast<int>(pending_.size()) < per_evaluation_) return false;
   result_ = summarize_evaluation(pending_);

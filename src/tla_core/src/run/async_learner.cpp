@@ -137,13 +137,15 @@ void AsyncLearner::run_parked(const std::function<void(Learner&)>& task) {
   std::exception_ptr failure;
   {
     std::unique_lock<std::mutex> lock(mutex_);
+    if (exited_ && failure_) std::rethrow_exception(failure_);
     if (exited_ || stopping_) throw InvalidInput("learner: its thread has stopped; expected it running");
     task_ = &task;
     wake_.notify_one();
     task_done_.wait(lock, [&] { return task_ == nullptr || exited_; });
-    if (task_) {  // the thread ended on an error before it took the task
+    if (task_) {  // the thread ended on an error before it took the task: that error
       task_ = nullptr;
-      throw InvalidInput("learner: its thread stopped on an error; expected it running");
+      if (failure_) std::rethrow_exception(failure_);  // written before exited_, which the lock guards
+      throw InvalidInput("learner: its thread stopped; expected it running");
     }
     failure = task_failure_;
     task_failure_ = nullptr;

@@ -45,7 +45,8 @@ LearnerRun::SimResume LearnerRun::resume() {
     // The learner is the thread's: it restores it between two updates.
     async_->run_parked([&](Learner& learner) { header = journal_.resume(learner, events_.warn); });
     if (header) pushed_ = header->step;
-    resumed_ = header.has_value();
+    // With or without a checkpoint, the policies may hold the earlier learner's weights.
+    resumed_ = true;
   } else {
     header = journal_.resume(*learner_, events_.warn);
   }
@@ -114,6 +115,9 @@ Input LearnerRun::push(const StepRecord& record, std::uint64_t behaviour_version
                   std::to_string(record.episode) + " step " + std::to_string(record.step) + "): " + e.what());
     return Input::kRejected;
   }
+  // The policies act with the weights of the learner before this one: go on from their version,
+  // from the first transition on (also one of an episode whose rest is dropped below).
+  if (resumed_ && behaviour_version > async_->latest()->version) async_->continue_versions_after(behaviour_version);
   if (record.actor >= sequences_.size()) sequences_.resize(record.actor + 1);
   RecordSequence& sequence = sequences_[record.actor];
   try {
@@ -125,8 +129,6 @@ Input LearnerRun::push(const StepRecord& record, std::uint64_t behaviour_version
     return Input::kDropped;
   }
   sequence.accept(record);
-  // The policies act with the weights of the learner before this one: go on from their version.
-  if (resumed_ && behaviour_version >= async_->latest()->version) async_->continue_versions_after(behaviour_version);
   async_->push(record, behaviour_version);
   if (++pushed_ >= config_.steps) {
     end_training();

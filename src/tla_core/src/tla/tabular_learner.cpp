@@ -30,7 +30,9 @@ void TabularLearner::load(const Mlp& slow_actor, const Mlp& fast_actor, const Ml
 }
 
 void TabularLearner::save(ArchiveWriter& out, OpenEpisodes open) const {
-  if (!builder_.idle()) throw InvalidInput("checkpoint: the learner is inside an episode (checkpoints fall between episodes)");
+  if (open == OpenEpisodes::kRefused && !builder_.idle()) {
+    throw InvalidInput("checkpoint: the learner is inside an episode (checkpoints fall between episodes)");
+  }
   out.tag("tabular learner");
   slow_.save(out);
   fast_.save(out);

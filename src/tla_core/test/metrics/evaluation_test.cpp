@@ -42,4 +42,23 @@ TEST(NormalisedAuc, TheCollectorKeepsTheRunningAucOfItsCurve) {
   EXPECT_DOUBLE_EQ(collector.history().back().auc, 0.5);
 }
 
+// The asynchronous mode's learner may restart inside an evaluation and miss some of its
+// episodes: the rest must not complete the next evaluation with that one's first episodes.
+TEST(EvaluationCollector, AnEvaluationWithEpisodesMissingIsDroppedNotMixedIntoTheNext) {
+  EvaluationCollector collector(3);
+  EpisodeSummary e;
+  e.evaluation = true;
+  e.total_steps = 500;
+  e.episode_return = -1000.0;
+  EXPECT_FALSE(collector.add(e));  // one of three: the other two were lost
+  e.total_steps = 1000;
+  e.episode_return = -100.0;
+  EXPECT_FALSE(collector.add(e));
+  EXPECT_FALSE(collector.add(e));
+  ASSERT_TRUE(collector.add(e));
+  EXPECT_EQ(collector.result().total_steps, 1000u);
+  EXPECT_DOUBLE_EQ(collector.result().return_mean, -100.0);
+  EXPECT_EQ(collector.history().size(), 1u);
+}
+
 }  // namespace tla

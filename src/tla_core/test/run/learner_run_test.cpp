@@ -299,12 +299,13 @@ TEST(LearnerRun, AnAsynchronousLearnerStartedAgainGoesOnFromItsCheckpoint) {
   EXPECT_EQ(point.episodes, 1u);
   EXPECT_EQ(point.state, "");  // the sims go on where they are
   EXPECT_EQ(again.stats().transitions, 10u);
-  // 7, or 8 if the thread took the 10th step and updated once before the checkpoint.
-  const std::uint64_t updates = again.stats().updates;
-  EXPECT_TRUE(updates == 7u || updates == 8u) << updates;
+  // 7 updates, or 8 if the thread took the 10th step and updated once before the checkpoint, or
+  // since the restore (the budget allows 8): read from one snapshot, whose counts agree.
   const std::shared_ptr<const LearnerSnapshot> restored = again.weights_to_send();
   ASSERT_NE(restored, nullptr);
-  EXPECT_EQ(restored->version, updates);
+  EXPECT_EQ(restored->stats.transitions, 10u);
+  EXPECT_TRUE(restored->stats.updates == 7u || restored->stats.updates == 8u) << restored->stats.updates;
+  EXPECT_EQ(restored->version, restored->stats.updates);
   EXPECT_NE(restored->slow.parameters(), make_learner(config)->slow_actor().parameters());
   EXPECT_THROW(again.resume(), InvalidInput);  // once, before the first transition
   EXPECT_EQ(again.add_episode(episode(0, 5, false)), Input::kDuplicate);  // in the checkpoint
@@ -313,10 +314,12 @@ TEST(LearnerRun, AnAsynchronousLearnerStartedAgainGoesOnFromItsCheckpoint) {
   // dead learner's version 50: this one's weights go out as 51 on.
   constexpr std::uint64_t held = 50;
   EXPECT_EQ(again.add_transition(record(13), held), Input::kDropped);
-  for (std::uint64_t t = 15; t < 24; ++t) ASSERT_EQ(again.add_transition(record(t), held), Input::kUsed);
   const std::shared_ptr<const LearnerSnapshot> renumbered = again.weights_to_send();
   ASSERT_NE(renumbered, nullptr);
-  EXPECT_GE(renumbered->version, held + 1);
+  EXPECT_GE(renumbered->version, held + 1);  // from the first transition, dropped or not
+  for (std::uint64_t t = 15; t < 20; ++t) ASSERT_EQ(again.add_transition(record(t), held), Input::kUsed);
+  // Steps acted with this learner's own newest version renumber nothing.
+  for (std::uint64_t t = 20; t < 24; ++t) ASSERT_EQ(again.add_transition(record(t), again.version()), Input::kUsed);
   EXPECT_FALSE(again.training_ended());  // 19 of 20
   EXPECT_EQ(again.add_transition(record(24), held), Input::kUsed);
   EXPECT_TRUE(again.training_ended());

@@ -237,7 +237,7 @@ class LearnerNode {
 
   void publish_status() {
     const double now = ros::SteadyTime::now().toSec();
-    const double updates = static_cast<double>(run_->learner().stats().updates);
+    const double updates = static_cast<double>(run_->stats().updates);
     const double rate = last_status_ ? (updates - last_status_->updates) / std::max(1e-9, now - last_status_->at) : 0.0;
     last_status_ = StatusSample{now, updates};
     publish_shared(status_pub_, to_msg(*run_, generation_, rate));

@@ -50,7 +50,8 @@ class EvaluationCollector {
  public:
   explicit EvaluationCollector(int episodes_per_evaluation, ReturnRange range = {})
       : per_evaluation_(episodes_per_evaluation), range_(range) {}
-  // Returns true when this episode completed an evaluation (then result() holds it).
+  // Returns true when this episode completed an evaluation (then result() holds it). An
+  // evaluation's episodes share its total_steps: one of another step drops those still pending.
   bool add(const EpisodeSummary& episode);
   const EvaluationResult& result() const { return result_; }
   const std::vector<EvaluationResult>& history() const { return history_; }

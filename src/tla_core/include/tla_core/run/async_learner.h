@@ -62,7 +62,8 @@ class AsyncLearner {
   AsyncStats finish();
   // Runs `task` on the thread once it has stored every step pushed before the call, between two
   // updates, and waits for it; then publishes the networks (the task may have replaced them).
-  // Rethrows what the task threw; throws InvalidInput if the thread has stopped.
+  // Rethrows what the task threw, or what the thread stopped on; throws InvalidInput if it was
+  // stopped (finish()).
   void run_parked(const std::function<void(Learner&)>& task);
   // The policies hold weights of version `held` from the run's earlier learner (one that died and
   // whose checkpoint this one went on from): the networks go out as the versions after it from now

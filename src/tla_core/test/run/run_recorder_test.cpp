@@ -19,11 +19,12 @@ std::string temp_dir(const std::string& name) {
   return dir.string();
 }
 
-EpisodeSummary episode(std::uint64_t id, bool evaluation, double ret) {
+// An evaluation's episodes share its step, `at`.
+EpisodeSummary episode(std::uint64_t id, bool evaluation, double ret, std::uint64_t at) {
   EpisodeSummary e;
   e.episode = id;
   e.evaluation = evaluation;
-  e.total_steps = id * 10;
+  e.total_steps = at;
   e.episode_return = ret;
   e.length = 200;
   e.decisions = 33;
@@ -34,10 +35,10 @@ EpisodeSummary episode(std::uint64_t id, bool evaluation, double ret) {
 TEST(RunRecorder, WritesEpisodesAndOneRowPerEvaluation) {
   const std::string dir = temp_dir("rows");
   RunRecorder recorder(2, {-100.0, 0.0}, dir);
-  EXPECT_FALSE(recorder.add(episode(0, true, -50.0), 1.0));
-  EXPECT_TRUE(recorder.add(episode(1, true, -30.0), 2.0));
+  EXPECT_FALSE(recorder.add(episode(0, true, -50.0, 10), 1.0));
+  EXPECT_TRUE(recorder.add(episode(1, true, -30.0, 10), 2.0));
   EXPECT_EQ(recorder.last_evaluation().return_mean, -40.0);
-  EXPECT_FALSE(recorder.add(episode(2, false, -90.0), 3.0));
+  EXPECT_FALSE(recorder.add(episode(2, false, -90.0, 20), 3.0));
   const std::string progress = read_file(dir + "/progress.csv");
   EXPECT_EQ(progress.substr(0, progress.find('\n')), csv_header().substr(0, csv_header().size() - 1));
   EXPECT_EQ(std::count(progress.begin(), progress.end(), '\n'), 2);
@@ -55,14 +56,14 @@ TEST(RunRecorder, ARestoredRecorderWritesWhatTheSavedOneWould) {
   RunRecorder straight(2, {-100.0, 0.0}, straight_dir);
   RunRecorder before(2, {-100.0, 0.0}, resumed_dir);
   for (RunRecorder* r : {&straight, &before}) {
-    r->add(episode(0, true, -50.0), 1.0);
-    r->add(episode(1, true, -30.0), 2.0);
-    r->add(episode(2, false, -90.0), 3.0);
+    r->add(episode(0, true, -50.0, 10), 1.0);
+    r->add(episode(1, true, -30.0, 10), 2.0);
+    r->add(episode(2, false, -90.0, 20), 3.0);
   }
   ArchiveWriter out;
   before.save(out);
-  before.add(episode(3, true, -1.0), 4.0);  // lost with the process that wrote it
-  before.add(episode(4, true, -2.0), 5.0);
+  before.add(episode(3, true, -1.0, 40), 4.0);  // lost with the process that wrote it
+  before.add(episode(4, true, -2.0, 40), 5.0);
 
   RunRecorder resumed(2, {-100.0, 0.0}, resumed_dir);
   ArchiveReader in(out.bytes(), "state.bin");
@@ -70,8 +71,8 @@ TEST(RunRecorder, ARestoredRecorderWritesWhatTheSavedOneWould) {
   EXPECT_TRUE(in.done());
   EXPECT_EQ(resumed.evaluations().size(), 1u);
   for (RunRecorder* r : {&straight, &resumed}) {
-    r->add(episode(3, true, -20.0), 4.0);
-    r->add(episode(4, true, -10.0), 5.0);
+    r->add(episode(3, true, -20.0, 40), 4.0);
+    r->add(episode(4, true, -10.0, 40), 5.0);
   }
   for (const char* file : {"/episodes.csv", "/progress.csv", "/timing.csv"}) {
     EXPECT_EQ(read_file(resumed_dir + file), read_file(straight_dir + file)) << file;

@@ -137,15 +137,13 @@ void AsyncLearner::run_parked(const std::function<void(Learner&)>& task) {
   std::exception_ptr failure;
   {
     std::unique_lock<std::mutex> lock(mutex_);
-    if (exited_ && failure_) std::rethrow_exception(failure_);
-    if (exited_ || stopping_) throw InvalidInput("learner: its thread has stopped; expected it running");
     task_ = &task;
     wake_.notify_one();
     task_done_.wait(lock, [&] { return task_ == nullptr || exited_; });
-    if (task_) {  // the thread ended on an error before it took the task: that error
+    if (task_) {  // the thread had stopped, or stopped before it took the task: on its error, that
       task_ = nullptr;
       if (failure_) std::rethrow_exception(failure_);  // written before exited_, which the lock guards
-      throw InvalidInput("learner: its thread stopped; expected it running");
+      throw InvalidInput("learner: its thread has stopped; expected it running");
     }
     failure = task_failure_;
     task_failure_ = nullptr;

@@ -99,6 +99,8 @@ add_library(tla_core
   src/run/crash_point.cpp
   src/run/progress_line.cpp
   src/run/run_journal.cpp
+  src/run/sync_training.cpp
+  src/run/async_training.cpp
   src/run/learner_run.cpp
   src/run/components.cpp
   src/run/trainer.cpp
@@ -152,7 +154,7 @@ install(DIRECTORY include/tla_core DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINAT
 if(CATKIN_ENABLE_TESTING)
   set(TLA_CORE_TESTS common/rng common/gym_random_state common/archive common/durable_file common/handoff common/worker_thread common/flush_denormals common/finite envs/env envs/pendulum envs/mountain_car envs/decision_budget envs/gridworld envs/inverted_pendulum envs/inverted_double_pendulum envs/hopper envs/walker2d envs/half_cheetah envs/ant envs/lunar_lander envs/c_api nn/gemm nn/mlp nn/fused_passes nn/packed_mlp nn/adam nn/network_file replay/replay_buffer agents/td3 agents/gate_q
       agents/actor_policy agents/gate_policy agents/q_table agents/tabular_policy tla/algorithm tla/network_use tla/switch tla/window_rule tla/transition_builder tla/repetition_builder tla/tla_learner tla/tabular_learner metrics/decisions metrics/episode_metrics metrics/evaluation metrics/policy_lag
-      run/sim_driver run/train_config run/trainer run/run_recorder run/run_state run/checkpoint_store run/checkpoint_assembly run/progress_line run/run_journal run/learner_run sync/handshake sync/update_budget run/async_learner run/control_clock run/clocked_sim deploy/observation_adapter deploy/command_watchdog deploy/robot_bridge metrics/latency analysis/pendulum_optimum)
+      run/sim_driver run/train_config run/trainer run/run_recorder run/run_state run/checkpoint_store run/checkpoint_assembly run/progress_line run/run_journal run/sync_training run/async_training run/learner_run sync/handshake sync/update_budget run/async_learner run/control_clock run/clocked_sim deploy/observation_adapter deploy/command_watchdog deploy/robot_bridge metrics/latency analysis/pendulum_optimum)
   # Its reference chains, like the passes, keep a product and an add apart.
   set_source_files_properties(test/nn/fused_passes_test.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
   foreach(test_path ${TLA_CORE_TESTS})

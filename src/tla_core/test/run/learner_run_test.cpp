@@ -103,6 +103,7 @@ TEST(LearnerRun, HoldsTheTransitionsOfACheckpointUntilTheSimsPartIsInThenWritesI
   EXPECT_EQ(point.step, 5u);
   EXPECT_EQ(point.episodes, 1u);
   EXPECT_EQ(point.state, "sim bytes");
+  EXPECT_EQ(again.checkpoint_step(), 5u);  // the status names the checkpoint it went on from
   EXPECT_EQ(again.learner().stats().transitions, 5u);
   EXPECT_EQ(again.add_episode(episode(0, 5, false)), Input::kDuplicate);  // recorded before the checkpoint
   EXPECT_EQ(again.add_transition(record(5), 0), Input::kUsed);
@@ -298,6 +299,7 @@ TEST(LearnerRun, AnAsynchronousLearnerStartedAgainGoesOnFromItsCheckpoint) {
   EXPECT_EQ(point.step, 10u);
   EXPECT_EQ(point.episodes, 1u);
   EXPECT_EQ(point.state, "");  // the sims go on where they are
+  EXPECT_EQ(again.checkpoint_step(), 10u);
   EXPECT_EQ(again.stats().transitions, 10u);
   // 7 updates, or 8 if the thread took the 10th step and updated once before the checkpoint, or
   // since the restore (the budget allows 8): read from one snapshot, whose counts agree.
@@ -327,6 +329,7 @@ TEST(LearnerRun, AnAsynchronousLearnerStartedAgainGoesOnFromItsCheckpoint) {
   EXPECT_EQ(again.async_stats()->dropped, 1u);  // step 13, not the checkpoint's 10 transitions
   const std::shared_ptr<const LearnerSnapshot> last = again.weights_to_send();
   ASSERT_NE(last, nullptr);
+  EXPECT_EQ(again.version(), last->version);  // the status's, renumbered also after the training
   // The learner's updates renumbered from its version when the first transition came, 7 or 8.
   const std::uint64_t offset = last->version - again.async_stats()->updates;
   EXPECT_TRUE(offset == held + 1 - 7 || offset == held + 1 - 8) << offset;

@@ -94,9 +94,9 @@ std::shared_ptr<const LearnerSnapshot> AsyncTraining::weights_to_send() {
   return sent_;
 }
 
-const LearnerSnapshot& AsyncTraining::acting_weights() const {
-  if (final_weights_) return *final_weights_;
-  return sent_ ? *sent_ : *thread_->latest();
+std::shared_ptr<const LearnerSnapshot> AsyncTraining::acting_weights() const {
+  if (final_weights_) return final_weights_;
+  return sent_ ? sent_ : thread_->latest();
 }
 
 AsyncStats AsyncTraining::stats() const {

@@ -42,12 +42,14 @@ LearnerRun::LearnerRun(const TrainConfig& config, Options options, Events events
 }
 
 LearnerRun::SimResume LearnerRun::resume() {
+  // Going back would rewrite the recorded files to the checkpoint's.
+  if (!sync_ && !async_) throw InvalidInput("resume: expected a run still learning (this one evaluates saved weights or is complete)");
   std::optional<RunStateHeader> header;
   if (async_) {
     header = async_->resume();
   } else {
     header = journal_.resume(*learner_, events_.warn);
-    if (header && sync_) sync_->resumed_at(header->step);
+    if (header) sync_->resumed_at(header->step);
   }
   SimResume point;
   const RunRecorder& recorder = journal_.recorder();
@@ -88,8 +90,8 @@ Input LearnerRun::add_episode(const EpisodeSummary& episode) {
   if (async_) {
     // The final evaluation's episodes: the training has ended, whatever is still on its way.
     if (episode.evaluation && ends_run(episode.total_steps, config_.steps)) async_->end();
-    const LearnerSnapshot& acting = async_->acting_weights();
-    evaluated = journal_.add_episode(episode, run_seconds(), acting.slow, acting.fast, acting.gate);
+    const std::shared_ptr<const LearnerSnapshot> acting = async_->acting_weights();
+    evaluated = journal_.add_episode(episode, run_seconds(), acting->slow, acting->fast, acting->gate);
   } else {
     evaluated = journal_.add_episode(episode, run_seconds(), *learner_);
     if (sync_) sync_->episode_recorded();
@@ -113,8 +115,8 @@ Input LearnerRun::add_episode(const EpisodeSummary& episode) {
 void LearnerRun::end_run() {
   std::string table;
   if (async_) {
-    const LearnerSnapshot& last = async_->acting_weights();
-    table = journal_.finish(last.slow, last.fast, last.gate);
+    const std::shared_ptr<const LearnerSnapshot> last = async_->acting_weights();
+    table = journal_.finish(last->slow, last->fast, last->gate);
   } else {
     table = journal_.finish(*learner_);
   }

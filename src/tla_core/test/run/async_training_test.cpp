@@ -21,7 +21,7 @@ TrainConfig async_config() {
   return config;
 }
 
-TEST(AsyncTraining, GoesOnFromACheckpointOnceAndOnlyBeforeTheFirstTransition) {
+TEST(AsyncTraining, ResumesOnceAndOnlyBeforeTheFirstTransition) {
   {
     TrainingParts parts("tla_async_training_resume_once", async_config());
     AsyncTraining training(parts.context());
@@ -48,7 +48,7 @@ TEST(AsyncTraining, TheLastTrainingStepStopsTheThreadAndItsWeightsGoOutOnce) {
   EXPECT_EQ(training.weights_to_send(), nullptr);
   EXPECT_EQ(last->version, training.stats().updates);
   EXPECT_EQ(training.version(), last->version);
-  EXPECT_EQ(&training.acting_weights(), last.get());
+  EXPECT_EQ(training.acting_weights(), last);
   EXPECT_EQ(training.learner_stats().transitions, 20u);
   EXPECT_EQ(last->slow.parameters(), parts.learner->slow_actor().parameters());
   EXPECT_TRUE(parts.errors.empty());

@@ -158,6 +158,9 @@ TEST(LearnerRun, ARunFoundCompleteRecordsNothing) {
   LearnerRun run(small_config(), o, told.events(), clock_at_zero);
   EXPECT_TRUE(run.complete());
   EXPECT_EQ(run.add_episode(episode(0, 20, true)), Input::kDuplicate);
+  EXPECT_EQ(run.add_transition(record(0), 0), Input::kDuplicate);
+  EXPECT_EQ(run.learner().stats().transitions, 0u);
+  EXPECT_THROW(run.resume(), InvalidInput);  // it would rewrite the complete run's files
   fs::remove_all(dir);
 }
 
@@ -191,6 +194,8 @@ TEST(LearnerRun, SavedWeightsAreEvaluatedCurrentForEveryVersionAndTheTableWritte
   LearnerRun run(small_config(), o, told.events(), clock_at_zero);
   EXPECT_FALSE(run.learning());
   EXPECT_EQ(run.valid_through().gate, std::numeric_limits<std::uint64_t>::max());
+  EXPECT_EQ(run.add_transition(record(0), 0), Input::kDuplicate);
+  EXPECT_THROW(run.resume(), InvalidInput);
   run.add_episode(episode(0, 0, true, -3.0));
   run.add_episode(episode(1, 0, true, -5.0));
   EXPECT_EQ(told.completed, 1);

@@ -43,7 +43,8 @@ class AsyncTraining {
   // Weights newer than the last returned, once each (null: none).
   std::shared_ptr<const LearnerSnapshot> weights_to_send();
   // The weights the policies act with: after the training, its last; before, the newest sent.
-  const LearnerSnapshot& acting_weights() const;
+  // Shared: the thread may publish newer ones while they are in use.
+  std::shared_ptr<const LearnerSnapshot> acting_weights() const;
   // The counts, ratio and lag (the final ones once the training ended); dropped: the
   // transitions lost on the way (gaps in a group's steps) and those the sequence check dropped.
   AsyncStats stats() const;

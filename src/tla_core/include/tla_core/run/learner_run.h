@@ -48,7 +48,8 @@ class LearnerRun {
 
   // Where the sim goes on from: the newest whole checkpoint, with the learner and the run's files
   // as they were there, or the start of the run if there is none. The asynchronous mode's has no
-  // sim state (the sims go on where they are); it is called before the first transition.
+  // sim state (the sims go on where they are); it is called before the first transition. Throws
+  // InvalidInput for a run evaluating saved weights or found complete.
   struct SimResume {
     std::uint64_t step = 0;
     std::uint64_t episodes = 0;
@@ -57,7 +58,7 @@ class LearnerRun {
   SimResume resume();
 
   // A training step's transition (of actor group record.actor); gate_version: the version its
-  // gate acted with.
+  // gate acted with. kDuplicate for a run evaluating saved weights or found complete.
   Input add_transition(const StepRecord& record, std::uint64_t gate_version);
   // The sim's part of the checkpoint at `step`: its state and the episodes it had published.
   void add_sim_part(std::uint64_t step, std::uint64_t episodes, std::string state);
@@ -65,7 +66,9 @@ class LearnerRun {
 
   // The networks to send for an observation now (none: it uses none, or they go after the
   // update that makes its version). repeat: the sim sent it again after a stall, so a message
-  // may have been lost; send again even what was sent.
+  // may have been lost; send again even what was sent. Networks only in the synchronous mode's
+  // training: the asynchronous mode sends the newest as they come (weights_to_send), and saved
+  // weights or a complete run's go out once, current for every version.
   struct Wanted {
     NetworkUse networks;
     bool repeat = false;

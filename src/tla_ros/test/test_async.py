@@ -2,8 +2,9 @@
 """The asynchronous mode through train.launch: the sim steps on the wall clock, every training
 step reaches the learner, which keeps to its update-to-data cap and reports its ratio, policy lag
 and deadline misses on /tla/learner/status; two actor groups feed one learner; and a clock too
-fast for the graph misses deadlines, holds actions and still ends with nothing dropped; and a
-learner killed mid-run is restarted and goes on from its checkpoint with the sims where they are."""
+fast for the graph misses deadlines, holds actions and still ends with nothing dropped; a
+learner killed mid-run is restarted and goes on from its checkpoint with the sims where they are;
+and one killed after the training runs the final evaluation itself."""
 import csv
 import os
 import re
@@ -106,23 +107,23 @@ class AsyncMode(unittest.TestCase):
         # check_run found nothing dropped: the switch ended each held step in order, or the
         # learner's sequence check would have dropped the rest of its episode.
 
-    def test_a_killed_learner_comes_back_and_the_run_finishes(self):
-        # respawn_async (docs/async.md): one process per node, so that roslaunch restarts the
-        # learner alone, on a clock slow enough (100 Hz) that the restart falls well inside the run.
+    def launch_and_kill_the_learner(self, steps, overrides, at_checkpoint):
+        """respawn_async (docs/async.md): one process per node, so that roslaunch restarts the
+        learner alone; it is killed with SIGKILL once the checkpoint at at_checkpoint is written.
+        Returns whether it was killed, the launch's exit code and its log."""
         port = free_port()
         env = dict(os.environ, ROS_LOG_DIR=os.path.join(self.root, 'log'), ROS_MASTER_URI='http://localhost:%d' % port)
-        overrides = 'start_steps=300 eval_frequency=1000 eval_episodes=2 hidden=[16,16] batch_size=16 checkpoint_every=500'
         log_path = os.path.join(self.root, 'launch.log')
         with open(log_path, 'w') as log:
-            proc = subprocess.Popen(['roslaunch', '-p', str(port), 'tla_ros', 'train.launch', 'steps:=4000',
+            proc = subprocess.Popen(['roslaunch', '-p', str(port), 'tla_ros', 'train.launch', 'steps:=%d' % steps,
                                      'run_dir:=' + self.run_dir, 'mode:=async', 'time_scale:=5', 'nodelet:=false',
                                      'overrides:=' + overrides],
                                     stdout=log, stderr=subprocess.STDOUT, text=True, env=env, start_new_session=True)
-            first = os.path.join(self.run_dir, 'resume', 'step_500', 'MANIFEST')
+            manifest = os.path.join(self.run_dir, 'resume', 'step_%d' % at_checkpoint, 'MANIFEST')
             deadline = time.time() + 120
-            while not os.path.exists(first) and proc.poll() is None and time.time() < deadline:
+            while not os.path.exists(manifest) and proc.poll() is None and time.time() < deadline:
                 time.sleep(0.05)
-            killed = os.path.exists(first)
+            killed = os.path.exists(manifest)
             if killed:
                 info = subprocess.run(['rosnode', 'info', '/tla/learner'], env=env, text=True, timeout=60,
                                       stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
@@ -130,18 +131,27 @@ class AsyncMode(unittest.TestCase):
             code, _ = finish(proc, 240)
         with open(log_path) as f:
             text = plain(f.read())
-        self.assertTrue(killed, 'no checkpoint at 500 steps:\n' + text[-3000:])
+        self.assertTrue(killed, 'no checkpoint at %d steps:\n' % at_checkpoint + text[-3000:])
         self.assertIsNotNone(code, 'the launch did not end:\n' + text[-4000:])
         self.assertEqual(code, 0, text[-3000:])
+        self.assertTrue(os.path.exists(os.path.join(self.run_dir, 'final_evaluation.txt')), text[-3000:])
+        return text
+
+    def evaluated_steps(self):
+        with open(os.path.join(self.run_dir, 'progress.csv')) as f:
+            return [int(row['total_steps']) for row in csv.DictReader(f)]
+
+    def test_a_killed_learner_comes_back_and_the_run_finishes(self):
+        # On a clock slow enough (100 Hz) that the restart falls well inside the run.
+        overrides = 'start_steps=300 eval_frequency=1000 eval_episodes=2 hidden=[16,16] batch_size=16 checkpoint_every=500'
+        text = self.launch_and_kill_the_learner(4000, overrides, 500)
         self.assertRegex(text, r'learner: the learner goes on from .*step_\d+/state\.bin \(\d+ training steps, '
                                r'\d+ evaluations\); the sims go on where they are')
-        self.assertTrue(os.path.exists(os.path.join(self.run_dir, 'final_evaluation.txt')), text[-3000:])
         found = ASYNC_LINE.search(text)
         self.assertIsNotNone(found, text[-3000:])
         # Dropped: the rest of the episode the sim was in when the learner came back, no more.
         self.assertLess(int(found.group(6)), 200, found.group(0))
-        with open(os.path.join(self.run_dir, 'progress.csv')) as f:
-            evaluated = [int(row['total_steps']) for row in csv.DictReader(f)]
+        evaluated = self.evaluated_steps()
         # One evaluation may have ended while no learner listened; the others are there once each.
         self.assertEqual(evaluated, sorted(set(evaluated)))
         self.assertEqual(evaluated[0], 0)
@@ -150,6 +160,16 @@ class AsyncMode(unittest.TestCase):
         steps = [int(name[len('step_'):]) for name in os.listdir(os.path.join(self.run_dir, 'resume'))
                  if name.startswith('step_')]
         self.assertGreater(max(steps), 500, steps)
+
+    def test_a_learner_killed_after_the_training_runs_the_final_evaluation_itself(self):
+        # Killed at the training's end, as the sims begin the final evaluation (4 episodes of 200
+        # steps, 8 s at 100 Hz): what they send of it is lost, and the run still completes.
+        text = self.launch_and_kill_the_learner(1500, SMALL + ' eval_episodes=4 checkpoint_every=500', 1500)
+        self.assertRegex(text, r'learner: the learner goes on from .*step_1500/state\.bin')
+        self.assertIn('the training had ended: the learner evaluates its final weights in process (4 episodes)', text)
+        evaluated = self.evaluated_steps()
+        self.assertEqual(evaluated, sorted(set(evaluated)))
+        self.assertEqual(evaluated[-1], 1500)
 
     def test_a_bad_mode_is_rejected_by_name(self):
         done = subprocess.run(['roslaunch', '-p', str(free_port()), 'tla_ros', 'train.launch', 'mode:=fast',

@@ -8,6 +8,7 @@ namespace tla {
 
 AsyncLearner::AsyncLearner(Learner& learner, UpdateBudget budget) : learner_(learner), budget_(budget) {
   publish();
+  update_progress();  // a learner restored from a checkpoint has counts already
   thread_ = std::thread([this] { loop(); });
 }
 

@@ -8,19 +8,32 @@
 
 namespace tla {
 
-AsyncTraining::AsyncTraining(TrainingContext context)
-    : context_(std::move(context)),
-      thread_(std::make_unique<AsyncLearner>(
-          context_.learner, UpdateBudget(context_.config.updates_per_step, context_.config.start_steps))) {}
+AsyncTraining::AsyncTraining(TrainingContext context) : context_(std::move(context)) { start_thread(); }
+
+void AsyncTraining::start_thread() {
+  thread_ = std::make_unique<AsyncLearner>(context_.learner,
+                                           UpdateBudget(context_.config.updates_per_step, context_.config.start_steps));
+}
 
 std::optional<RunStateHeader> AsyncTraining::resume() {
   if (resumed_ || pushed_ > 0 || !thread_) throw InvalidInput("resume: expected once, before the first transition");
-  std::optional<RunStateHeader> header;
-  // The learner is the thread's: it restores it between two updates.
-  thread_->run_parked([&](Learner& learner) { header = context_.journal.resume(learner, context_.events.warn); });
+  // Nothing pushed, the thread has nothing to do: it stops while the learner is restored, and a
+  // new one goes on from there, unless the training had ended (it would update the final weights).
+  thread_->finish();
+  thread_.reset();
+  const std::optional<RunStateHeader> header = context_.journal.resume(context_.learner, context_.events.warn);
   if (header) pushed_ = checkpoint_step_ = header->step;
   // With or without a checkpoint, the policies may hold the earlier learner's weights.
   resumed_ = true;
+  if (pushed_ >= context_.config.steps) {
+    const LearnerStats restored = context_.learner.stats();
+    final_stats_ = AsyncStats{};
+    final_stats_->transitions = restored.transitions;
+    final_stats_->updates = restored.updates;
+    keep_final_weights(0);
+  } else {
+    start_thread();
+  }
   return header;
 }
 
@@ -52,21 +65,24 @@ Input AsyncTraining::push(const StepRecord& record, std::uint64_t behaviour_vers
   if (++pushed_ >= context_.config.steps) {
     end();
   } else if (period > 0 && pushed_ % period == 0) {
-    write_checkpoint();
+    write_checkpoint(pushed_);
   }
   return Input::kUsed;
 }
 
-// The checkpoint at the pushed step count: the learner, once its thread has stored every step
-// pushed, and the run's files, with no sim part (the sims never go back).
-void AsyncTraining::write_checkpoint() {
-  const std::uint64_t step = pushed_;
+// With no sim part (the sims never go back); on the thread once it has stored every step pushed.
+void AsyncTraining::write_checkpoint(std::uint64_t step) {
   try {
     std::string line;
-    thread_->run_parked([&](Learner& learner) {
+    const auto write = [&](Learner& learner) {
       line = context_.journal.write_checkpoint(step, context_.run_seconds(), "", learner, OpenEpisodes::kDropped,
                                                context_.crash_hook);
-    });
+    };
+    if (thread_) {
+      thread_->run_parked(write);
+    } else {
+      write(context_.learner);
+    }
     checkpoint_step_ = step;
     context_.events.info(line);
   } catch (const std::exception& e) {
@@ -81,10 +97,17 @@ void AsyncTraining::end() {
   final_stats_ = thread_->finish();
   final_stats_->dropped += dropped_;
   thread_.reset();
+  keep_final_weights(offset);
+  // At the run's step count even if transitions were lost: a learner that goes on from it knows
+  // the training has ended.
+  if (context_.config.checkpoint_period() > 0) write_checkpoint(context_.config.steps);
+}
+
+void AsyncTraining::keep_final_weights(std::uint64_t version_offset) {
   const Learner& learner = context_.learner;
-  final_weights_ = std::make_shared<LearnerSnapshot>(LearnerSnapshot{learner.slow_actor(), learner.fast_actor(),
-                                                                     learner.gate_network(), learner.version() + offset,
-                                                                     learner.stats(), learner.stored()});
+  final_weights_ = std::make_shared<LearnerSnapshot>(
+      LearnerSnapshot{learner.slow_actor(), learner.fast_actor(), learner.gate_network(),
+                      learner.version() + version_offset, learner.stats(), learner.stored()});
 }
 
 std::shared_ptr<const LearnerSnapshot> AsyncTraining::weights_to_send() {

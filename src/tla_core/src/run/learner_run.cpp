@@ -6,6 +6,7 @@
 #include "tla_core/common/error.h"
 #include "tla_core/metrics/evaluation.h"
 #include "tla_core/run/components.h"
+#include "tla_core/run/trainer.h"
 
 namespace tla {
 
@@ -69,7 +70,23 @@ LearnerRun::SimResume LearnerRun::resume() {
   for (const auto& episode : recorder.episodes()) recorded_episodes_.insert(episode.episode);
   // This process's rate: the learner now holds the transitions before the checkpoint.
   progress_.emplace(stats().transitions, config_.steps, stats());
+  if (async_ && async_->ended()) evaluate_final_weights();
   return point;
+}
+
+// An asynchronous learner started again after the training: the sims have gone on to the final
+// evaluation, or past it, and what they sent of it is lost. It runs that evaluation itself, with
+// the training's last weights, in process.
+void LearnerRun::evaluate_final_weights() {
+  events_.info("the training had ended: the learner evaluates its final weights in process (" +
+               std::to_string(config_.eval_episodes) + " episodes)");
+  const std::shared_ptr<const LearnerSnapshot> last = async_->acting_weights();
+  std::uint64_t id = recorded_episodes_.empty() ? 0 : *recorded_episodes_.rbegin() + 1;
+  for (EpisodeSummary episode : evaluate_networks(config_, last->slow, last->fast, last->gate)) {
+    episode.episode = id++;  // after every episode recorded, as the sims number theirs
+    episode.total_steps = config_.steps;
+    add_episode(episode);
+  }
 }
 
 Input LearnerRun::add_transition(const StepRecord& record, std::uint64_t gate_version) {

@@ -181,4 +181,18 @@ TrainResult Trainer::run(const Log& log) {
   return result;
 }
 
+std::vector<EpisodeSummary> evaluate_networks(const TrainConfig& config, const Mlp& slow, const Mlp& fast,
+                                              const Mlp& gate) {
+  TrainConfig evaluation = config;
+  evaluation.steps = 0;
+  evaluation.sync = true;
+  evaluation.actor_groups = 1;
+  evaluation.actor_group = 0;
+  evaluation.parallel_updates = false;
+  evaluation.replay_capacity = 1;
+  Trainer trainer(evaluation, "");
+  trainer.load_weights(slow, fast, gate);
+  return trainer.run([](const std::string&) {}).episodes;
+}
+
 }  // namespace tla

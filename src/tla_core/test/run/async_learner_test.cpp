@@ -58,6 +58,15 @@ TEST(AsyncLearner, ProgressShowsTheThreadsCountsWhileItRuns) {
   EXPECT_GT(async.latest()->stored.fast, 0u);
 }
 
+// A learner restored from a checkpoint: its counts show before the thread's first round.
+TEST(AsyncLearner, ProgressStartsFromTheLearnersCounts) {
+  const auto learner = make_learner(small_config());
+  for (std::uint64_t t = 0; t < 10; ++t) learner->observe(record(t));
+  AsyncLearner async(*learner, UpdateBudget(1.0, 20));
+  EXPECT_EQ(async.progress().transitions, 10u);
+  EXPECT_EQ(async.finish().transitions, 10u);
+}
+
 TEST(AsyncLearner, AStepTheLearnerRejectsStopsTheThreadAndFinishSaysWhy) {
   const auto learner = make_learner(small_config());
   AsyncLearner async(*learner, UpdateBudget(1.0, 20));

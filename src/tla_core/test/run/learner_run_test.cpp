@@ -10,7 +10,9 @@
 
 #include "tla_core/common/durable_file.h"
 #include "tla_core/common/error.h"
+#include "tla_core/nn/network_file.h"
 #include "tla_core/run/components.h"
+#include "tla_core/run/trainer.h"
 #include "pendulum_records.h"
 
 namespace tla {
@@ -266,7 +268,7 @@ TEST(LearnerRun, AsynchronousGroupsFeedTheThreadAndTheSentWeightsAreTheSaved) {
   // A checkpoint every 5 transitions pushed (the dropped ones are not).
   EXPECT_TRUE(told.errors.empty()) << told.errors.front();
   EXPECT_TRUE(fs::exists(dir + "/resume/step_15/state.bin"));
-  EXPECT_FALSE(fs::exists(dir + "/resume/step_20"));  // the end is no checkpoint
+  EXPECT_TRUE(fs::exists(dir + "/resume/step_20/state.bin"));  // the training's end
   fs::remove_all(dir);
 }
 
@@ -342,6 +344,47 @@ TEST(LearnerRun, AnAsynchronousLearnerStartedAgainGoesOnFromItsCheckpoint) {
   EXPECT_GE(again.async_stats()->lag.max(), 1u);
   EXPECT_LE(again.async_stats()->lag.max(), last->version - held);
   EXPECT_TRUE(fs::exists(dir + "/resume/step_15/state.bin"));
+  fs::remove_all(dir);
+}
+
+// A learner that dies after the training, in the final evaluation or before it: the sims have
+// gone on, so the one started again runs the final evaluation itself, with the training's last
+// weights, as tla_train --eval-only would, and completes the run.
+TEST(LearnerRun, AnAsynchronousLearnerStartedAfterTheTrainingRunsTheFinalEvaluationItself) {
+  const std::string dir = temp_dir("async_after_training");
+  const TrainConfig config = async_config();
+  std::shared_ptr<const LearnerSnapshot> last;
+  {
+    Told told;
+    LearnerRun run(config, options(dir), told.events(), clock_at_zero);
+    EXPECT_EQ(run.add_episode(episode(0, 5, false)), Input::kUsed);
+    for (std::uint64_t t = 0; t < 20; ++t) ASSERT_EQ(run.add_transition(record(t), 0), Input::kUsed);
+    ASSERT_TRUE(run.training_ended());
+    last = run.weights_to_send();
+    ASSERT_NE(last, nullptr);
+    EXPECT_EQ(run.add_episode(episode(7, 20, true, -50.0)), Input::kUsed);  // then it dies
+    EXPECT_EQ(told.completed, 0);
+  }
+  ASSERT_TRUE(fs::exists(dir + "/resume/step_20/state.bin"));
+  Told told;
+  LearnerRun again(config, options(dir, 1), told.events(), clock_at_zero);
+  EXPECT_EQ(again.resume().step, 20u);
+  EXPECT_EQ(told.completed, 1);
+  EXPECT_TRUE(again.complete());
+  EXPECT_EQ(load_network(dir + "/weights/slow.bin").parameters(), last->slow.parameters());
+  // Its evaluation is the in-process one of those weights, recorded once at the run's end.
+  double expected = 0.0;
+  const std::vector<EpisodeSummary> episodes = evaluate_networks(config, last->slow, last->fast, last->gate);
+  ASSERT_EQ(episodes.size(), 2u);
+  for (const EpisodeSummary& e : episodes) expected += e.episode_return / 2.0;
+  const std::string progress = read_file(dir + "/progress.csv");
+  const std::string final_row = progress.substr(progress.rfind('\n', progress.size() - 2) + 1);
+  EXPECT_EQ(final_row.substr(0, final_row.find(',')), "20") << progress;
+  EXPECT_NEAR(std::stod(final_row.substr(final_row.find(',') + 1)), expected, 1e-5) << progress;
+  EXPECT_EQ(progress.find("\n20,"), progress.rfind("\n20,")) << progress;  // once
+  EXPECT_NE(expected, -50.0);
+  // What the sims still send of theirs is not recorded.
+  EXPECT_EQ(again.add_episode(episode(9, 20, true)), Input::kDuplicate);
   fs::remove_all(dir);
 }
 

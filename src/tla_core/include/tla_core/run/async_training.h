@@ -10,7 +10,8 @@
 // are lost, and each group is taken up at its next episode's start; its weights go out as the
 // versions after those the policies hold. Once every training step is in (or the final
 // evaluation is), the thread stops and its last weights are sent: the ones the final evaluation
-// acts with and the run saves.
+// acts with and the run saves. That end is a checkpoint too, at the run's step count: a learner
+// that goes on from it starts with the training ended (LearnerRun evaluates its weights).
 #pragma once
 
 #include <cstdint>
@@ -31,11 +32,12 @@ class AsyncTraining {
   explicit AsyncTraining(TrainingContext context);
 
   // Restores the learner from the newest checkpoint, if any (its header returned), before the
-  // first transition. Throws InvalidInput after it.
+  // first transition; from the end's, the training has ended. Throws InvalidInput after it.
   std::optional<RunStateHeader> resume();
   // A training step's transition of actor group record.actor, acted with behaviour_version.
   Input push(const StepRecord& record, std::uint64_t behaviour_version);
   // Stops the learner's thread; its last weights go out next and are the ones the run saves.
+  // Writes the end's checkpoint.
   void end();
   // Every training step is in, or the final evaluation has begun.
   bool ended() const { return !thread_; }
@@ -55,7 +57,11 @@ class AsyncTraining {
   std::uint64_t checkpoint_step() const { return checkpoint_step_; }
 
  private:
-  void write_checkpoint();
+  void start_thread();
+  // The learner (on its parked thread, or here once it has stopped) and the run's files.
+  void write_checkpoint(std::uint64_t step);
+  // The learner's networks as the training's last, numbered version_offset past its own.
+  void keep_final_weights(std::uint64_t version_offset);
 
   TrainingContext context_;
   std::unique_ptr<AsyncLearner> thread_;  // until the training has ended

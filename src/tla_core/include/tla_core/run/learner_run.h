@@ -48,8 +48,10 @@ class LearnerRun {
 
   // Where the sim goes on from: the newest whole checkpoint, with the learner and the run's files
   // as they were there, or the start of the run if there is none. The asynchronous mode's has no
-  // sim state (the sims go on where they are); it is called before the first transition. Throws
-  // InvalidInput for a run evaluating saved weights or found complete.
+  // sim state (the sims go on where they are); it is called before the first transition. From
+  // the checkpoint at the training's end it also runs the final evaluation, in process
+  // (async_training.h), and completes the run. Throws InvalidInput for a run evaluating saved
+  // weights or found complete.
   struct SimResume {
     std::uint64_t step = 0;
     std::uint64_t episodes = 0;
@@ -104,6 +106,7 @@ class LearnerRun {
  private:
   double run_seconds() const { return wall_before_ + seconds_() - started_; }
   void end_run();
+  void evaluate_final_weights();
 
   TrainConfig config_;
   Options options_;

@@ -62,6 +62,7 @@ class Trainer {
   // Acts with the weights saved in dir (slow.bin, fast.bin, gate.bin), e.g. for a run of 0 steps
   // that only evaluates. Throws InvalidInput for a missing file or a shape that does not match.
   void load_weights(const std::string& dir);
+  void load_weights(const Mlp& slow, const Mlp& fast, const Mlp& gate) { learner_->load(slow, fast, gate); }
   const Learner& learner() const { return *learner_; }
 
  private:
@@ -92,5 +93,11 @@ class Trainer {
   std::unique_ptr<AsyncLearner> async_;                // during an asynchronous run
   std::shared_ptr<const LearnerSnapshot> networks_;     // the copies the current step acts with
 };
+
+// One evaluation of these networks on the config's evaluation env, in this process, as
+// `tla_train --eval-only` runs it (no training steps, no clock): its episodes, numbered from 0,
+// at total_steps 0.
+std::vector<EpisodeSummary> evaluate_networks(const TrainConfig& config, const Mlp& slow, const Mlp& fast,
+                                              const Mlp& gate);
 
 }  // namespace tla

@@ -156,17 +156,17 @@ class AsyncMode(unittest.TestCase):
         self.assertEqual(evaluated, sorted(set(evaluated)))
         self.assertEqual(evaluated[0], 0)
         self.assertEqual(evaluated[-1], 4000)
-        # The restarted learner went on taking checkpoints.
+        # The restarted learner went on taking checkpoints (before the end's, at 4000).
         steps = [int(name[len('step_'):]) for name in os.listdir(os.path.join(self.run_dir, 'resume'))
                  if name.startswith('step_')]
-        self.assertGreater(max(steps), 500, steps)
+        self.assertTrue(any(500 < step < 4000 for step in steps), steps)
 
     def test_a_learner_killed_after_the_training_runs_the_final_evaluation_itself(self):
-        # Killed at the training's end, as the sims begin the final evaluation (4 episodes of 200
-        # steps, 8 s at 100 Hz): what they send of it is lost, and the run still completes.
-        text = self.launch_and_kill_the_learner(1500, SMALL + ' eval_episodes=4 checkpoint_every=500', 1500)
+        # Killed at the training's end, as the sims begin the final evaluation (8 episodes of 200
+        # steps, 16 s at 100 Hz): what they send of it is lost, and the run still completes.
+        text = self.launch_and_kill_the_learner(1500, SMALL + ' eval_episodes=8 checkpoint_every=500', 1500)
         self.assertRegex(text, r'learner: the learner goes on from .*step_1500/state\.bin')
-        self.assertIn('the training had ended: the learner evaluates its final weights in process (4 episodes)', text)
+        self.assertIn('the training had ended: the learner evaluates its final weights in process (8 episodes)', text)
         evaluated = self.evaluated_steps()
         self.assertEqual(evaluated, sorted(set(evaluated)))
         self.assertEqual(evaluated[-1], 1500)

@@ -8,12 +8,12 @@
 
 namespace tla {
 
-AsyncTraining::AsyncTraining(TrainingContext context) : context_(std::move(context)) { start_thread(); }
-
-void AsyncTraining::start_thread() {
-  thread_ = std::make_unique<AsyncLearner>(context_.learner,
-                                           UpdateBudget(context_.config.updates_per_step, context_.config.start_steps));
+AsyncTraining::AsyncTraining(TrainingContext context)
+    : context_(std::move(context)), budget_(context_.config.updates_per_step, context_.config.start_steps) {
+  start_thread();
 }
+
+void AsyncTraining::start_thread() { thread_ = std::make_unique<AsyncLearner>(context_.learner, budget_); }
 
 std::optional<RunStateHeader> AsyncTraining::resume() {
   if (resumed_ || pushed_ > 0 || !thread_) throw InvalidInput("resume: expected once, before the first transition");
@@ -21,7 +21,13 @@ std::optional<RunStateHeader> AsyncTraining::resume() {
   // new one goes on from there, unless the training had ended (it would update the final weights).
   thread_->finish();
   thread_.reset();
-  const std::optional<RunStateHeader> header = context_.journal.resume(context_.learner, context_.events.warn);
+  std::optional<RunStateHeader> header;
+  try {
+    header = context_.journal.resume(context_.learner, context_.events.warn);
+  } catch (...) {
+    start_thread();  // as it was: the caller may go on from the start
+    throw;
+  }
   if (header) pushed_ = checkpoint_step_ = header->step;
   // With or without a checkpoint, the policies may hold the earlier learner's weights.
   resumed_ = true;
@@ -30,6 +36,7 @@ std::optional<RunStateHeader> AsyncTraining::resume() {
     final_stats_ = AsyncStats{};
     final_stats_->transitions = restored.transitions;
     final_stats_->updates = restored.updates;
+    final_stats_->update_to_data = budget_.ratio(restored.updates, restored.transitions);
     keep_final_weights(0);
   } else {
     start_thread();
@@ -98,9 +105,15 @@ void AsyncTraining::end() {
   final_stats_->dropped += dropped_;
   thread_.reset();
   keep_final_weights(offset);
+  end_checkpoint_due_ = context_.config.checkpoint_period() > 0;
+}
+
+void AsyncTraining::write_end_checkpoint() {
+  if (!end_checkpoint_due_) return;
+  end_checkpoint_due_ = false;
   // At the run's step count even if transitions were lost: a learner that goes on from it knows
   // the training has ended.
-  if (context_.config.checkpoint_period() > 0) write_checkpoint(context_.config.steps);
+  write_checkpoint(context_.config.steps);
 }
 
 void AsyncTraining::keep_final_weights(std::uint64_t version_offset) {

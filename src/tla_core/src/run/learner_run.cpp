@@ -107,6 +107,7 @@ Input LearnerRun::add_episode(const EpisodeSummary& episode) {
   if (async_) {
     // The final evaluation's episodes: the training has ended, whatever is still on its way.
     if (episode.evaluation && ends_run(episode.total_steps, config_.steps)) async_->end();
+    async_->write_end_checkpoint();
     const std::shared_ptr<const LearnerSnapshot> acting = async_->acting_weights();
     evaluated = journal_.add_episode(episode, run_seconds(), acting->slow, acting->fast, acting->gate);
   } else {
@@ -169,6 +170,10 @@ LearnerRun::Wanted LearnerRun::at_observation(const Observation& obs) {
 
 std::shared_ptr<const LearnerSnapshot> LearnerRun::weights_to_send() {
   return async_ ? async_->weights_to_send() : nullptr;
+}
+
+void LearnerRun::weights_sent() {
+  if (async_) async_->write_end_checkpoint();
 }
 
 std::optional<AsyncStats> LearnerRun::async_stats() const {

@@ -34,6 +34,23 @@ TEST(AsyncTraining, ResumesOnceAndOnlyBeforeTheFirstTransition) {
   EXPECT_THROW(training.resume(), InvalidInput);
 }
 
+// A checkpoint it cannot go on from (of another config): named, and the training goes on from
+// the start with its thread.
+TEST(AsyncTraining, AResumeThatFailsLeavesItAsItWas) {
+  TrainingParts parts("tla_async_training_failed_resume", async_config());
+  {
+    TrainConfig other = async_config();
+    other.hidden = {16, 16};
+    RunJournal journal(other, parts.dir);
+    journal.write_checkpoint(5, 0.0, "", *make_learner(other), OpenEpisodes::kDropped);
+  }
+  AsyncTraining training(parts.context());
+  EXPECT_THROW(training.resume(), InvalidInput);
+  for (std::uint64_t t = 0; t < 20; ++t) ASSERT_EQ(training.push(pendulum_record(t), 0), Input::kUsed);
+  EXPECT_TRUE(training.ended());
+  EXPECT_EQ(training.stats().transitions, 20u);
+}
+
 TEST(AsyncTraining, TheLastTrainingStepStopsTheThreadAndItsWeightsGoOutOnce) {
   TrainingParts parts("tla_async_training_end", async_config());
   AsyncTraining training(parts.context());

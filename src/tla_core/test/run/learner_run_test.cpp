@@ -362,6 +362,11 @@ TEST(LearnerRun, AnAsynchronousLearnerStartedAfterTheTrainingRunsTheFinalEvaluat
     ASSERT_TRUE(run.training_ended());
     last = run.weights_to_send();
     ASSERT_NE(last, nullptr);
+    // The end's checkpoint once its weights are out: the sims' final evaluation does not wait.
+    EXPECT_FALSE(fs::exists(dir + "/resume/step_20"));
+    run.weights_sent();
+    EXPECT_TRUE(fs::exists(dir + "/resume/step_20/state.bin"));
+    EXPECT_EQ(run.checkpoint_step(), 20u);
     EXPECT_EQ(run.add_episode(episode(7, 20, true, -50.0)), Input::kUsed);  // then it dies
     EXPECT_EQ(told.completed, 0);
   }
@@ -369,6 +374,8 @@ TEST(LearnerRun, AnAsynchronousLearnerStartedAfterTheTrainingRunsTheFinalEvaluat
   Told told;
   LearnerRun again(config, options(dir, 1), told.events(), clock_at_zero);
   EXPECT_EQ(again.resume().step, 20u);
+  EXPECT_TRUE(again.training_ended());
+  EXPECT_EQ(again.async_stats()->transitions, 20u);
   EXPECT_EQ(told.completed, 1);
   EXPECT_TRUE(again.complete());
   EXPECT_EQ(load_network(dir + "/weights/slow.bin").parameters(), last->slow.parameters());

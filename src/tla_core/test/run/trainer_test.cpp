@@ -127,6 +127,17 @@ TEST(Trainer, SavedWeightsReproduceTheFinalEvaluation) {
   EXPECT_EQ(evaluated.evaluations.back().return_mean, trained.evaluations.back().return_mean);
   EXPECT_EQ(evaluated.evaluations.back().decisions, trained.evaluations.back().decisions);
   EXPECT_THROW(evaluator.load_weights(dir + "/missing"), InvalidInput);
+  // The same in process, from the networks (a restarted asynchronous learner's final evaluation).
+  const Learner& learner = evaluator.learner();
+  const std::vector<EpisodeSummary> episodes =
+      evaluate_networks(config, learner.slow_actor(), learner.fast_actor(), learner.gate_network());
+  ASSERT_EQ(episodes.size(), 2u);
+  const std::vector<EpisodeSummary> final_episodes(trained.episodes.end() - 2, trained.episodes.end());
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_TRUE(final_episodes[i].evaluation);
+    EXPECT_EQ(episodes[i].episode_return, final_episodes[i].episode_return) << i;
+    EXPECT_EQ(episodes[i].length, final_episodes[i].length) << i;
+  }
 }
 
 

@@ -150,6 +150,7 @@ class LearnerNode {
     if (!newest) return;
     const std::uint64_t v = newest->version;
     weights_->publish({newest->slow, newest->fast, newest->gate, v, {v, v, v}}, {true, true, true}, true);
+    run_->weights_sent();
   }
 
   void send_sim_back(const tla::LearnerRun::SimResume& point) {

@@ -10,8 +10,9 @@
 // are lost, and each group is taken up at its next episode's start; its weights go out as the
 // versions after those the policies hold. Once every training step is in (or the final
 // evaluation is), the thread stops and its last weights are sent: the ones the final evaluation
-// acts with and the run saves. That end is a checkpoint too, at the run's step count: a learner
-// that goes on from it starts with the training ended (LearnerRun evaluates its weights).
+// acts with and the run saves. That end is a checkpoint too, at the run's step count, written once
+// those weights are out: a learner that goes on from it starts with the training ended
+// (LearnerRun evaluates its weights).
 #pragma once
 
 #include <cstdint>
@@ -37,8 +38,11 @@ class AsyncTraining {
   // A training step's transition of actor group record.actor, acted with behaviour_version.
   Input push(const StepRecord& record, std::uint64_t behaviour_version);
   // Stops the learner's thread; its last weights go out next and are the ones the run saves.
-  // Writes the end's checkpoint.
   void end();
+  // After end(), once: the end's checkpoint. Called once its weights are out (the sims' final
+  // evaluation does not wait for them), and before the final evaluation's first episode is
+  // recorded (the checkpoint holds none of it).
+  void write_end_checkpoint();
   // Every training step is in, or the final evaluation has begun.
   bool ended() const { return !thread_; }
 
@@ -64,6 +68,7 @@ class AsyncTraining {
   void keep_final_weights(std::uint64_t version_offset);
 
   TrainingContext context_;
+  UpdateBudget budget_;
   std::unique_ptr<AsyncLearner> thread_;  // until the training has ended
   std::optional<AsyncStats> final_stats_;
   std::shared_ptr<const LearnerSnapshot> final_weights_;  // once the training has ended
@@ -73,6 +78,7 @@ class AsyncTraining {
   std::uint64_t dropped_ = 0;
   std::shared_ptr<const LearnerSnapshot> sent_;  // the newest weights handed to the node
   std::uint64_t checkpoint_step_ = 0;
+  bool end_checkpoint_due_ = false;
 };
 
 }  // namespace tla

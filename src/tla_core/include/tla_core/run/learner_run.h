@@ -88,6 +88,9 @@ class LearnerRun {
   StoredTransitions stored() const;
   // The asynchronous mode: weights newer than the last returned, once each (null: none).
   std::shared_ptr<const LearnerSnapshot> weights_to_send();
+  // The node has sent them: what waited for the training's last weights to go out (the end's
+  // checkpoint) is done now.
+  void weights_sent();
   // The asynchronous mode's counts, ratio and lag (the final ones once the training ended);
   // dropped: the transitions lost on the way (gaps in a group's steps) and those the sequence
   // check dropped.

@@ -95,8 +95,8 @@ class Trainer {
 };
 
 // One evaluation of these networks on the config's evaluation env, in this process, as
-// `tla_train --eval-only` runs it (no training steps, no clock): its episodes, numbered from 0,
-// at total_steps 0.
+// `tla_train --eval-only` runs it (no training steps, no clock): its episodes, numbered as that
+// run numbers them, at total_steps 0.
 std::vector<EpisodeSummary> evaluate_networks(const TrainConfig& config, const Mlp& slow, const Mlp& fast,
                                               const Mlp& gate);
 

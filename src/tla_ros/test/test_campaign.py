@@ -4,6 +4,7 @@ Pendulum), two at a time: every run finishes and its small files reach the resul
 campaign killed mid-run (SIGKILL, its runs with it) and started again skips what finished, goes on
 with the rest from their checkpoints, and ends on the same files as the campaign never stopped;
 a bad spec ends with exit status 2. No ROS master needed."""
+import csv
 import filecmp
 import os
 import re
@@ -74,6 +75,12 @@ class Campaign(unittest.TestCase):
         out = again.communicate(timeout=600)[0]
         self.assertEqual(again.returncode, 0, out)
         self.assertIn('2 finished, 2 to run', out)
+        # The killed process keeps its history row, marked so, and the run's history starts at step 0.
+        with open(os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(first))), 'campaign_history.csv')) as f:
+            history = list(csv.DictReader(f))
+        self.assertEqual([row['exit_status'] for row in history], ['killed', '0'], history)
+        self.assertEqual(history[0]['from_step'], '0')
+        self.assertGreater(int(history[1]['from_step']), 0)
         for run in RUNS:
             for name in FILES:
                 a = os.path.join(self.root, 'straight', 'results', run, name)

@@ -5,6 +5,7 @@ import os
 import signal
 import time
 
+from . import run_dir as rd
 from .process import RunProcess
 
 PROG = 'campaign'
@@ -31,7 +32,7 @@ def run_local(runs, todo, runs_dir, results_dir, jobs, tla_train, env, commit):
 
     started = time.time()
     steps_made = 0  # by the processes of this invocation that ended
-    last_report = 0.0
+    last_report = last_history = 0.0
     pending = list(todo)
     finished_count = len(runs) - len(todo)
     while (pending or active) and not stopping:
@@ -57,6 +58,10 @@ def run_local(runs, todo, runs_dir, results_dir, jobs, tla_train, env, commit):
                 failed.append(process.run.name)
                 print('%s: %s failed (exit %s): see %s' % (PROG, process.run.name, process.popen.returncode,
                                                         os.path.join(process.run_dir, 'campaign.log')), flush=True)
+        if time.time() - last_history >= rd.HISTORY_SECONDS:
+            last_history = time.time()
+            for process in active:
+                process.history.update()
         if time.time() - last_report >= REPORT_SECONDS and active:
             last_report = time.time()
             current, running_made, left = [], 0, 0

@@ -169,8 +169,8 @@ def cost_section(found):
                 machines.setdefault(key, set()).add(h['commit'])
     lines.append('| all | %d | %.1f |' % (sum(len(a) for e in found.values() for a in e.values()), total))
     if unknown:
-        lines += ['', '%d runs were made, or begun, before the campaign kept a history: their hours are not counted, or '
-                          'not all of them.' % unknown]
+        lines += ['', '%d runs have processes missing from their history (made before the campaign kept one, or killed '
+                          'before it kept their rows up to date): their hours are not all counted.' % unknown]
     if machines:
         lines += ['', 'Machines (CPU, vector ISA, OPENBLAS_CORETYPE) and the commits run on them:', '']
         for (cpu, isa, coretype), commits in sorted(machines.items()):

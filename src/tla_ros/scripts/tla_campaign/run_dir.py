@@ -105,26 +105,51 @@ def commit_of(path):
         return 'unknown'
 
 
+RUNNING, KILLED = 'running', 'killed'
+HISTORY_SECONDS = 10.0  # how often a running process's history row is brought up to date
+
+
 class History:
     """One row of campaign_history.csv per process that ran the run: with the rows, the report
-    says what the campaign cost, on which machines and commits."""
+    says what the campaign cost, on which machines and commits. The row is written when the
+    process starts (exit_status running) and its seconds kept up to date while it runs, so that a
+    campaign killed outright (SIGKILL, a machine that stops) leaves the time up to its last update;
+    the next process of the run, which holds the run's lock, marks such a row killed."""
 
     def __init__(self, run_dir, commit, backend):
         self.path = os.path.join(run_dir, HISTORY)
         self.commit, self.backend = commit, backend
         self.from_step = checkpoint_step(run_dir)
         self.start = datetime.datetime.now(datetime.timezone.utc)
+        self.rows = read_history(run_dir)
+        for row in self.rows:
+            if row['exit_status'] == RUNNING:
+                row['exit_status'] = KILLED
+        host, cpu, isa, coretype = machine()
+        self.rows.append(dict(zip(HISTORY_COLUMNS, [self.start.strftime('%Y-%m-%dT%H:%M:%SZ'), '0.0', RUNNING,
+                                                    self.from_step, commit, host, cpu, isa, coretype, backend])))
+        self.write()
+
+    def update(self):
+        """The process is still running: its seconds so far."""
+        self.rows[-1]['seconds'] = '%.1f' % self.seconds()
+        self.write()
 
     def end(self, exit_status):
-        host, cpu, isa, coretype = machine()
-        seconds = (datetime.datetime.now(datetime.timezone.utc) - self.start).total_seconds()
-        new = not os.path.exists(self.path)
-        with open(self.path, 'a', newline='') as f:
-            writer = csv.writer(f)
-            if new:
-                writer.writerow(HISTORY_COLUMNS)
-            writer.writerow([self.start.strftime('%Y-%m-%dT%H:%M:%SZ'), '%.1f' % seconds, exit_status, self.from_step,
-                             self.commit, host, cpu, isa, coretype, self.backend])
+        self.rows[-1]['seconds'] = '%.1f' % self.seconds()
+        self.rows[-1]['exit_status'] = exit_status
+        self.write()
+
+    def seconds(self):
+        return (datetime.datetime.now(datetime.timezone.utc) - self.start).total_seconds()
+
+    def write(self):
+        temporary = self.path + '.tmp'
+        with open(temporary, 'w', newline='') as f:
+            writer = csv.DictWriter(f, fieldnames=HISTORY_COLUMNS)
+            writer.writeheader()
+            writer.writerows(self.rows)
+        os.replace(temporary, self.path)
 
 
 def read_history(run_dir):

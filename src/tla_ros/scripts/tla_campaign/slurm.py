@@ -124,7 +124,12 @@ def run_task(runs_by_name, runs_file, runs_dir, results_dir, tla_train, commit, 
     signal.signal(signal.SIGTERM, forward)
     signal.signal(signal.SIGINT, forward)
     print('%s: %s on %s from step %d' % (PROG, run.name, rd.machine()[0], process.history.from_step), flush=True)
-    process.popen.wait()
+    while True:
+        try:
+            process.popen.wait(timeout=rd.HISTORY_SECONDS)
+            break
+        except subprocess.TimeoutExpired:
+            process.history.update()
     complete = process.finish()
     print('%s: %s %s' % (PROG, run.name, 'finished' if complete else 'stopped (exit %s)' % process.popen.returncode),
           flush=True)

@@ -26,13 +26,8 @@
   <arg name="params" value="$(find tla_ros)/launch/run_params.launch"/>
 
   <group ns="$(arg ns)">
-    <include file="$(arg params)">
-      <arg name="env" value="$(arg env)"/> <arg name="algo" value="$(arg algo)"/> <arg name="seed" value="$(arg seed)"/>
-      <arg name="steps" value="$(arg steps)"/> <arg name="overrides" value="$(arg overrides)"/>
-      <arg name="config_file" value="$(arg config_file)"/> <arg name="run_dir" value="$(arg run_dir)"/>
-      <arg name="resume" value="$(arg resume)"/> <arg name="stall_timeout" value="$(arg stall_timeout)"/>
-      <arg name="mode" value="$(arg mode)"/> <arg name="updates_per_step" value="$(arg updates_per_step)"/>
-      <arg name="control_rate" value="$(arg control_rate)"/> <arg name="time_scale" value="$(arg time_scale)"/>
+    <!-- every argument above reaches the run's parameters -->
+    <include file="$(arg params)" pass_all_args="true">
       <arg name="actor_groups" value="$(arg actors)"/> <arg name="actor_group" value="0"/>
     </include>
     <!-- the nodes the sim waits for before the first observation -->
@@ -51,16 +46,9 @@
 
   <!-- Several actor groups: actor_0 ... actor_{N-1}, each its own graph, the learner's weights
        and status theirs. -->
-  <include if="$(eval int(actors) > 1 and int(actors_here) > 0)" file="$(find tla_ros)/launch/actor_groups.launch">
+  <include if="$(eval int(actors) > 1 and int(actors_here) > 0)" pass_all_args="true"
+           file="$(find tla_ros)/launch/actor_groups.launch">
     <arg name="group" value="0"/> <arg name="groups" value="$(arg actors)"/> <arg name="learner_ns" value="$(arg ns)"/>
     <arg name="last" value="$(eval int(actors_here) - 1)"/>
-    <arg name="params" value="$(arg params)"/>
-    <arg name="env" value="$(arg env)"/> <arg name="algo" value="$(arg algo)"/> <arg name="seed" value="$(arg seed)"/>
-    <arg name="steps" value="$(arg steps)"/> <arg name="overrides" value="$(arg overrides)"/>
-    <arg name="config_file" value="$(arg config_file)"/> <arg name="run_dir" value="$(arg run_dir)"/>
-    <arg name="stall_timeout" value="$(arg stall_timeout)"/>
-    <arg name="updates_per_step" value="$(arg updates_per_step)"/>
-    <arg name="control_rate" value="$(arg control_rate)"/> <arg name="time_scale" value="$(arg time_scale)"/>
-    <arg name="nodelet" value="$(arg nodelet)"/> <arg name="required" value="$(arg required)"/>
   </include>
 </launch>

@@ -21,12 +21,9 @@ namespace {
 // evaluation of `episodes` deterministic episodes on the run's evaluation env; the AUC column is
 // the training curve's.
 int evaluate_run(const std::string& dir, int episodes, std::vector<std::string> overrides) {
-  overrides.insert(overrides.begin(), {"steps=0", "replay_capacity=1"});
   if (episodes > 0) overrides.push_back("eval_episodes=" + std::to_string(episodes));
   const tla::TrainConfig config = tla::resolve_config(dir + "/config.yaml", overrides);
-  tla::Trainer trainer(config, "");
-  trainer.load_weights(dir + "/weights");
-  const tla::TrainResult result = trainer.run([](const std::string&) {});
+  const tla::TrainResult result = tla::evaluate_saved_weights(dir, overrides);
   const tla::EvaluationResult& eval = result.evaluations.back();
   const std::string table = tla::write_weights_evaluation(
       dir, eval, config.env + " " + tla::to_string(config.algo) + " seed " + std::to_string(config.seed));

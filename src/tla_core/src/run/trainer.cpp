@@ -181,16 +181,31 @@ TrainResult Trainer::run(const Log& log) {
   return result;
 }
 
+namespace {
+
+// A config that evaluates fixed weights once, in this process: no training steps, no clock, one
+// actor group, a replay buffer of one.
+TrainConfig evaluation_only(TrainConfig config) {
+  config.steps = 0;
+  config.sync = true;
+  config.actor_groups = 1;
+  config.actor_group = 0;
+  config.parallel_updates = false;
+  config.replay_capacity = 1;
+  return config;
+}
+
+}  // namespace
+
+TrainResult evaluate_saved_weights(const std::string& run_dir, const std::vector<std::string>& overrides) {
+  Trainer trainer(evaluation_only(resolve_config(run_dir + "/config.yaml", overrides)), "");
+  trainer.load_weights(run_dir + "/weights");
+  return trainer.run([](const std::string&) {});
+}
+
 std::vector<EpisodeSummary> evaluate_networks(const TrainConfig& config, const Mlp& slow, const Mlp& fast,
                                               const Mlp& gate) {
-  TrainConfig evaluation = config;
-  evaluation.steps = 0;
-  evaluation.sync = true;
-  evaluation.actor_groups = 1;
-  evaluation.actor_group = 0;
-  evaluation.parallel_updates = false;
-  evaluation.replay_capacity = 1;
-  Trainer trainer(evaluation, "");
+  Trainer trainer(evaluation_only(config), "");
   trainer.load_weights(slow, fast, gate);
   return trainer.run([](const std::string&) {}).episodes;
 }

@@ -119,15 +119,16 @@ TEST(Trainer, SavedWeightsReproduceTheFinalEvaluation) {
   const TrainConfig config = resolve_config("", {"steps=400", "start_steps=100", "eval_frequency=0", "eval_episodes=2",
                                                  "hidden=[16,16]", "batch_size=16"});
   const TrainResult trained = Trainer(config, dir).run([](const std::string&) {});
-  const TrainConfig again = resolve_config(dir + "/config.yaml", {"steps=0", "replay_capacity=1"});
-  Trainer evaluator(again, "");
-  evaluator.load_weights(dir + "/weights");
-  const TrainResult evaluated = evaluator.run([](const std::string&) {});
-  ASSERT_FALSE(evaluated.evaluations.empty());
+  const TrainResult evaluated = evaluate_saved_weights(dir, {});
+  ASSERT_EQ(evaluated.evaluations.size(), 1u);
   EXPECT_EQ(evaluated.evaluations.back().return_mean, trained.evaluations.back().return_mean);
   EXPECT_EQ(evaluated.evaluations.back().decisions, trained.evaluations.back().decisions);
-  EXPECT_THROW(evaluator.load_weights(dir + "/missing"), InvalidInput);
+  EXPECT_EQ(evaluate_saved_weights(dir, {"eval_episodes=3"}).episodes.size(), 3u);
+  EXPECT_THROW(evaluate_saved_weights(::testing::TempDir() + "/tla_trainer_eval_only_none", {}), InvalidInput);
   // The same in process, from the networks (a restarted asynchronous learner's final evaluation).
+  Trainer evaluator(resolve_config(dir + "/config.yaml", {"steps=0", "replay_capacity=1"}), "");
+  evaluator.load_weights(dir + "/weights");
+  EXPECT_THROW(evaluator.load_weights(dir + "/missing"), InvalidInput);
   const Learner& learner = evaluator.learner();
   const std::vector<EpisodeSummary> episodes =
       evaluate_networks(config, learner.slow_actor(), learner.fast_actor(), learner.gate_network());

@@ -94,6 +94,10 @@ class Trainer {
   std::shared_ptr<const LearnerSnapshot> networks_;     // the copies the current step acts with
 };
 
+// One evaluation of a run directory's saved weights (run_dir/weights) with its config
+// (run_dir/config.yaml and `overrides`), in this process: `tla_train --eval-only`.
+TrainResult evaluate_saved_weights(const std::string& run_dir, const std::vector<std::string>& overrides);
+
 // One evaluation of these networks on the config's evaluation env, in this process, as
 // `tla_train --eval-only` runs it (no training steps, no clock): its episodes, numbered as that
 // run numbers them, at total_steps 0.

@@ -2,11 +2,13 @@
 seeds of the final evaluation's metrics beside the paper's (src/tla_ros/campaigns/
 paper_results.yaml), the cells more than one of the paper's std away, the reading of each env
 (results/<env>/READING.md, written by hand), learning curves per env, and what the runs cost
-(machine-hours, machines, commits, from each run's campaign_history.csv). The same results give
-the same file."""
+(process-hours and machine-hours, machines, commits, from each run's campaign_history.csv). The
+same results give the same file."""
 import csv
+import datetime
 import math
 import os
+import re
 import subprocess
 import sys
 
@@ -36,15 +38,45 @@ def final_row(run_dir):
 
 
 def mean_std(values):
+    """Mean and population std (divisor n, as numpy's default)."""
     mean = sum(values) / len(values)
     return mean, math.sqrt(sum((v - mean) ** 2 for v in values) / len(values))
 
 
-def cell_text(values, fmt):
+def cell_text(values, fmt, runs):
     if not values:
         return '-'
     mean, std = mean_std(values)
-    return (fmt % mean) + ' ± ' + (fmt % std) if len(values) > 1 else fmt % mean
+    text = (fmt % mean) + ' ± ' + (fmt % std) if len(values) > 1 else fmt % mean
+    # a metric some runs have no value of (nan) is the mean of the others: say how many
+    return text if len(values) == runs else '%s (%d of %d seeds)' % (text, len(values), runs)
+
+
+def decimals(value):
+    """The decimals the paper printed a value with (its YAML number as written: 0, 543.6, 0.07)."""
+    text = repr(value)
+    return len(text.split('.')[1]) if '.' in text and 'e' not in text else 0
+
+
+# The authors' code starts the previous action at -100, so its jerk per step has an extra
+# |a_0 + 100| / L for an episode of L steps (reference-implementation.md); ours has none.
+JERK_START = 100.0
+
+
+def paper_jerk_text(ref, fmt):
+    if 'jerk' not in ref:
+        return '-'
+    if 'length' not in ref:
+        return fmt % ref['jerk']
+    less_start = fmt % (ref['jerk'] - JERK_START / ref['length'])
+    if float(less_start) == 0.0:
+        less_start = fmt % 0.0  # not "-0.000"
+    return '%s (%s)' % (fmt % ref['jerk'], less_start)
+
+
+def run_steps(run_dir):
+    with open(os.path.join(run_dir, 'config.yaml')) as f:
+        return int((yaml.safe_load(f) or {}).get('steps', 0))
 
 
 def seeds_text(count):
@@ -61,11 +93,23 @@ class RunResult:
         self.history = rd.read_history(run_dir)
 
     def value(self, column, scale):
-        text = self.row.get(column)
-        return None if text in (None, '', 'nan') else float(text) * scale
+        try:
+            value = float(self.row.get(column))
+        except (TypeError, ValueError):
+            return None
+        return None if math.isnan(value) else value * scale
 
     def seconds(self):
         return sum(float(h['seconds']) for h in self.history)
+
+    def intervals(self):
+        """(start, end) in seconds since the epoch of each process the history has."""
+        spans = []
+        for h in self.history:
+            start = datetime.datetime.strptime(h['started_utc'], '%Y-%m-%dT%H:%M:%SZ')
+            start = start.replace(tzinfo=datetime.timezone.utc).timestamp()
+            spans.append((start, start + float(h['seconds'])))
+        return spans
 
     def history_complete(self):
         """Whether the history has every process of the run (the first started at step 0)."""
@@ -101,35 +145,58 @@ def algo_key(algo):
     return (ALGOS.index(algo), algo) if algo in ALGOS else (len(ALGOS), algo)
 
 
+def distance_text(values, ref, algo, fmt, outside):
+    """The Δσ cell of a return, noting in `outside` a mean more than one of the paper's std away."""
+    if not values or 'return' not in ref or 'return_std' not in ref:
+        return '-'
+    mean = mean_std(values)[0]
+    if ref['return_std'] > 0:
+        distance = (mean - ref['return']) / ref['return_std']
+        if abs(distance) > 1.0:
+            outside.append('`%s` return %s against %s (%+.1f of the paper\'s std, %s)' % (
+                algo, fmt % mean, fmt % ref['return'], distance, seeds_text(len(values))))
+        return '%+.1f' % distance
+    # The paper's std is 0: a difference it would have printed is outside it.
+    places = decimals(ref['return'])
+    if round(mean, places) == round(ref['return'], places):
+        return '='
+    outside.append('`%s` return %s against %s (the paper\'s std is 0)' % (algo, fmt % mean, fmt % ref['return']))
+    return '≠'
+
+
+# plot_run's notes that say a figure shows less than the runs (not those about config keys)
+FIGURE_CUT = re.compile(r'evaluation steps?|appears more than once')
+
+
 def env_section(env, algos, paper, results_dir, plots_dir, out_dir):
     headings = ['algo', 'seeds']
     for _, heading, _, _, _ in METRICS:
         headings += [heading, 'paper'] + (['Δσ'] if heading == 'return' else [])
     lines = ['## ' + env, '', '| ' + ' | '.join(headings) + ' |', '|' + '---|' * len(headings)]
-    outside = []
+    outside, other_budgets = [], set()
     for algo in sorted(algos, key=algo_key):
         runs = algos[algo]
         ref = paper.get(algo, {})
+        steps = {run_steps(r.run_dir) for r in runs}
         row = ['`%s`' % algo, ' '.join(str(r.seed) for r in runs)]
         for name, heading, column, fmt, scale in METRICS:
             values = [v for v in (r.value(column, scale) for r in runs) if v is not None]
-            row += [cell_text(values, fmt), fmt % ref[name] if name in ref else '-']
+            if name == 'jerk':
+                paper_text = paper_jerk_text(ref, fmt)
+            elif name == 'auc' and name in ref and steps != {paper.get('steps')}:
+                paper_text = '-'  # an area under a curve compares only at equal budgets
+                other_budgets |= steps
+            else:
+                paper_text = fmt % ref[name] if name in ref else '-'
+            row += [cell_text(values, fmt, len(runs)), paper_text]
             if name == 'return':
-                if values and 'return' in ref and ref.get('return_std', 0) > 0:
-                    distance = (mean_std(values)[0] - ref['return']) / ref['return_std']
-                    row.append('%+.1f' % distance)
-                    if abs(distance) > 1.0:
-                        outside.append('`%s` return %s against %s (%+.1f of the paper\'s std, %s)' % (
-                            algo, fmt % mean_std(values)[0], fmt % ref['return'], distance, seeds_text(len(values))))
-                elif values and 'return' in ref and ref.get('return_std') == 0 and mean_std(values)[0] != ref['return']:
-                    row.append('≠')  # the paper's std is 0: any difference is outside it
-                    outside.append('`%s` return %s against %s (the paper\'s std is 0)' % (
-                        algo, fmt % mean_std(values)[0], fmt % ref['return']))
-                else:
-                    row.append('-')
+                row.append(distance_text(values, ref, algo, fmt, outside))
         lines.append('| ' + ' | '.join(row) + ' |')
     if outside:
         lines += ['', 'More than one of the paper\'s std from its mean: ' + '; '.join(outside) + '.']
+    if other_budgets:
+        lines += ['', 'AUC: the paper\'s is for %s training steps and these runs train %s, so it is not set beside '
+                      'theirs.' % ('{:,}'.format(paper['steps']), ', '.join('{:,}'.format(s) for s in sorted(other_budgets)))]
     spot_check = os.path.join(results_dir, env, 'spot_check.txt')
     if os.path.exists(spot_check):
         with open(spot_check) as f:
@@ -145,29 +212,50 @@ def env_section(env, algos, paper, results_dir, plots_dir, out_dir):
                               capture_output=True, text=True)
         if done.returncode == 0:
             lines += ['', '![%s learning curves](%s)' % (env, os.path.relpath(figure, out_dir))]
+            # What the figure leaves out: seeds of different lengths are cut to their shared steps.
+            notes = [line.split(': ', 1)[-1] for line in done.stderr.splitlines() if FIGURE_CUT.search(line)]
+            if notes:
+                lines += ['', 'The figure: ' + '; '.join(notes) + '.']
         else:
             print('campaign report: %s: no figure: %s' % (env, done.stderr.strip()), file=sys.stderr)
     return lines + ['']
 
 
+def union_seconds(intervals):
+    """The time covered by at least one of these (start, end) intervals."""
+    covered, end = 0.0, None
+    for start, stop in sorted(intervals):
+        if end is None or start > end:
+            covered += stop - start
+            end = stop
+        elif stop > end:
+            covered += stop - end
+            end = stop
+    return covered
+
+
 def cost_section(found):
-    """Machine-hours per env, and the machines and commits the runs were made on."""
+    """Process-hours and machine-hours per env, and the machines and commits the runs were made on."""
     lines = ['## What the runs cost', '',
-             'Wall-clock hours of the processes that made the runs (each run\'s campaign_history.csv), '
-             'one or two runs at a time on each machine.', '',
-             '| env | runs | hours |', '|---|---|---|']
-    machines, total, unknown = {}, 0.0, 0
+             'From each run\'s campaign_history.csv. Process-hours add up the wall-clock time of every process '
+             'that made the runs (a two-thread run counts once); machine-hours are the time at least one of them '
+             'was running, so runs side by side count once.', '',
+             '| env | runs | process-hours | machine-hours |', '|---|---|---|---|']
+    machines, total, unknown, spans = {}, 0.0, 0, []
     for env in sorted(found, key=env_key):
         runs = [r for algo in found[env].values() for r in algo]
         hours = sum(r.seconds() for r in runs) / 3600.0
+        env_spans = [span for r in runs for span in r.intervals()]
+        spans += env_spans
         unknown += sum(1 for r in runs if not r.history_complete())
         total += hours
-        lines.append('| %s | %d | %.1f |' % (env, len(runs), hours))
+        lines.append('| %s | %d | %.1f | %.1f |' % (env, len(runs), hours, union_seconds(env_spans) / 3600.0))
         for r in runs:
             for h in r.history:
                 key = (h['cpu'], h['isa'], h['openblas_coretype'] or 'unset')
                 machines.setdefault(key, set()).add(h['commit'])
-    lines.append('| all | %d | %.1f |' % (sum(len(a) for e in found.values() for a in e.values()), total))
+    lines.append('| all | %d | %.1f | %.1f |' % (sum(len(a) for e in found.values() for a in e.values()), total,
+                                                union_seconds(spans) / 3600.0))
     if unknown:
         lines += ['', '%d runs have processes missing from their history (made before the campaign kept one, or killed '
                           'before it kept their rows up to date): their hours are not all counted.' % unknown]
@@ -186,9 +274,18 @@ def report(found, results_dir, plots_dir, out_dir):
              'env\'s reading is `results/<env>/READING.md`). Each run is `tla_train` on the env\'s config, run by '
              '`rosrun tla_ros campaign <spec>` (the specs: `src/tla_ros/campaigns/tier*.yaml`); its result is its '
              'final evaluation, the last row of its progress.csv. Mean ± std over the seeds done; "paper" is '
-             'the paper\'s mean over 10 seeds (`src/tla_ros/campaigns/paper_results.yaml`); Δσ is (ours − '
-             'paper) / the paper\'s std, which the paper gives for the return only. MMACs are million '
-             'multiply-accumulates per episode; AUC is the normalised area under the evaluation curve.', '']
+             'the paper\'s mean over 10 seeds (`src/tla_ros/campaigns/paper_results.yaml`). Our std is the population '
+             'std over seeds (divisor n). Δσ is (ours − paper) / the paper\'s std, which the paper gives for the '
+             'return only; where that std is 0, = or ≠ says whether our mean rounds to the paper\'s at the '
+             'decimals it printed. MMACs are million multiply-accumulates per episode.', '',
+             'Jerk: the authors\' code starts each episode\'s previous action at −100, which adds about 100/L to '
+             'the jerk per step of an L-step episode; ours has no such term. Where the paper\'s table gives L (an '
+             'env of fixed length, an InvertedPendulum return of 1000, or TD3\'s decisions, one a step: a mean '
+             'length), the paper\'s value less 100/L follows it in parentheses.', '',
+             'AUC is the area under the evaluation curve (trapezoids over every evaluation, from the untrained '
+             'one at step 0), normalised by the env config\'s return range (`return_min`, `return_max`); `-` '
+             'where the config has none. The paper does not give the range it normalised by, and its value is '
+             'left out where its training budget is not the runs\'.', '']
     for env in sorted(found, key=env_key):
         lines += env_section(env, found[env], paper_results.get(env, {}), results_dir, plots_dir, out_dir)
     lines += cost_section(found)

@@ -1,0 +1,118 @@
+#!/usr/bin/env python3
+"""The campaign report's comparisons with the paper (scripts/tla_campaign/report.py): the Δσ cell
+when the paper's std is 0, the paper's jerk less its code's start at -100, the AUC left out at a
+budget other than the paper's, a metric some seeds lack, and process-hours against machine-hours.
+No ROS master needed."""
+import csv
+import os
+import shutil
+import sys
+import tempfile
+import unittest
+
+import yaml
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'scripts'))
+from tla_campaign import report  # noqa: E402
+
+COLUMNS = ['total_steps', 'return_mean', 'return_std', 'length', 'decisions', 'slow_steps', 'fast_steps',
+           'action_repetition', 'jerk', 'macs', 'auc']
+HISTORY = ['started_utc', 'seconds', 'exit_status', 'from_step', 'commit', 'host', 'cpu', 'isa',
+           'openblas_coretype', 'backend']
+
+
+def write_run(root, env, algo, seed, steps, final, history=()):
+    run_dir = os.path.join(root, env, algo, 'seed%d' % seed)
+    os.makedirs(run_dir)
+    with open(os.path.join(run_dir, 'config.yaml'), 'w') as f:
+        yaml.safe_dump({'env': env, 'algo': algo, 'seed': seed, 'steps': steps}, f)
+    with open(os.path.join(run_dir, 'progress.csv'), 'w', newline='') as f:
+        writer = csv.DictWriter(f, COLUMNS)
+        writer.writeheader()
+        writer.writerow(dict({c: '0' for c in COLUMNS}, total_steps=steps, **final))
+    with open(os.path.join(run_dir, 'final_evaluation.txt'), 'w') as f:
+        f.write('final\n')
+    if history:
+        with open(os.path.join(run_dir, 'campaign_history.csv'), 'w', newline='') as f:
+            writer = csv.DictWriter(f, HISTORY)
+            writer.writeheader()
+            for started, seconds, from_step in history:
+                writer.writerow({'started_utc': started, 'seconds': seconds, 'exit_status': '0', 'from_step': from_step,
+                                 'commit': 'abc', 'host': 'vm', 'cpu': 'cpu', 'isa': 'avx2', 'openblas_coretype': '',
+                                 'backend': 'local'})
+    return run_dir
+
+
+class Report(unittest.TestCase):
+    def setUp(self):
+        self.root = tempfile.mkdtemp(prefix='tla_report_test_')
+
+    def tearDown(self):
+        shutil.rmtree(self.root, ignore_errors=True)
+
+    def test_a_paper_std_of_0_is_compared_at_the_decimals_the_paper_printed(self):
+        outside = []
+        ref = {'return': 0, 'return_std': 0}
+        self.assertEqual(report.distance_text([-0.01, -0.02], ref, 'td3', '%.2f', outside), '=')
+        self.assertEqual(report.distance_text([0.0], ref, 'td3', '%.2f', outside), '=')
+        self.assertEqual(outside, [])
+        self.assertEqual(report.distance_text([1000.0, 939.6], {'return': 1000, 'return_std': 0}, 'tla', '%.2f',
+                                              outside), '≠')
+        self.assertEqual(len(outside), 1)
+        self.assertIn('969.80 against 1000.00', outside[0])
+        # a difference the paper's two decimals would show is outside
+        self.assertEqual(report.distance_text([9359.8], {'return': 9359.82, 'return_std': 0}, 'td3', '%.2f', []), '≠')
+        self.assertEqual(report.distance_text([90.0], {'return': 93.88, 'return_std': 0.75}, 'tla', '%.2f', []),
+                         '-5.2')
+        self.assertEqual(report.distance_text([], {'return': 1, 'return_std': 1}, 'tla', '%.2f', []), '-')
+
+    def test_the_paper_jerk_is_also_given_without_its_start_at_minus_100(self):
+        self.assertEqual(report.paper_jerk_text({'jerk': 1.02, 'length': 200}, '%.3f'), '1.020 (0.520)')
+        self.assertEqual(report.paper_jerk_text({'jerk': 0.1, 'length': 999}, '%.3f'), '0.100 (0.000)')
+        self.assertEqual(report.paper_jerk_text({'jerk': 0.25}, '%.3f'), '0.250')
+        self.assertEqual(report.paper_jerk_text({}, '%.3f'), '-')
+
+    def test_the_shipped_paper_results_give_every_env_its_budget(self):
+        with open(report.PAPER) as f:
+            paper = yaml.safe_load(f)
+        for env, cells in paper.items():
+            self.assertIn('steps', cells, env)
+            for algo, cell in cells.items():
+                if algo != 'steps' and 'length' in cell:
+                    self.assertGreater(cell['length'], 100, env + ' ' + algo)
+
+    def test_the_auc_is_set_beside_the_paper_only_at_the_paper_budget(self):
+        paper = {'steps': 1000000, 'td3': {'return': 1000, 'return_std': 0, 'auc': 0.97}}
+        write_run(self.root, 'Short', 'td3', 0, 100000, {'return_mean': '1000', 'auc': '0.731'})
+        write_run(self.root, 'Full', 'td3', 0, 1000000, {'return_mean': '1000', 'auc': '0.950'})
+        found = report.collect(self.root)
+        short = '\n'.join(report.env_section('Short', found['Short'], paper, self.root, '', self.root))
+        full = '\n'.join(report.env_section('Full', found['Full'], paper, self.root, '', self.root))
+        self.assertIn('| 0.731 | - |', short)
+        self.assertIn("the paper's is for 1,000,000 training steps and these runs train 100,000", short)
+        self.assertIn('| 0.950 | 0.970 |', full)
+        self.assertNotIn('training steps', full)
+
+    def test_a_metric_some_seeds_lack_says_how_many_it_averages(self):
+        write_run(self.root, 'Env', 'tla', 0, 1000, {'return_mean': '1', 'auc': 'nan'})
+        write_run(self.root, 'Env', 'tla', 1, 1000, {'return_mean': '3', 'auc': '0.5'})
+        write_run(self.root, 'Env', 'tla', 2, 1000, {'return_mean': '5', 'auc': '-nan'})
+        found = report.collect(self.root)
+        text = '\n'.join(report.env_section('Env', found['Env'], {}, self.root, '', self.root))
+        self.assertIn('| 3.00 ± 1.63 |', text)  # population std of 1, 3, 5
+        self.assertIn('| 0.500 (1 of 3 seeds) |', text)
+
+    def test_machine_hours_count_runs_side_by_side_once(self):
+        # two runs side by side for an hour, then one alone for half an hour after a gap
+        write_run(self.root, 'Env', 'tla', 0, 1000, {'return_mean': '1'},
+                  [('2026-01-01T00:00:00Z', 3600, 0), ('2026-01-01T02:00:00Z', 1800, 500)])
+        write_run(self.root, 'Env', 'td3', 0, 1000, {'return_mean': '1'}, [('2026-01-01T00:30:00Z', 1800, 0)])
+        text = '\n'.join(report.cost_section(report.collect(self.root)))
+        self.assertIn('| Env | 2 | 2.0 | 1.5 |', text)
+        self.assertIn('| all | 2 | 2.0 | 1.5 |', text)
+        self.assertEqual(report.union_seconds([(0, 10), (5, 20), (30, 40), (32, 35)]), 30)
+        self.assertEqual(report.union_seconds([]), 0)
+
+
+if __name__ == '__main__':
+    unittest.main()

@@ -11,18 +11,17 @@
   <arg name="nodelet" default="true" doc="each group in one nodelet manager (true) or one process per node"/>
   <arg name="required" default="true"/>
 
-  <arg name="params" value="$(find tla_ros)/launch/run_params.launch"/>
-  <!-- The run's arguments, which run_params.launch declares, are not used: the config is the
-       learner's (config_from). -->
-  <arg name="env" value=""/> <arg name="algo" value=""/> <arg name="seed" value="0"/> <arg name="steps" value=""/>
-  <arg name="overrides" value=""/> <arg name="config_file" value=""/> <arg name="run_dir" value=""/>
-  <arg name="stall_timeout" value="5.0"/> <arg name="updates_per_step" value="1"/>
-  <arg name="control_rate" value="0"/> <arg name="time_scale" value="1"/>
-
   <include file="$(find tla_ros)/launch/actor_groups.launch" pass_all_args="true">
     <arg name="groups" value="$(eval int(group) + int(count))"/>
     <arg name="last" value="$(eval int(group) + int(count) - 1)"/>
     <arg name="config_from" value="/$(arg learner_ns)/resolved_config"/>
     <arg name="ends_launch" value="true"/>
+    <arg name="params" value="$(find tla_ros)/launch/run_params.launch"/>
+    <!-- The run's arguments, which run_params.launch declares, are not used: the config is the
+         learner's (config_from). Set here, they override any given on the command line. -->
+    <arg name="env" value=""/> <arg name="algo" value=""/> <arg name="seed" value="0"/> <arg name="steps" value=""/>
+    <arg name="overrides" value=""/> <arg name="config_file" value=""/> <arg name="run_dir" value=""/>
+    <arg name="stall_timeout" value="5.0"/> <arg name="updates_per_step" value="1"/>
+    <arg name="control_rate" value="0"/> <arg name="time_scale" value="1"/>
   </include>
 </launch>

@@ -26,9 +26,11 @@
   <arg name="params" value="$(find tla_ros)/launch/run_params.launch"/>
 
   <group ns="$(arg ns)">
-    <!-- every argument above reaches the run's parameters -->
+    <!-- Every argument above reaches the run's parameters; the included files' own arguments are
+         set here, so that one given on the command line does not reach them. -->
     <include file="$(arg params)" pass_all_args="true">
       <arg name="actor_groups" value="$(arg actors)"/> <arg name="actor_group" value="0"/>
+      <arg name="config_from" value=""/>
     </include>
     <!-- the nodes the sim waits for before the first observation -->
     <param name="ready_nodes" value="slow_policy fast_policy switch learner recorder" if="$(arg record)"/>
@@ -50,5 +52,6 @@
            file="$(find tla_ros)/launch/actor_groups.launch">
     <arg name="group" value="0"/> <arg name="groups" value="$(arg actors)"/> <arg name="learner_ns" value="$(arg ns)"/>
     <arg name="last" value="$(eval int(actors_here) - 1)"/>
+    <arg name="config_from" value=""/> <arg name="ends_launch" value="false"/>
   </include>
 </launch>

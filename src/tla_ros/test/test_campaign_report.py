@@ -21,7 +21,7 @@ HISTORY = ['started_utc', 'seconds', 'exit_status', 'from_step', 'commit', 'host
            'openblas_coretype', 'backend']
 
 
-def write_run(root, env, algo, seed, steps, final, history=()):
+def write_run(root, env, algo, seed, steps, final, history=(), host='vm'):
     run_dir = os.path.join(root, env, algo, 'seed%d' % seed)
     os.makedirs(run_dir)
     with open(os.path.join(run_dir, 'config.yaml'), 'w') as f:
@@ -38,7 +38,7 @@ def write_run(root, env, algo, seed, steps, final, history=()):
             writer.writeheader()
             for started, seconds, from_step in history:
                 writer.writerow({'started_utc': started, 'seconds': seconds, 'exit_status': '0', 'from_step': from_step,
-                                 'commit': 'abc', 'host': 'vm', 'cpu': 'cpu', 'isa': 'avx2', 'openblas_coretype': '',
+                                 'commit': 'abc', 'host': host, 'cpu': 'cpu', 'isa': 'avx2', 'openblas_coretype': '',
                                  'backend': 'local'})
     return run_dir
 
@@ -92,6 +92,12 @@ class Report(unittest.TestCase):
         self.assertIn("the paper's is for 1,000,000 training steps and these runs train 100,000", short)
         self.assertIn('| 0.950 | 0.970 |', full)
         self.assertNotIn('training steps', full)
+        # a run whose config does not record its steps is not compared either
+        os.remove(os.path.join(write_run(self.root, 'Unknown', 'td3', 0, 5, {'auc': '0.5'}), 'config.yaml'))
+        unknown = '\n'.join(report.env_section('Unknown', report.collect(self.root)['Unknown'], paper, self.root, '',
+                                               self.root))
+        self.assertIn('| 0.500 | - |', unknown)
+        self.assertIn('a number their config does not record', unknown)
 
     def test_a_metric_some_seeds_lack_says_how_many_it_averages(self):
         write_run(self.root, 'Env', 'tla', 0, 1000, {'return_mean': '1', 'auc': 'nan'})
@@ -107,9 +113,13 @@ class Report(unittest.TestCase):
         write_run(self.root, 'Env', 'tla', 0, 1000, {'return_mean': '1'},
                   [('2026-01-01T00:00:00Z', 3600, 0), ('2026-01-01T02:00:00Z', 1800, 500)])
         write_run(self.root, 'Env', 'td3', 0, 1000, {'return_mean': '1'}, [('2026-01-01T00:30:00Z', 1800, 0)])
+        # and a run on another host at the same time counts on its own
+        write_run(self.root, 'Other', 'tla', 0, 1000, {'return_mean': '1'}, [('2026-01-01T00:00:00Z', 3600, 0)],
+                  host='node2')
         text = '\n'.join(report.cost_section(report.collect(self.root)))
         self.assertIn('| Env | 2 | 2.0 | 1.5 |', text)
-        self.assertIn('| all | 2 | 2.0 | 1.5 |', text)
+        self.assertIn('| Other | 1 | 1.0 | 1.0 |', text)
+        self.assertIn('| all | 3 | 3.0 | 2.5 |', text)
         self.assertEqual(report.union_seconds([(0, 10), (5, 20), (30, 40), (32, 35)]), 30)
         self.assertEqual(report.union_seconds([]), 0)
 

@@ -75,8 +75,12 @@ def paper_jerk_text(ref, fmt):
 
 
 def run_steps(run_dir):
-    with open(os.path.join(run_dir, 'config.yaml')) as f:
-        return int((yaml.safe_load(f) or {}).get('steps', 0))
+    """The run's training steps (its config.yaml's), None if it has no record of them."""
+    try:
+        with open(os.path.join(run_dir, 'config.yaml')) as f:
+            return int((yaml.safe_load(f) or {})['steps'])
+    except (OSError, KeyError, TypeError, ValueError):
+        return None
 
 
 def seeds_text(count):
@@ -103,12 +107,12 @@ class RunResult:
         return sum(float(h['seconds']) for h in self.history)
 
     def intervals(self):
-        """(start, end) in seconds since the epoch of each process the history has."""
+        """(host, start, end), the times in seconds since the epoch, of each process the history has."""
         spans = []
         for h in self.history:
             start = datetime.datetime.strptime(h['started_utc'], '%Y-%m-%dT%H:%M:%SZ')
             start = start.replace(tzinfo=datetime.timezone.utc).timestamp()
-            spans.append((start, start + float(h['seconds'])))
+            spans.append((h['host'], start, start + float(h['seconds'])))
         return spans
 
     def history_complete(self):
@@ -183,7 +187,7 @@ def env_section(env, algos, paper, results_dir, plots_dir, out_dir):
             values = [v for v in (r.value(column, scale) for r in runs) if v is not None]
             if name == 'jerk':
                 paper_text = paper_jerk_text(ref, fmt)
-            elif name == 'auc' and name in ref and steps != {paper.get('steps')}:
+            elif name == 'auc' and name in ref and (None in steps or steps != {paper.get('steps')}):
                 paper_text = '-'  # an area under a curve compares only at equal budgets
                 other_budgets |= steps
             else:
@@ -195,8 +199,11 @@ def env_section(env, algos, paper, results_dir, plots_dir, out_dir):
     if outside:
         lines += ['', 'More than one of the paper\'s std from its mean: ' + '; '.join(outside) + '.']
     if other_budgets:
+        budgets = ['{:,}'.format(s) for s in sorted(s for s in other_budgets if s is not None)]
+        budgets += ['a number their config does not record'] if None in other_budgets else []
+        paper_budget = '{:,}'.format(paper['steps']) if 'steps' in paper else 'a number it does not give of'
         lines += ['', 'AUC: the paper\'s is for %s training steps and these runs train %s, so it is not set beside '
-                      'theirs.' % ('{:,}'.format(paper['steps']), ', '.join('{:,}'.format(s) for s in sorted(other_budgets)))]
+                      'theirs.' % (paper_budget, ', '.join(budgets))]
     spot_check = os.path.join(results_dir, env, 'spot_check.txt')
     if os.path.exists(spot_check):
         with open(spot_check) as f:
@@ -234,12 +241,20 @@ def union_seconds(intervals):
     return covered
 
 
+def machine_seconds(spans):
+    """Per host, the time at least one process ran on it; summed over the hosts."""
+    hosts = {}
+    for host, start, end in spans:
+        hosts.setdefault(host, []).append((start, end))
+    return sum(union_seconds(intervals) for intervals in hosts.values())
+
+
 def cost_section(found):
     """Process-hours and machine-hours per env, and the machines and commits the runs were made on."""
     lines = ['## What the runs cost', '',
              'From each run\'s campaign_history.csv. Process-hours add up the wall-clock time of every process '
              'that made the runs (a two-thread run counts once); machine-hours are the time at least one of them '
-             'was running, so runs side by side count once.', '',
+             'was running on a host, so runs side by side on one host count once.', '',
              '| env | runs | process-hours | machine-hours |', '|---|---|---|---|']
     machines, total, unknown, spans = {}, 0.0, 0, []
     for env in sorted(found, key=env_key):
@@ -249,13 +264,13 @@ def cost_section(found):
         spans += env_spans
         unknown += sum(1 for r in runs if not r.history_complete())
         total += hours
-        lines.append('| %s | %d | %.1f | %.1f |' % (env, len(runs), hours, union_seconds(env_spans) / 3600.0))
+        lines.append('| %s | %d | %.1f | %.1f |' % (env, len(runs), hours, machine_seconds(env_spans) / 3600.0))
         for r in runs:
             for h in r.history:
                 key = (h['cpu'], h['isa'], h['openblas_coretype'] or 'unset')
                 machines.setdefault(key, set()).add(h['commit'])
     lines.append('| all | %d | %.1f | %.1f |' % (sum(len(a) for e in found.values() for a in e.values()), total,
-                                                union_seconds(spans) / 3600.0))
+                                                machine_seconds(spans) / 3600.0))
     if unknown:
         lines += ['', '%d runs have processes missing from their history (made before the campaign kept one, or killed '
                           'before it kept their rows up to date): their hours are not all counted.' % unknown]

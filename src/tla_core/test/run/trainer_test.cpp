@@ -124,6 +124,13 @@ TEST(Trainer, SavedWeightsReproduceTheFinalEvaluation) {
   EXPECT_EQ(evaluated.evaluations.back().return_mean, trained.evaluations.back().return_mean);
   EXPECT_EQ(evaluated.evaluations.back().decisions, trained.evaluations.back().decisions);
   EXPECT_EQ(evaluate_saved_weights(dir, {"eval_episodes=3"}).episodes.size(), 3u);
+  // An asynchronous run of several actor groups is evaluated the same way: one group, no clock.
+  const TrainResult async_evaluated = evaluate_saved_weights(
+      dir, {"sync=false", "actor_groups=2", "actor_group=1", "time_scale=10", "parallel_updates=true"});
+  ASSERT_EQ(async_evaluated.episodes.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(async_evaluated.episodes[i].episode_return, evaluated.episodes[i].episode_return) << i;
+  }
   EXPECT_THROW(evaluate_saved_weights(::testing::TempDir() + "/tla_trainer_eval_only_none", {}), InvalidInput);
   // The same in process, from the networks (a restarted asynchronous learner's final evaluation).
   Trainer evaluator(resolve_config(dir + "/config.yaml", {"steps=0", "replay_capacity=1"}), "");

@@ -162,6 +162,22 @@ class Campaign(unittest.TestCase):
         self.assertEqual(bad.returncode, 2, out)
         self.assertIn("--only: no run of %s matches 'Hopper*'" % self.spec, out)
 
+    def test_threads_sets_how_each_run_updates(self):
+        """--threads 1 starts a run with its updates on one thread (parallel_updates=false), also
+        with --jobs 1, whose default is two threads; --threads 3 is refused."""
+        for name, extra, one_thread in (('one', ['--jobs', '1', '--threads', '1'], True),
+                                        ('two', ['--jobs', '1'], False)):
+            done = self.campaign(name, '--only', 'Gridworld-Slalom/tla_tabular/seed0', *extra)
+            out = done.communicate(timeout=300)[0]
+            self.assertEqual(done.returncode, 0, out)
+            with open(os.path.join(self.root, name, 'runs', 'Gridworld-Slalom', 'tla_tabular', 'seed0',
+                                   'campaign.log')) as f:
+                self.assertEqual('parallel_updates=false' in f.readline(), one_thread, name)
+        bad = self.campaign('bad', '--threads', '3', '--dry-run')
+        out = bad.communicate(timeout=60)[0]
+        self.assertEqual(bad.returncode, 2, out)
+        self.assertIn('--threads', out)
+
     def test_the_shipped_specs_expand_into_runs(self):
         """Every spec in campaigns/ (the tiers, the labelled experiments) expands into runs, each with
         its config: a dry run on an empty results directory exits 0 and lists them all to start."""

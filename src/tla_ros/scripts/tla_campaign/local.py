@@ -20,9 +20,9 @@ def eta_text(steps_made, elapsed, steps_left):
     return '%.1f h' % (steps_left / (steps_made / elapsed) / 3600.0)
 
 
-def run_local(runs, todo, runs_dir, results_dir, jobs, tla_train, env, commit):
-    # Two runs at a time share the two cores best on one thread each (docs/benchmarks.md).
-    one_thread = jobs > 1
+def run_local(runs, todo, runs_dir, results_dir, jobs, tla_train, env, commit, one_thread):
+    """one_thread: start each run with its learner's updates on one thread (two runs at a time
+    share the two cores best that way, docs/benchmarks.md)."""
     active, failed, stopping = [], [], []
 
     def stop(signum, frame):

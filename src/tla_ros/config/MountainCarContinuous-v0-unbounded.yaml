@@ -19,7 +19,7 @@ eval_episodes: 10
 # whose reward is found only by exploring up the hill, so it is the more likely source of the
 # paper's MountainCar numbers.
 exploration_noise: 0.3    # the authors' code (the paper's appendix: 0.1)
-gate_epsilon: 0.3         # the authors' code (the paper's appendix: 0.1)
+gate_epsilon: 0.3         # the authors' code (the paper's appendix: 0.1); TempoRL's repeat ε too
 batch_size: 256
 replay_capacity: 1000000
 discount: 0.99

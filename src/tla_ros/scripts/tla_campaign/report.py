@@ -110,7 +110,7 @@ class RunResult:
         """(host, start, end), the times in seconds since the epoch, of each process the history has."""
         spans = []
         for h in self.history:
-            start = datetime.datetime.strptime(h['started_utc'], '%Y-%m-%dT%H:%M:%SZ')
+            start = datetime.datetime.strptime(h['started_utc'], rd.STARTED_FORMAT)
             start = start.replace(tzinfo=datetime.timezone.utc).timestamp()
             spans.append((h['host'], start, start + float(h['seconds'])))
         return spans

@@ -11,6 +11,7 @@ import subprocess
 
 RESULT_FILES = ['config.yaml', 'progress.csv', 'final_evaluation.txt', 'episodes.csv', 'campaign_history.csv']
 HISTORY = 'campaign_history.csv'
+STARTED_FORMAT = '%Y-%m-%dT%H:%M:%SZ'  # the history's started_utc (UTC)
 HISTORY_COLUMNS = ['started_utc', 'seconds', 'exit_status', 'from_step', 'commit', 'host', 'cpu', 'isa',
                    'openblas_coretype', 'backend']
 STEP_LINE = re.compile(r'step (\d+)/(\d+)')
@@ -126,7 +127,7 @@ class History:
             if row['exit_status'] == RUNNING:
                 row['exit_status'] = KILLED
         host, cpu, isa, coretype = machine()
-        self.rows.append(dict(zip(HISTORY_COLUMNS, [self.start.strftime('%Y-%m-%dT%H:%M:%SZ'), '0.0', RUNNING,
+        self.rows.append(dict(zip(HISTORY_COLUMNS, [self.start.strftime(STARTED_FORMAT), '0.0', RUNNING,
                                                     self.from_step, commit, host, cpu, isa, coretype, backend])))
         self.write()
 

@@ -70,8 +70,8 @@ int main(int argc, char** argv) {
   app.add_option("--config-dir", config_dir, "directory of per-env YAML configs")->capture_default_str();
   app.add_option("--set", overrides, "override a config key: --set batch_size=128 (repeatable)");
   app.add_option("--run-dir", run_dir, "where to write config, progress.csv and weights (default: runs/<env>-<algo>-seed<seed>)");
-  app.add_option("--eval-only", eval_only,
-                 "evaluate the final weights of this run directory (its config; writes evaluation.txt there)");
+  CLI::Option* eval_only_option = app.add_option(
+      "--eval-only", eval_only, "evaluate the final weights of this run directory (its config; writes evaluation.txt there)");
   app.add_option("--resume", resume_dir,
                  "go on with the run in this directory (its config.yaml) from its newest whole checkpoint; a run "
                  "with none starts from the beginning")
@@ -92,6 +92,9 @@ int main(int argc, char** argv) {
                  "env's own, 1/dt)");
   app.add_option("--time-scale", time_scale,
                  "with --async: env seconds per wall second (--set time_scale=; default 1)");
+  // The run directory's config names the run; these flags would be ignored.
+  eval_only_option->excludes("--env", "--algo", "--seed", "--steps", "--config", "--run-dir", "--crash-at",
+                             "--updates-per-step", "--control-rate", "--time-scale");
   CLI11_PARSE(app, argc, argv);
 
   try {

@@ -7,6 +7,7 @@
 #include <functional>
 #include <map>
 #include <sstream>
+#include <utility>
 
 #include "tla_core/common/error.h"
 #include "tla_core/envs/registry.h"
@@ -162,7 +163,10 @@ void TrainConfig::set(const std::string& key, const std::string& value) {
   it->second.set(*this, key, value);
 }
 
-void TrainConfig::apply_override(const std::string& assignment) {
+namespace {
+
+// Where an assignment's key ends and where its value starts ("key:=value" before "key=value").
+std::pair<std::size_t, std::size_t> split_assignment(const std::string& assignment) {
   std::size_t eq = assignment.find(":=");
   std::size_t value_at = eq + 2;
   if (eq == std::string::npos) {
@@ -172,7 +176,18 @@ void TrainConfig::apply_override(const std::string& assignment) {
   if (eq == std::string::npos || eq == 0) {
     throw InvalidInput("override '" + assignment + "': expected key=value");
   }
-  set(assignment.substr(0, eq), assignment.substr(value_at));
+  return {eq, value_at};
+}
+
+}  // namespace
+
+std::string override_key(const std::string& assignment) {
+  return assignment.substr(0, split_assignment(assignment).first);
+}
+
+void TrainConfig::apply_override(const std::string& assignment) {
+  const auto [key_end, value_at] = split_assignment(assignment);
+  set(assignment.substr(0, key_end), assignment.substr(value_at));
 }
 
 void TrainConfig::load_yaml_text(const std::string& text) {

@@ -1,7 +1,10 @@
 #include "tla_core/run/trainer.h"
 
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdio>
+#include <string_view>
 
 #include "tla_core/common/archive.h"
 #include "tla_core/common/error.h"
@@ -183,6 +186,21 @@ TrainResult Trainer::run(const Log& log) {
 
 namespace {
 
+// The keys evaluation_only sets: an override of one would be silently replaced.
+constexpr std::array<std::string_view, 6> kEvaluationOnlyKeys{"steps", "sync", "actor_groups",
+                                                              "actor_group", "parallel_updates", "replay_capacity"};
+
+void reject_evaluation_only_keys(const std::vector<std::string>& overrides) {
+  for (const std::string& assignment : overrides) {
+    const std::string key = override_key(assignment);
+    if (std::find(kEvaluationOnlyKeys.begin(), kEvaluationOnlyKeys.end(), key) != kEvaluationOnlyKeys.end()) {
+      throw InvalidInput("override '" + assignment + "': an evaluation of saved weights sets " + key +
+                         " itself (no training steps, one process, one actor group); evaluation keys such as "
+                         "eval_episodes may be overridden");
+    }
+  }
+}
+
 // A config that evaluates fixed weights once, in this process: no training steps, no clock, one
 // actor group, a replay buffer of one.
 TrainConfig evaluation_only(TrainConfig config) {
@@ -198,6 +216,7 @@ TrainConfig evaluation_only(TrainConfig config) {
 }  // namespace
 
 TrainResult evaluate_saved_weights(const std::string& run_dir, const std::vector<std::string>& overrides) {
+  reject_evaluation_only_keys(overrides);
   Trainer trainer(evaluation_only(resolve_config(run_dir + "/config.yaml", overrides)), "");
   trainer.load_weights(run_dir + "/weights");
   return trainer.run([](const std::string&) {});

@@ -2,6 +2,7 @@
 // before its first checkpoint) and resumed ends on the same bytes as the run never stopped:
 // final weights, progress.csv, episodes.csv and the final evaluation. The runs are real
 // processes of the tla_train binary, ended with SIGKILL.
+#include <CLI/Error.hpp>
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <spawn.h>
@@ -228,6 +229,20 @@ TEST(TlaTrainResume, TempoRlAndTheTabularAgentResumeToo) {
   kill_after_checkpoint_and_resume(temporl, "temporl");
   const RunSetup tabular{"Gridworld-Slalom", "tla_tabular", {"steps=6000", "eval_frequency=1000"}, 2};
   kill_after_checkpoint_and_resume(tabular, "tabular");
+}
+
+// The flags that name a run are the run directory's with --eval-only; giving one is a usage
+// error (it used to be ignored), not an evaluation.
+TEST(TlaTrainEvalOnly, FlagsTheRunDirectoryDecidesAreRefused) {
+  for (const std::vector<std::string>& flag : {std::vector<std::string>{"--steps", "5"}, {"--env", "Hopper-v2"},
+                                              {"--seed", "3"}, {"--run-dir", run_dir("other")}}) {
+    std::vector<std::string> args = {"--eval-only", run_dir("eval_only_none")};
+    args.insert(args.end(), flag.begin(), flag.end());
+    TrainProcess run(args);
+    const int status = run.wait();
+    ASSERT_TRUE(WIFEXITED(status)) << flag[0];
+    EXPECT_EQ(WEXITSTATUS(status), static_cast<int>(CLI::ExitCodes::ExcludesError)) << flag[0];
+  }
 }
 
 }  // namespace

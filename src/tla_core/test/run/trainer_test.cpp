@@ -125,13 +125,29 @@ TEST(Trainer, SavedWeightsReproduceTheFinalEvaluation) {
   EXPECT_EQ(evaluated.evaluations.back().decisions, trained.evaluations.back().decisions);
   EXPECT_EQ(evaluate_saved_weights(dir, {"eval_episodes=3"}).episodes.size(), 3u);
   // An asynchronous run of several actor groups is evaluated the same way: one group, no clock.
-  const TrainResult async_evaluated = evaluate_saved_weights(
-      dir, {"sync=false", "actor_groups=2", "actor_group=1", "time_scale=10", "parallel_updates=true"});
+  const std::string async_dir = ::testing::TempDir() + "/tla_trainer_eval_only_async";
+  std::filesystem::remove_all(async_dir);
+  std::filesystem::create_directories(async_dir);
+  std::filesystem::copy(dir + "/weights", async_dir + "/weights", std::filesystem::copy_options::recursive);
+  std::ofstream(async_dir + "/config.yaml")
+      << resolve_config(dir + "/config.yaml",
+                        {"sync=false", "actor_groups=2", "actor_group=1", "time_scale=10", "parallel_updates=true"})
+             .to_yaml();
+  const TrainResult async_evaluated = evaluate_saved_weights(async_dir, {});
   ASSERT_EQ(async_evaluated.episodes.size(), 2u);
   for (std::size_t i = 0; i < 2; ++i) {
     EXPECT_EQ(async_evaluated.episodes[i].episode_return, evaluated.episodes[i].episode_return) << i;
   }
   EXPECT_THROW(evaluate_saved_weights(::testing::TempDir() + "/tla_trainer_eval_only_none", {}), InvalidInput);
+  // A key the evaluation sets itself is refused, not ignored (steps=N used to mean training).
+  for (const std::string assignment : {"steps=1000", "replay_capacity:=10", "sync=false", "actor_group=1"}) {
+    try {
+      evaluate_saved_weights(dir, {assignment});
+      ADD_FAILURE() << assignment << " was accepted";
+    } catch (const InvalidInput& e) {
+      EXPECT_NE(std::string(e.what()).find("override '" + assignment + "'"), std::string::npos) << e.what();
+    }
+  }
   // The same in process, from the networks (a restarted asynchronous learner's final evaluation).
   Trainer evaluator(resolve_config(dir + "/config.yaml", {"steps=0", "replay_capacity=1"}), "");
   evaluator.load_weights(dir + "/weights");

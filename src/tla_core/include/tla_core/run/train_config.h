@@ -117,5 +117,7 @@ TrainConfig resolve_run_config(const std::string& config_file, const RunArgument
 TrainConfig group_config(const std::string& learner_yaml, int group);
 // Splits "a=1 b=2" or "a=1;b=2" into assignments.
 std::vector<std::string> split_overrides(const std::string& text);
+// The key of one "key=value" (or "key:=value") assignment; throws InvalidInput when it has none.
+std::string override_key(const std::string& assignment);
 
 }  // namespace tla

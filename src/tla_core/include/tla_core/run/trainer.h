@@ -95,7 +95,9 @@ class Trainer {
 };
 
 // One evaluation of a run directory's saved weights (run_dir/weights) with its config
-// (run_dir/config.yaml and `overrides`), in this process: `tla_train --eval-only`.
+// (run_dir/config.yaml and `overrides`), in this process: `tla_train --eval-only`. An override of
+// a key the evaluation sets itself (steps, replay_capacity, sync, actor_groups, actor_group,
+// parallel_updates) throws InvalidInput.
 TrainResult evaluate_saved_weights(const std::string& run_dir, const std::vector<std::string>& overrides);
 
 // One evaluation of these networks on the config's evaluation env, in this process, as

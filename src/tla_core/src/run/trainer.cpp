@@ -1,6 +1,5 @@
 #include "tla_core/run/trainer.h"
 
-#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cstdio>
@@ -186,14 +185,17 @@ TrainResult Trainer::run(const Log& log) {
 
 namespace {
 
-// The keys evaluation_only sets: an override of one would be silently replaced.
-constexpr std::array<std::string_view, 6> kEvaluationOnlyKeys{"steps", "sync", "actor_groups",
-                                                              "actor_group", "parallel_updates", "replay_capacity"};
+// What an evaluation of fixed weights sets: no training steps, no clock, one actor group, a
+// replay buffer of one. An override of one of these keys would be silently replaced.
+constexpr std::array<std::string_view, 6> kEvaluationOnly{"steps=0",       "sync=true",
+                                                          "actor_groups=1", "actor_group=0",
+                                                          "parallel_updates=false", "replay_capacity=1"};
 
 void reject_evaluation_only_keys(const std::vector<std::string>& overrides) {
   for (const std::string& assignment : overrides) {
     const std::string key = override_key(assignment);
-    if (std::find(kEvaluationOnlyKeys.begin(), kEvaluationOnlyKeys.end(), key) != kEvaluationOnlyKeys.end()) {
+    for (const std::string_view fixed : kEvaluationOnly) {
+      if (override_key(std::string(fixed)) != key) continue;
       throw InvalidInput("override '" + assignment + "': an evaluation of saved weights sets " + key +
                          " itself (no training steps, one process, one actor group); evaluation keys such as "
                          "eval_episodes may be overridden");
@@ -201,15 +203,9 @@ void reject_evaluation_only_keys(const std::vector<std::string>& overrides) {
   }
 }
 
-// A config that evaluates fixed weights once, in this process: no training steps, no clock, one
-// actor group, a replay buffer of one.
+// A config that evaluates fixed weights once, in this process.
 TrainConfig evaluation_only(TrainConfig config) {
-  config.steps = 0;
-  config.sync = true;
-  config.actor_groups = 1;
-  config.actor_group = 0;
-  config.parallel_updates = false;
-  config.replay_capacity = 1;
+  for (const std::string_view assignment : kEvaluationOnly) config.apply_override(std::string(assignment));
   return config;
 }
 

@@ -8,6 +8,7 @@ import platform
 import re
 import shutil
 import subprocess
+import tempfile
 
 RESULT_FILES = ['config.yaml', 'progress.csv', 'final_evaluation.txt', 'episodes.csv', 'campaign_history.csv']
 HISTORY = 'campaign_history.csv'
@@ -174,9 +175,17 @@ def snapshot_binaries(tla_train, bin_dir):
         pass
     for source in [tla_train] + libraries:
         target = os.path.join(bin_dir, os.path.basename(source))
-        temporary = target + '.new'
-        shutil.copy2(source, temporary)
-        os.replace(temporary, target)  # a running process keeps the file it started with
+        # A name of its own: campaigns started together snapshot into the same bin_dir, and a
+        # shared temporary would be moved away under the other's copy.
+        descriptor, temporary = tempfile.mkstemp(dir=bin_dir, prefix='.%s.' % os.path.basename(source))
+        os.close(descriptor)
+        try:
+            shutil.copy2(source, temporary)
+            os.replace(temporary, target)  # a running process keeps the file it started with
+        except BaseException:
+            if os.path.exists(temporary):
+                os.unlink(temporary)
+            raise
     return os.path.join(bin_dir, os.path.basename(tla_train)), snapshot_env(bin_dir)
 
 

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
-"""A campaign's snapshot of its binaries (scripts/tla_campaign/run_dir.py): campaigns started at
-the same moment snapshot into the same directory, and neither disturbs the other's copy. No ROS
-master needed."""
+"""What a campaign writes in a run directory and the results tree (scripts/tla_campaign/run_dir.py):
+campaigns started at the same moment snapshot their binaries into one directory and write one
+run's history, and neither disturbs the other's file; a copy of a run's results cut short does
+not leave them looking finished. No ROS master needed."""
 import multiprocessing
 import os
 import shutil
@@ -9,6 +10,7 @@ import stat
 import sys
 import tempfile
 import unittest
+from unittest import mock
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'scripts'))
 from tla_campaign import run_dir  # noqa: E402
@@ -17,6 +19,12 @@ from tla_campaign import run_dir  # noqa: E402
 def snapshot_many(source, bin_dir, times):
     for _ in range(times):
         run_dir.snapshot_binaries(source, bin_dir)
+
+
+def write_history_many(directory, times):
+    history = run_dir.History(directory, 'abc123', 'local')
+    for _ in range(times):
+        history.update()
 
 
 class SnapshotBinaries(unittest.TestCase):
@@ -63,6 +71,68 @@ class SnapshotBinaries(unittest.TestCase):
             w.join(120)
         self.assertEqual([w.exitcode for w in workers], [0, 0])
         self.assertEqual(os.listdir(self.bin_dir), ['tla_train'])
+
+
+class HistoryTest(unittest.TestCase):
+    def setUp(self):
+        self.root = tempfile.mkdtemp(prefix='campaign_history_test_')
+
+    def tearDown(self):
+        shutil.rmtree(self.root)
+
+    def test_two_writers_at_once(self):
+        workers = [multiprocessing.Process(target=write_history_many, args=(self.root, 300)) for _ in range(2)]
+        for w in workers:
+            w.start()
+        for w in workers:
+            w.join(120)
+        self.assertEqual([w.exitcode for w in workers], [0, 0])
+        self.assertEqual(os.listdir(self.root), [run_dir.HISTORY], 'a temporary left behind')
+        rows = run_dir.read_history(self.root)
+        self.assertIn(len(rows), (1, 2))
+        self.assertTrue(all(row['commit'] == 'abc123' for row in rows))
+
+
+class CopyResults(unittest.TestCase):
+    def setUp(self):
+        self.root = tempfile.mkdtemp(prefix='campaign_copy_results_test_')
+        self.run = os.path.join(self.root, 'run')
+        self.results = os.path.join(self.root, 'results')
+        os.makedirs(self.run)
+        for name in run_dir.RESULT_FILES:
+            with open(os.path.join(self.run, name), 'w') as f:
+                f.write('new ' + name)
+
+    def tearDown(self):
+        shutil.rmtree(self.root)
+
+    def test_copies_every_file(self):
+        run_dir.copy_results(self.run, self.results)
+        self.assertEqual(sorted(os.listdir(self.results)), sorted(run_dir.RESULT_FILES))
+        self.assertTrue(run_dir.finished(self.results))
+
+    def test_a_copy_cut_short_is_not_finished_and_keeps_the_old_files_whole(self):
+        os.makedirs(self.results)
+        with open(os.path.join(self.results, 'episodes.csv'), 'w') as f:
+            f.write('old episodes.csv')
+        real_copyfile = shutil.copyfile
+
+        def killed_on_episodes(source, target):
+            if source.endswith('episodes.csv'):
+                real_copyfile(source, target)
+                with open(target, 'w') as f:
+                    f.write('half')
+                raise KeyboardInterrupt  # the campaign stopped mid-copy
+            return real_copyfile(source, target)
+        with mock.patch.object(shutil, 'copyfile', killed_on_episodes):
+            with self.assertRaises(KeyboardInterrupt):
+                run_dir.copy_results(self.run, self.results)
+        self.assertFalse(run_dir.finished(self.results), 'results missing files look finished')
+        with open(os.path.join(self.results, 'episodes.csv')) as f:
+            self.assertEqual(f.read(), 'old episodes.csv')
+        self.assertNotIn('half', ''.join(open(os.path.join(self.results, n)).read()
+                                         for n in os.listdir(self.results)))
+        self.assertEqual(sorted(os.listdir(self.results)), ['config.yaml', 'episodes.csv', 'progress.csv'])
 
 
 if __name__ == '__main__':

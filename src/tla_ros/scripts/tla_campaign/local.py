@@ -6,7 +6,7 @@ import signal
 import time
 
 from . import run_dir as rd
-from .process import RunProcess
+from .process import ALREADY_FINISHED, RunProcess
 
 PROG = 'campaign'
 REPORT_SECONDS = 30.0
@@ -43,6 +43,10 @@ def run_local(runs, todo, runs_dir, results_dir, jobs, tla_train, env, commit, o
             if process is None:
                 print('%s: %s is running in another process; skipped' % (PROG, run.name), flush=True)
                 failed.append(run.name)
+                continue
+            if process is ALREADY_FINISHED:
+                finished_count += 1
+                print('%s: %s has finished in another process; its results are copied' % (PROG, run.name), flush=True)
                 continue
             active.append(process)
             print('%s: started %s%s' % (PROG, run.name, ' from step %d' % process.history.from_step

@@ -14,40 +14,61 @@ def end_with_parent():
     ctypes.CDLL('libc.so.6', use_errno=True).prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG
 
 
+ALREADY_FINISHED = 'already finished'  # RunProcess.start's answer for a run finished since the caller looked
+
+
 class RunProcess:
-    def __init__(self, run, run_dir, results_dir, popen, log, history, log_offset):
+    def __init__(self, run, run_dir, results_dir, popen, log, history, log_offset, lock):
         self.run, self.run_dir, self.results_dir = run, run_dir, results_dir
         self.popen, self.log, self.history = popen, log, history
-        self.log_offset = log_offset
+        self.log_offset, self.lock = log_offset, lock
 
     @classmethod
     def start(cls, run, run_dir, results_dir, tla_train, env, commit, backend, one_thread):
-        """The run's process, or None when another process holds the run's lock."""
+        """The run's process; None when another process holds the run's lock; ALREADY_FINISHED
+        when the run has finished (in another process) since the caller looked: its results are
+        copied, and it must not run again, since a resume would take it back to its last
+        checkpoint."""
         os.makedirs(run_dir, exist_ok=True)
         lock = rd.take_lock(run_dir)
         if lock is None:
             return None
-        command = run.command(run_dir, tla_train)
-        if one_thread and '--resume' not in command:
-            command += ['--set', 'parallel_updates=false']
-        history = rd.History(run_dir, commit, backend)
-        log = open(os.path.join(run_dir, 'campaign.log'), 'a')
-        log.write('$ %s\n# commit %s, from step %d\n' % (' '.join(command), commit, history.from_step))
-        log.flush()
-        log_offset = log.tell()
-        popen = subprocess.Popen(command, stdout=log, stderr=subprocess.STDOUT, pass_fds=[lock], env=env,
-                                 preexec_fn=end_with_parent)
-        os.close(lock)  # the run's process holds it now
-        return cls(run, run_dir, results_dir, popen, log, history, log_offset)
+        try:
+            if rd.finished(run_dir):
+                rd.copy_results(run_dir, results_dir)
+                os.close(lock)
+                return ALREADY_FINISHED
+            command = run.command(run_dir, tla_train)
+            if one_thread and '--resume' not in command:
+                command += ['--set', 'parallel_updates=false']
+            history = rd.History(run_dir, commit, backend)
+            log = open(os.path.join(run_dir, 'campaign.log'), 'a')
+            log.write('$ %s\n# commit %s, from step %d\n' % (' '.join(command), commit, history.from_step))
+            log.flush()
+            log_offset = log.tell()
+            # The run's process holds the lock too, so that a campaign killed outright leaves the
+            # run locked until its process ends.
+            popen = subprocess.Popen(command, stdout=log, stderr=subprocess.STDOUT, pass_fds=[lock], env=env,
+                                     preexec_fn=end_with_parent)
+        except BaseException:
+            os.close(lock)
+            raise
+        return cls(run, run_dir, results_dir, popen, log, history, log_offset, lock)
 
     def finish(self):
-        """After the process ended: True when the run is complete (its results copied)."""
-        self.log.close()
-        self.history.end(self.popen.returncode)
-        complete = self.popen.returncode == 0 and rd.finished(self.run_dir)
-        if complete:
-            rd.copy_results(self.run_dir, self.results_dir)
-        return complete
+        """After the process ended: True when the run is complete (its results copied). The run's
+        lock is released only then, after its history and results are written."""
+        try:
+            self.log.close()
+            self.history.end(self.popen.returncode)
+            complete = self.popen.returncode == 0 and rd.finished(self.run_dir)
+            if complete:
+                rd.copy_results(self.run_dir, self.results_dir)
+            return complete
+        finally:
+            if self.lock is not None:
+                os.close(self.lock)
+                self.lock = None
 
     def steps_this_time(self):
         """Steps the process has made since it started (a resumed run started at its checkpoint)."""

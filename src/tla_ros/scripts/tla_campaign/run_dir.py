@@ -10,7 +10,8 @@ import shutil
 import subprocess
 import tempfile
 
-RESULT_FILES = ['config.yaml', 'progress.csv', 'final_evaluation.txt', 'episodes.csv', 'campaign_history.csv']
+# final_evaluation.txt last: it marks a results directory finished, so a copy cut short is not.
+RESULT_FILES = ['config.yaml', 'progress.csv', 'episodes.csv', 'campaign_history.csv', 'final_evaluation.txt']
 HISTORY = 'campaign_history.csv'
 STARTED_FORMAT = '%Y-%m-%dT%H:%M:%SZ'  # the history's started_utc (UTC)
 HISTORY_COLUMNS = ['started_utc', 'seconds', 'exit_status', 'from_step', 'commit', 'host', 'cpu', 'isa',
@@ -27,12 +28,29 @@ def started(run_dir):
     return os.path.exists(os.path.join(run_dir, 'config.yaml'))
 
 
+def replace_file(path, fill):
+    """Writes path anew: fill(temporary) writes a temporary of its own beside it, which then
+    replaces path. A reader, or a process killed mid-write, sees the old file or the new one and
+    never half of one; two processes writing at once each replace the file whole."""
+    directory, name = os.path.split(path)
+    descriptor, temporary = tempfile.mkstemp(dir=directory, prefix='.%s.' % name)
+    try:
+        os.fchmod(descriptor, 0o644)
+        os.close(descriptor)
+        fill(temporary)
+        os.replace(temporary, path)
+    except BaseException:
+        if os.path.exists(temporary):
+            os.unlink(temporary)
+        raise
+
+
 def copy_results(run_dir, results_dir):
     os.makedirs(results_dir, exist_ok=True)
     for name in RESULT_FILES:
         source = os.path.join(run_dir, name)
         if os.path.exists(source):
-            shutil.copyfile(source, os.path.join(results_dir, name))
+            replace_file(os.path.join(results_dir, name), lambda temporary: shutil.copyfile(source, temporary))
 
 
 def checkpoint_step(run_dir):
@@ -146,12 +164,12 @@ class History:
         return (datetime.datetime.now(datetime.timezone.utc) - self.start).total_seconds()
 
     def write(self):
-        temporary = self.path + '.tmp'
-        with open(temporary, 'w', newline='') as f:
-            writer = csv.DictWriter(f, fieldnames=HISTORY_COLUMNS)
-            writer.writeheader()
-            writer.writerows(self.rows)
-        os.replace(temporary, self.path)
+        def fill(temporary):
+            with open(temporary, 'w', newline='') as f:
+                writer = csv.DictWriter(f, fieldnames=HISTORY_COLUMNS)
+                writer.writeheader()
+                writer.writerows(self.rows)
+        replace_file(self.path, fill)
 
 
 def read_history(run_dir):
@@ -174,18 +192,10 @@ def snapshot_binaries(tla_train, bin_dir):
     except (OSError, subprocess.SubprocessError):
         pass
     for source in [tla_train] + libraries:
-        target = os.path.join(bin_dir, os.path.basename(source))
-        # A name of its own: campaigns started together snapshot into the same bin_dir, and a
-        # shared temporary would be moved away under the other's copy.
-        descriptor, temporary = tempfile.mkstemp(dir=bin_dir, prefix='.%s.' % os.path.basename(source))
-        os.close(descriptor)
-        try:
-            shutil.copy2(source, temporary)
-            os.replace(temporary, target)  # a running process keeps the file it started with
-        except BaseException:
-            if os.path.exists(temporary):
-                os.unlink(temporary)
-            raise
+        # A running process keeps the file it started with; campaigns started together each
+        # replace the copy whole (through a temporary of their own).
+        replace_file(os.path.join(bin_dir, os.path.basename(source)),
+                     lambda temporary: shutil.copy2(source, temporary))
     return os.path.join(bin_dir, os.path.basename(tla_train)), snapshot_env(bin_dir)
 
 

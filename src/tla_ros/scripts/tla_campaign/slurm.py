@@ -11,7 +11,7 @@ import sys
 import time
 
 from . import run_dir as rd
-from .process import RunProcess
+from .process import ALREADY_FINISHED, RunProcess
 
 PROG = 'campaign'
 
@@ -107,17 +107,15 @@ def run_task(runs_by_name, runs_file, runs_dir, results_dir, tla_train, commit, 
         print('%s: slurm-task: no run for this task (%r): expected SLURM_ARRAY_TASK_ID to index %s'
               % (PROG, e, runs_file), file=sys.stderr)
         return 2
-    run_dir = os.path.join(runs_dir, run.name)
-    if rd.finished(run_dir):
-        rd.copy_results(run_dir, os.path.join(results_dir, run.name))
-        print('%s: %s has finished already' % (PROG, run.name), flush=True)
-        return 0
     env = rd.snapshot_env(os.path.dirname(tla_train))
-    process = RunProcess.start(run, run_dir, os.path.join(results_dir, run.name), tla_train, env, commit, 'slurm',
-                               one_thread=cpus < 2)
+    process = RunProcess.start(run, os.path.join(runs_dir, run.name), os.path.join(results_dir, run.name), tla_train,
+                               env, commit, 'slurm', one_thread=cpus < 2)
     if process is None:
         print('%s: %s is running in another process' % (PROG, run.name), file=sys.stderr, flush=True)
         return 1
+    if process is ALREADY_FINISHED:
+        print('%s: %s has finished already' % (PROG, run.name), flush=True)
+        return 0
 
     def forward(signum, frame):  # preemption or scancel: the run stops; its checkpoint stays
         process.popen.send_signal(signum)

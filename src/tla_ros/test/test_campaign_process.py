@@ -1,0 +1,99 @@
+#!/usr/bin/env python3
+"""One run's process in a campaign (scripts/tla_campaign/process.py), with a stand-in for
+tla_train: a run that another campaign finished meanwhile is not started again (a resume would
+take it back to its last checkpoint), and the run stays locked until its history and results are
+written, not only while its process runs. No ROS master needed."""
+import csv
+import os
+import shutil
+import sys
+import tempfile
+import unittest
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'scripts'))
+from tla_campaign import process, run_dir as rd  # noqa: E402
+from tla_campaign.spec import Run  # noqa: E402
+
+# Writes what tla_train leaves in a run directory that finished, and notes that it ran.
+FAKE_TLA_TRAIN = '''#!/bin/sh
+while [ $# -gt 0 ]; do
+  case "$1" in --run-dir|--resume) dir="$2"; shift;; esac
+  shift
+done
+echo ran >> "$dir/ran"
+echo 'steps: 10' > "$dir/config.yaml"
+printf 'total_steps,return_mean\\n10,1.5\\n' > "$dir/progress.csv"
+echo final > "$dir/final_evaluation.txt"
+'''
+
+
+class RunProcessTest(unittest.TestCase):
+    def setUp(self):
+        self.root = tempfile.mkdtemp(prefix='campaign_process_test_')
+        self.tla_train = os.path.join(self.root, 'tla_train')
+        with open(self.tla_train, 'w') as f:
+            f.write(FAKE_TLA_TRAIN)
+        os.chmod(self.tla_train, 0o755)
+        config = os.path.join(self.root, 'Pendulum-v1.yaml')
+        with open(config, 'w') as f:
+            f.write('steps: 10\n')
+        self.run = Run('Pendulum-v1', 'tla', 0, config, None, {})
+        self.run_dir = os.path.join(self.root, 'runs', self.run.name)
+        self.results_dir = os.path.join(self.root, 'results', self.run.name)
+
+    def tearDown(self):
+        shutil.rmtree(self.root)
+
+    def start(self):
+        return process.RunProcess.start(self.run, self.run_dir, self.results_dir, self.tla_train, dict(os.environ),
+                                        'abc123', 'local', one_thread=True)
+
+    def history(self):
+        with open(os.path.join(self.run_dir, rd.HISTORY)) as f:
+            return list(csv.DictReader(f))
+
+    def test_run_is_locked_until_its_history_and_results_are_written(self):
+        run = self.start()
+        run.popen.wait()
+        # Its process has ended, but the campaign has not yet written what it ended with.
+        self.assertIsNone(rd.take_lock(self.run_dir), 'another campaign could take the run before finish()')
+        self.assertIsNone(self.start())
+        self.assertTrue(run.finish())
+        lock = rd.take_lock(self.run_dir)
+        self.assertIsNotNone(lock, 'the lock outlived finish()')
+        os.close(lock)
+        self.assertEqual([row['exit_status'] for row in self.history()], ['0'])
+        self.assertTrue(rd.finished(self.results_dir))
+
+    def test_a_run_finished_meanwhile_is_not_started_again(self):
+        first = self.start()
+        first.popen.wait()
+        self.assertTrue(first.finish())
+        with open(os.path.join(self.results_dir, 'progress.csv'), 'w') as f:
+            f.write('stale copy\n')
+        # A campaign that found the run unfinished at its start, before the first one ended.
+        self.assertIs(self.start(), process.ALREADY_FINISHED)
+        with open(os.path.join(self.run_dir, 'ran')) as f:
+            self.assertEqual(f.read(), 'ran\n', 'tla_train ran a second time')
+        self.assertEqual(len(self.history()), 1)
+        with open(os.path.join(self.results_dir, 'progress.csv')) as f:
+            self.assertEqual(f.read(), 'total_steps,return_mean\n10,1.5\n', 'the results were not copied again')
+        lock = rd.take_lock(self.run_dir)
+        self.assertIsNotNone(lock, 'the lock was kept')
+        os.close(lock)
+
+    def test_a_process_that_fails_releases_the_lock(self):
+        with open(self.tla_train, 'w') as f:
+            f.write('#!/bin/sh\nexit 3\n')
+        run = self.start()
+        run.popen.wait()
+        self.assertFalse(run.finish())
+        self.assertEqual([row['exit_status'] for row in self.history()], ['3'])
+        self.assertFalse(os.path.exists(self.results_dir))
+        lock = rd.take_lock(self.run_dir)
+        self.assertIsNotNone(lock)
+        os.close(lock)
+
+
+if __name__ == '__main__':
+    unittest.main()

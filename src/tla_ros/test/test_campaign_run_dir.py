@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """What a campaign writes in a run directory and the results tree (scripts/tla_campaign/run_dir.py):
 campaigns started at the same moment snapshot their binaries into one directory and write one
-run's history, and neither disturbs the other's file; a copy of a run's results cut short does
+run's history, and neither disturbs the other's file; a rebuild does not change a running
+campaign's binaries; a copy of a run's results cut short does
 not leave them looking finished. No ROS master needed."""
 import multiprocessing
 import os
@@ -31,36 +32,37 @@ class SnapshotBinaries(unittest.TestCase):
     def setUp(self):
         self.root = tempfile.mkdtemp(prefix='campaign_run_dir_test_')
         self.source = os.path.join(self.root, 'tla_train')
-        with open(self.source, 'wb') as f:
-            f.write(b'#!/bin/sh\necho snapshot\n' + b'#' * 1_000_000)  # long enough that copies overlap
-        os.chmod(self.source, 0o755)
+        self.write_source(b'first build')
         self.bin_dir = os.path.join(self.root, 'bin')
 
     def tearDown(self):
         shutil.rmtree(self.root)
 
+    def write_source(self, build):
+        with open(self.source, 'wb') as f:
+            f.write(b'#!/bin/sh\necho ' + build + b'\n' + b'#' * 1_000_000)  # long enough that copies overlap
+        os.chmod(self.source, 0o755)
+
     def test_copy_is_executable_and_equal(self):
         copy, env = run_dir.snapshot_binaries(self.source, self.bin_dir)
-        self.assertEqual(copy, os.path.join(self.bin_dir, 'tla_train'))
+        self.assertEqual(os.path.basename(copy), 'tla_train')
         with open(copy, 'rb') as a, open(self.source, 'rb') as b:
             self.assertEqual(a.read(), b.read())
         self.assertTrue(os.stat(copy).st_mode & stat.S_IXUSR)
-        self.assertTrue(env['LD_LIBRARY_PATH'].startswith(self.bin_dir))
-        self.assertEqual(os.listdir(self.bin_dir), ['tla_train'], 'a temporary left behind')
+        self.assertTrue(env['LD_LIBRARY_PATH'].startswith(os.path.dirname(copy) + ':')
+                        or env['LD_LIBRARY_PATH'] == os.path.dirname(copy))
+        self.assertEqual(os.listdir(self.bin_dir), [os.path.basename(os.path.dirname(copy))], 'a temporary left behind')
 
-    def test_another_campaigns_copy_in_progress_is_left_alone(self):
-        # What another campaign's snapshot has half-written: this one must copy beside it, not
-        # through it.
-        run_dir.snapshot_binaries(self.source, self.bin_dir)
-        names_before = set(os.listdir(self.bin_dir))
-        for name in ('tla_train.new', '.tla_train.in_progress'):
-            with open(os.path.join(self.bin_dir, name), 'w') as f:
-                f.write('half a copy')
-        run_dir.snapshot_binaries(self.source, self.bin_dir)
-        self.assertEqual(set(os.listdir(self.bin_dir)) - names_before, {'tla_train.new', '.tla_train.in_progress'})
-        for name in ('tla_train.new', '.tla_train.in_progress'):
-            with open(os.path.join(self.bin_dir, name)) as f:
-                self.assertEqual(f.read(), 'half a copy')
+    def test_a_rebuild_leaves_the_snapshot_of_a_running_campaign_alone(self):
+        first, _ = run_dir.snapshot_binaries(self.source, self.bin_dir)
+        self.assertEqual(run_dir.snapshot_binaries(self.source, self.bin_dir)[0], first, 'the same build, one snapshot')
+        self.write_source(b'second build')
+        second, _ = run_dir.snapshot_binaries(self.source, self.bin_dir)
+        self.assertNotEqual(second, first)
+        with open(first, 'rb') as f:
+            self.assertTrue(f.read().startswith(b'#!/bin/sh\necho first build'), 'the first campaign\'s binary changed')
+        with open(second, 'rb') as f:
+            self.assertTrue(f.read().startswith(b'#!/bin/sh\necho second build'))
 
     def test_two_campaigns_at_once(self):
         workers = [multiprocessing.Process(target=snapshot_many, args=(self.source, self.bin_dir, 30))
@@ -70,7 +72,7 @@ class SnapshotBinaries(unittest.TestCase):
         for w in workers:
             w.join(120)
         self.assertEqual([w.exitcode for w in workers], [0, 0])
-        self.assertEqual(os.listdir(self.bin_dir), ['tla_train'])
+        self.assertEqual(len(os.listdir(self.bin_dir)), 1, os.listdir(self.bin_dir))
 
 
 class HistoryTest(unittest.TestCase):

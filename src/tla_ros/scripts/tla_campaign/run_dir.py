@@ -3,6 +3,7 @@ processes (which commit, which machine, how long), and the small files that go t
 import csv
 import datetime
 import fcntl
+import hashlib
 import os
 import platform
 import re
@@ -181,8 +182,9 @@ def read_history(run_dir):
 
 
 def snapshot_binaries(tla_train, bin_dir):
-    """Copies tla_train and the tla_core library beside it into bin_dir, so that a rebuild while
-    the campaign runs does not change the code its runs are made with. Returns (tla_train's copy,
+    """Copies tla_train and the tla_core library beside it into a directory of bin_dir named after
+    their contents, so that neither a rebuild nor another campaign's snapshot changes the code a
+    campaign's runs are made with (its history records its own commit). Returns (tla_train's copy,
     the environment that makes it load the library's copy)."""
     os.makedirs(bin_dir, exist_ok=True)
     libraries = []
@@ -191,12 +193,27 @@ def snapshot_binaries(tla_train, bin_dir):
         libraries = [m.group(1) for m in re.finditer(r'libtla_\S+ => (\S+)', out)]
     except (OSError, subprocess.SubprocessError):
         pass
-    for source in [tla_train] + libraries:
-        # A running process keeps the file it started with; campaigns started together each
-        # replace the copy whole (through a temporary of their own).
-        replace_file(os.path.join(bin_dir, os.path.basename(source)),
-                     lambda temporary: shutil.copy2(source, temporary))
-    return os.path.join(bin_dir, os.path.basename(tla_train)), snapshot_env(bin_dir)
+    sources = [tla_train] + libraries
+    digest = hashlib.sha256()
+    for source in sources:
+        digest.update(os.path.basename(source).encode() + b'\0')
+        with open(source, 'rb') as f:
+            digest.update(f.read())
+    snapshot = os.path.join(bin_dir, digest.hexdigest()[:16])
+    if not os.path.isdir(snapshot):
+        # Filled under a name of its own, then renamed: a campaign never sees half a snapshot,
+        # and of two that make the same one at once, the second keeps the first's.
+        temporary = tempfile.mkdtemp(dir=bin_dir, prefix='.snapshot.')
+        try:
+            for source in sources:
+                shutil.copy2(source, temporary)
+            os.chmod(temporary, 0o755)
+            os.rename(temporary, snapshot)
+        except OSError:
+            shutil.rmtree(temporary, ignore_errors=True)
+            if not os.path.isdir(snapshot):
+                raise
+    return os.path.join(snapshot, os.path.basename(tla_train)), snapshot_env(snapshot)
 
 
 def snapshot_env(bin_dir):

@@ -17,14 +17,12 @@ RunDirectory::RunDirectory(std::string path) : path_(std::move(path)) {
   if (error) throw InvalidInput("run_dir: cannot create '" + path_ + "': " + error.message());
 }
 
-void RunDirectory::write_config(const std::string& yaml) const {
-  std::ofstream out(path_ + "/config.yaml");
-  out << yaml;
-}
+// Whole or not at all: a run killed while it rewrites config.yaml (every resume does) must still
+// resume, and a campaign must never copy half a file.
+void RunDirectory::write_config(const std::string& yaml) const { write_file_durably(path_ + "/config.yaml", yaml); }
 
 void RunDirectory::write_text(const std::string& name, const std::string& text) const {
-  std::ofstream out(path_ + "/" + name);
-  out << text;
+  write_file_durably(path_ + "/" + name, text);
 }
 
 CsvFile::CsvFile(std::string path, std::string header) : path_(std::move(path)), header_(std::move(header)) {}

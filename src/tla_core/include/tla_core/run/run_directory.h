@@ -21,8 +21,10 @@ class RunDirectory {
   // Creates the directory (and parents); throws InvalidInput if it cannot.
   explicit RunDirectory(std::string path);
   const std::string& path() const { return path_; }
+  // Each replaces its file whole (common/durable_file.h): a reader finds the old file or the new
+  // one. Throws InvalidInput naming the path if the file cannot be written.
   void write_config(const std::string& yaml) const;
-  // Writes (replaces) a text file of the run, e.g. final_evaluation.txt.
+  // A text file of the run, e.g. final_evaluation.txt.
   void write_text(const std::string& name, const std::string& text) const;
   void save_weights(const Mlp& slow_actor, const Mlp& fast_actor, const Mlp& gate, const std::string& subdir) const;
   std::string weights_path(const std::string& subdir, const std::string& agent) const;

@@ -1,11 +1,13 @@
 #!/usr/bin/env python3
 """One run's process in a campaign (scripts/tla_campaign/process.py), with a stand-in for
 tla_train: a run that another campaign finished meanwhile is not started again (a resume would
-take it back to its last checkpoint), and the run stays locked until its history and results are
-written, not only while its process runs. No ROS master needed."""
+take it back to its last checkpoint), the run stays locked until its history and results are
+written, not only while its process runs, and a run whose campaign ended as it started does not
+go on alone. No ROS master needed."""
 import csv
 import os
 import shutil
+import subprocess
 import sys
 import tempfile
 import unittest
@@ -93,6 +95,16 @@ class RunProcessTest(unittest.TestCase):
         lock = rd.take_lock(self.run_dir)
         self.assertIsNotNone(lock)
         os.close(lock)
+
+
+class EndWith(unittest.TestCase):
+    def test_a_process_whose_campaign_has_gone_does_not_start(self):
+        self.assertEqual(subprocess.Popen(['sh', '-c', 'exit 0'], preexec_fn=process.end_with(os.getpid())).wait(), 0)
+        # As if the campaign had ended between the fork and the death signal's setting: the
+        # process's parent is not the campaign it was started for.
+        gone = subprocess.Popen(['true'])
+        gone.wait()
+        self.assertEqual(subprocess.Popen(['sh', '-c', 'exit 0'], preexec_fn=process.end_with(gone.pid)).wait(), 1)
 
 
 if __name__ == '__main__':

@@ -9,9 +9,15 @@ import subprocess
 from . import run_dir as rd
 
 
-def end_with_parent():
-    """In the run's process: SIGTERM when the campaign's process ends, however it ends."""
-    ctypes.CDLL('libc.so.6', use_errno=True).prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG
+def end_with(parent):
+    """What the run's process does before it starts: it gets SIGTERM when the campaign's process
+    (parent) ends, however it ends; a campaign that ended before this, in the instant after the
+    fork, has no run left going alone either."""
+    def preexec():
+        ctypes.CDLL('libc.so.6', use_errno=True).prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG
+        if os.getppid() != parent:
+            os._exit(1)
+    return preexec
 
 
 ALREADY_FINISHED = 'already finished'  # RunProcess.start's answer for a run finished since the caller looked
@@ -49,7 +55,7 @@ class RunProcess:
             # The run's process holds the lock too, so that a campaign killed outright leaves the
             # run locked until its process ends.
             popen = subprocess.Popen(command, stdout=log, stderr=subprocess.STDOUT, pass_fds=[lock], env=env,
-                                     preexec_fn=end_with_parent)
+                                     preexec_fn=end_with(os.getpid()))
         except BaseException:
             os.close(lock)
             raise

@@ -17,10 +17,10 @@ RunDirectory::RunDirectory(std::string path) : path_(std::move(path)) {
   if (error) throw InvalidInput("run_dir: cannot create '" + path_ + "': " + error.message());
 }
 
+void RunDirectory::write_config(const std::string& yaml) const { write_text("config.yaml", yaml); }
+
 // Whole or not at all: a run killed while it rewrites config.yaml (every resume does) must still
 // resume, and a campaign must never copy half a file.
-void RunDirectory::write_config(const std::string& yaml) const { write_file_durably(path_ + "/config.yaml", yaml); }
-
 void RunDirectory::write_text(const std::string& name, const std::string& text) const {
   write_file_durably(path_ + "/" + name, text);
 }

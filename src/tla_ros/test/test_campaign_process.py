@@ -84,6 +84,14 @@ class RunProcessTest(unittest.TestCase):
         self.assertIsNotNone(lock, 'the lock was kept')
         os.close(lock)
 
+    def test_a_row_left_running_by_a_campaign_killed_after_the_run_finished_is_marked_killed(self):
+        first = self.start()
+        first.popen.wait()  # the run has finished; its campaign is killed before finish()
+        os.close(first.lock)
+        self.assertIs(self.start(), process.ALREADY_FINISHED)
+        self.assertEqual([row['exit_status'] for row in self.history()], [rd.KILLED])
+        self.assertEqual([row['exit_status'] for row in rd.read_history(self.results_dir)], [rd.KILLED])
+
     def test_a_process_that_fails_releases_the_lock(self):
         with open(self.tla_train, 'w') as f:
             f.write('#!/bin/sh\nexit 3\n')

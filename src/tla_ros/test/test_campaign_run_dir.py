@@ -3,7 +3,7 @@
 campaigns started at the same moment snapshot their binaries into one directory and write one
 run's history, and neither disturbs the other's file; a rebuild does not change a running
 campaign's binaries; a copy of a run's results cut short does
-not leave them looking finished. No ROS master needed."""
+not leave them looking finished; a history row left running by a killed campaign is settled. No ROS master needed."""
 import multiprocessing
 import os
 import shutil
@@ -135,6 +135,41 @@ class CopyResults(unittest.TestCase):
         self.assertNotIn('half', ''.join(open(os.path.join(self.results, n)).read()
                                          for n in os.listdir(self.results)))
         self.assertEqual(sorted(os.listdir(self.results)), ['config.yaml', 'episodes.csv', 'progress.csv'])
+
+
+class PublishTest(unittest.TestCase):
+    """A campaign killed after its run finished, before it wrote how the run's process ended, left
+    the history's row running; the campaign that next finds the run finished settles it."""
+    def setUp(self):
+        self.root = tempfile.mkdtemp(prefix='campaign_publish_test_')
+        self.run = os.path.join(self.root, 'run')
+        self.results = os.path.join(self.root, 'results')
+        os.makedirs(self.run)
+        run_dir.History(self.run, 'abc123', 'local').update()  # the killed campaign's row
+        with open(os.path.join(self.run, 'final_evaluation.txt'), 'w') as f:
+            f.write('final')
+
+    def tearDown(self):
+        shutil.rmtree(self.root)
+
+    def exit_statuses(self, directory):
+        return [row['exit_status'] for row in run_dir.read_history(directory)]
+
+    def test_a_running_row_left_by_a_killed_campaign_is_marked_killed(self):
+        self.assertEqual(self.exit_statuses(self.run), [run_dir.RUNNING])
+        run_dir.publish_unless_locked(self.run, self.results)
+        self.assertEqual(self.exit_statuses(self.run), [run_dir.KILLED])
+        self.assertEqual(self.exit_statuses(self.results), [run_dir.KILLED])
+        self.assertTrue(run_dir.finished(self.results))
+
+    def test_a_run_locked_by_the_campaign_finishing_it_is_left_to_that_campaign(self):
+        lock = run_dir.take_lock(self.run)
+        try:
+            run_dir.publish_unless_locked(self.run, self.results)
+        finally:
+            os.close(lock)
+        self.assertEqual(self.exit_statuses(self.run), [run_dir.RUNNING])
+        self.assertFalse(os.path.exists(self.results))
 
 
 if __name__ == '__main__':

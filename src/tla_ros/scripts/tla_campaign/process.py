@@ -41,7 +41,7 @@ class RunProcess:
             return None
         try:
             if rd.finished(run_dir):
-                rd.copy_results(run_dir, results_dir)
+                rd.publish(run_dir, results_dir)
                 os.close(lock)
                 return ALREADY_FINISHED
             command = run.command(run_dir, tla_train)

@@ -54,6 +54,26 @@ def copy_results(run_dir, results_dir):
             replace_file(os.path.join(results_dir, name), lambda temporary: shutil.copyfile(source, temporary))
 
 
+def publish(run_dir, results_dir):
+    """A finished run's results copied to results_dir, by the holder of the run's lock, with its
+    history settled first (a campaign killed between the run's end and its last history write left
+    the row running)."""
+    settle_history(run_dir)
+    copy_results(run_dir, results_dir)
+
+
+def publish_unless_locked(run_dir, results_dir):
+    """publish() under the run's lock. When another process holds the lock it is finishing the
+    run, and publishes the results itself."""
+    lock = take_lock(run_dir)
+    if lock is None:
+        return
+    try:
+        publish(run_dir, results_dir)
+    finally:
+        os.close(lock)
+
+
 def checkpoint_step(run_dir):
     """The step of the run's newest complete checkpoint (where a resume goes on from), 0 if none."""
     steps = [0]
@@ -142,10 +162,7 @@ class History:
         self.commit, self.backend = commit, backend
         self.from_step = checkpoint_step(run_dir)
         self.start = datetime.datetime.now(datetime.timezone.utc)
-        self.rows = read_history(run_dir)
-        for row in self.rows:
-            if row['exit_status'] == RUNNING:
-                row['exit_status'] = KILLED
+        self.rows = running_rows_killed(read_history(run_dir))
         host, cpu, isa, coretype = machine()
         self.rows.append(dict(zip(HISTORY_COLUMNS, [self.start.strftime(STARTED_FORMAT), '0.0', RUNNING,
                                                     self.from_step, commit, host, cpu, isa, coretype, backend])))
@@ -165,12 +182,35 @@ class History:
         return (datetime.datetime.now(datetime.timezone.utc) - self.start).total_seconds()
 
     def write(self):
-        def fill(temporary):
-            with open(temporary, 'w', newline='') as f:
-                writer = csv.DictWriter(f, fieldnames=HISTORY_COLUMNS)
-                writer.writeheader()
-                writer.writerows(self.rows)
-        replace_file(self.path, fill)
+        write_history(self.path, self.rows)
+
+
+def running_rows_killed(rows):
+    """The history's rows as the process holding the run's lock sees them: a row still running
+    belongs to a process whose campaign was killed before it could say how the process ended."""
+    for row in rows:
+        if row['exit_status'] == RUNNING:
+            row['exit_status'] = KILLED
+    return rows
+
+
+def settle_history(run_dir):
+    """For the holder of the run's lock, when the run has finished and will not run again: marks
+    killed the row of a process whose campaign was killed after the run finished and before it
+    wrote how the process ended."""
+    path = os.path.join(run_dir, HISTORY)
+    rows = read_history(run_dir)
+    if any(row['exit_status'] == RUNNING for row in rows):
+        write_history(path, running_rows_killed(rows))
+
+
+def write_history(path, rows):
+    def fill(temporary):
+        with open(temporary, 'w', newline='') as f:
+            writer = csv.DictWriter(f, fieldnames=HISTORY_COLUMNS)
+            writer.writeheader()
+            writer.writerows(rows)
+    replace_file(path, fill)
 
 
 def read_history(run_dir):

@@ -89,7 +89,7 @@ def submit(spec_path, name, runs, todo, runs_dir, results_dir, tla_train, jobs, 
     failed = [run.name for run in todo if not rd.finished(os.path.join(runs_dir, run.name))]
     for run in todo:
         if run.name not in failed:  # the task copied them; again, in case it was killed after the run ended
-            rd.copy_results(os.path.join(runs_dir, run.name), os.path.join(results_dir, run.name))
+            rd.publish_unless_locked(os.path.join(runs_dir, run.name), os.path.join(results_dir, run.name))
     print('%s: job array %s ended: %d of %d runs done%s' % (
         PROG, job, len(todo) - len(failed), len(todo), (', not finished: ' + ', '.join(failed)) if failed else ''),
         flush=True)

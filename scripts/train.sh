@@ -8,7 +8,8 @@ here="$(dirname "${BASH_SOURCE[0]}")"
 case "${1:-}" in
   -h|--help)
     sed -n '2,5p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
-    echo "train.launch arguments: env algo seed steps record overrides config_file run_dir"
+    echo "train.launch arguments, the common ones: env algo seed steps record overrides config_file run_dir"
+    echo "(all of them, with their defaults: roslaunch --ros-args tla_ros train.launch)"
     exit 0 ;;
 esac
 "$here/install.sh"

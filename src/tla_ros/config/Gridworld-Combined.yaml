@@ -7,7 +7,7 @@ energy_penalty: 1.0       # p
 consistency_penalty: 0.0  # j: no consistency penalty for discrete actions
 decision_budget: 60
 budget_penalty: -100
-steps: 3000000          # 75-step paths; about 9 s
+steps: 3000000          # 75-step paths
 start_steps: 0            # Q-values start at 0; epsilon-greedy from the first step
 eval_frequency: 100000
 eval_episodes: 1          # the env and the greedy policies are deterministic

@@ -56,10 +56,6 @@ def load(run_dir):
     return config, evaluations
 
 
-def curve_steps(evaluations, every):
-    return [e for e in evaluations if e.step % every == 0]
-
-
 def describe(run_dir, every=None, passes=(), early_from=0):
     """The description's lines."""
     config, evaluations = load(run_dir)
@@ -75,7 +71,7 @@ def describe(run_dir, every=None, passes=(), early_from=0):
                  'episode, %d of %d episodes ended early' % (
                      'final' if rd.finished(run_dir) else 'last', last.step, last.return_mean, last.return_std,
                      last.length, last.decisions, last.fast_steps, last.ended_early(), len(last.episodes)))
-    lines.append('curve: ' + ', '.join('%d: %.2f' % (e.step, e.return_mean) for e in curve_steps(evaluations, every)))
+    lines.append('curve: ' + ', '.join('%d: %.2f' % (e.step, e.return_mean) for e in evaluations if e.step % every == 0))
     best = max(evaluations, key=lambda e: e.return_mean)
     lines.append('best evaluation: %.2f ± %.2f at step %d' % (best.return_mean, best.return_std, best.step))
     for threshold in passes:
@@ -89,10 +85,10 @@ def describe(run_dir, every=None, passes=(), early_from=0):
                                                            max(e.return_std for e in early))) if early else ''))
     history = rd.read_history(run_dir)
     seconds = sum(float(h['seconds']) for h in history)
-    lines.append('processes: %d, %.2f h in all%s' % (len(history), seconds / 3600.0, ''.join(
-        '\n  from step %s: %.2f h, exit %s, commit %s, %s %s' % (h['from_step'], float(h['seconds']) / 3600.0,
-                                                              h['exit_status'], h['commit'], h['cpu'], h['isa'])
-        for h in history)))
+    lines.append('processes: %d, %.2f h in all' % (len(history), seconds / 3600.0))
+    lines += ['  from step %s: %.2f h, exit %s, commit %s, %s %s' % (
+        h['from_step'], float(h['seconds']) / 3600.0, h['exit_status'], h['commit'], h['cpu'], h['isa'])
+        for h in history]
     return lines
 
 

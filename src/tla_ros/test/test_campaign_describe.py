@@ -71,6 +71,12 @@ class DescribeTest(unittest.TestCase):
                       self.text(early_from=100))
         self.assertIn('from step 300 with an episode that ended early: 0 of 1\n', self.text(early_from=300))
 
+    def test_the_curve_falls_on_evaluations_by_default(self):
+        # 300 steps, evaluations every 100 (a tenth of the run, 30, is no evaluation's step)
+        self.write('config.yaml', 'env: Hopper-v2\nalgo: tla\nseed: 1\nsteps: 300\neval_episodes: 2\n'
+                                  'eval_frequency: 100\n')
+        self.assertIn('curve: 0: 10.00, 100: 500.00, 200: 450.00, 300: 700.00\n', self.text())
+
     def test_the_curve_and_the_processes(self):
         text = self.text(every=200)
         self.assertIn('curve: 0: 10.00, 200: 450.00\n', text)

@@ -62,7 +62,9 @@ def describe(run_dir, every=None, passes=(), early_from=0):
     if not evaluations:
         raise RunDescriptionError('%s: progress.csv has no evaluation yet' % run_dir)
     steps = int(config.get('steps', evaluations[-1].step))
-    every = every or max(1, steps // 10)
+    if every is None:  # about ten points, each on an evaluation
+        spacing = max(0, int(config.get('eval_frequency', 0))) or max(1, steps // 10)
+        every = spacing * max(1, round(steps / 10 / spacing))
     last = evaluations[-1]
     lines = ['%s: %s %s seed %s, %d steps, %s' % (
         run_dir, config.get('env', '?'), config.get('algo', '?'), config.get('seed', '?'), steps,
@@ -98,7 +100,8 @@ def main(argv):
     parser.add_argument('run_dirs', nargs='+', metavar='RUN_DIR',
                         help='a run directory (e.g. ~/.ros/tla_campaigns/tier2/Hopper-v2/tla/seed1) or its results '
                              '(results/Hopper-v2/tla/seed1)')
-    parser.add_argument('--every', type=int, help='the curve\'s steps: every this many (default: a tenth of the run)')
+    parser.add_argument('--every', type=int, help='the curve\'s steps: every this many (default: the multiple of '
+                        'the evaluation interval nearest a tenth of the run)')
     parser.add_argument('--passes', type=float, nargs='+', default=[], metavar='RETURN',
                         help='for each, the first step whose evaluation\'s mean return is above it')
     parser.add_argument('--early-from', type=int, default=0, metavar='STEP',

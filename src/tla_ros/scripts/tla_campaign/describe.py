@@ -73,7 +73,8 @@ def describe(run_dir, every=None, passes=(), early_from=0):
                  'episode, %d of %d episodes ended early' % (
                      'final' if rd.finished(run_dir) else 'last', last.step, last.return_mean, last.return_std,
                      last.length, last.decisions, last.fast_steps, last.ended_early(), len(last.episodes)))
-    lines.append('curve: ' + ', '.join('%d: %.2f' % (e.step, e.return_mean) for e in evaluations if e.step % every == 0))
+    curve = [e for e in evaluations if e.step % every == 0]
+    lines.append('curve: ' + ', '.join('%d: %.2f' % (e.step, e.return_mean) for e in curve))
     best = max(evaluations, key=lambda e: e.return_mean)
     lines.append('best evaluation: %.2f ± %.2f at step %d' % (best.return_mean, best.return_std, best.step))
     for threshold in passes:

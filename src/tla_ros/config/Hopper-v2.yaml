@@ -12,3 +12,4 @@ eval_episodes: 10
 exploration_noise: 0.1
 gate_epsilon: 0.1
 zero_slow_action_when_fast: true  # multi-dimensional actions: the paper zeroes the slow action under the fast policy
+zero_slow_action_in_gate: false  # true: in the gate's windows too, as one slow-action variable would

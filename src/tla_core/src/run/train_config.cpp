@@ -109,7 +109,8 @@ const std::map<std::string, Field>& fields() {
       TLA_REAL(consistency_penalty), TLA_REAL(exploration_noise), TLA_REAL(gate_epsilon), TLA_INT(batch_size),
       TLA_COUNT(replay_capacity), TLA_REAL(discount), TLA_REAL(polyak), TLA_REAL(policy_noise),
       TLA_REAL(noise_clip), TLA_INT(policy_frequency), TLA_REAL(learning_rate), TLA_TEXT(gate_target), TLA_TEXT(contact_forces),
-      TLA_BOOL(zero_slow_action_when_fast), TLA_BOOL(sync), TLA_REAL(updates_per_step), TLA_REAL(control_rate), TLA_REAL(time_scale), TLA_INT(actor_groups), TLA_INT(actor_group),
+      TLA_BOOL(zero_slow_action_when_fast),
+      TLA_BOOL(zero_slow_action_in_gate), TLA_BOOL(sync), TLA_REAL(updates_per_step), TLA_REAL(control_rate), TLA_REAL(time_scale), TLA_INT(actor_groups), TLA_INT(actor_group),
       TLA_INT(decision_budget), TLA_REAL(budget_penalty), TLA_BOOL(parallel_updates), TLA_INT(max_repeat), TLA_REAL(repeat_learning_rate),
       TLA_REAL(tabular_learning_rate), TLA_REAL(tabular_epsilon), TLA_REAL(return_min), TLA_REAL(return_max),
       {"algo", {[](TrainConfig& c, const std::string&, const std::string& v) { c.algo = algorithm_from_string(v); },
@@ -271,6 +272,8 @@ void TrainConfig::validate() const {
               std::to_string(actor_groups));
   require(actor_group >= 0 && actor_group < actor_groups,
           "actor_group: expected 0.." + std::to_string(actor_groups - 1) + ", got " + std::to_string(actor_group));
+  require(zero_slow_action_when_fast || !zero_slow_action_in_gate,
+          "zero_slow_action_in_gate: expected false unless zero_slow_action_when_fast is true");
   gate_target_from_string(gate_target);
   require(contact_forces == "real" || contact_forces == "zero",
           "contact_forces: expected real or zero, got '" + contact_forces + "'");
@@ -298,6 +301,7 @@ RewardConfig TrainConfig::reward_config(float max_action) const {
   c.consistency_penalty = penalised ? consistency_penalty : 0.0;
   c.max_action = max_action;
   c.zero_slow_action_when_fast = zero_slow_action_when_fast;
+  c.zero_slow_action_in_gate = zero_slow_action_in_gate;
   return c;
 }
 

@@ -17,7 +17,7 @@ void TransitionBuilder::flush(const Vector& next_state, bool done, BuiltTransiti
   slow.reward = static_cast<float>(window_.reward);
   slow.done = done;
   LearningTransition gate = slow;
-  gate.action = window_.slow_action;  // the gate learns over the slow action it saw
+  if (!config_.zero_slow_action_in_gate) gate.action = window_.slow_action;  // the one the gate saw
   gate.choice = window_.open ? 1 : 0;
   out.slow.push_back(std::move(slow));
   out.gate.push_back(std::move(gate));

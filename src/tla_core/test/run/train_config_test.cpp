@@ -54,6 +54,17 @@ TEST(TrainConfig, BadValuesNameTheKeyAndTheExpectation) {
             std::string::npos);
   EXPECT_NE(error_of([] { resolve_config("", {"decision_budget=0"}); }).find("decision_budget: expected -1"),
             std::string::npos);
+  EXPECT_NE(error_of([] { resolve_config("", {"zero_slow_action_in_gate=true"}); })
+                .find("zero_slow_action_in_gate: expected false unless zero_slow_action_when_fast is true"),
+            std::string::npos);
+}
+
+TEST(TrainConfig, TheGateStreamKeepsTheSlowActionItSawUnlessAsked) {
+  const std::string hopper = std::string(TLA_CONFIG_DIR) + "/Hopper-v2.yaml";
+  const RewardConfig campaign = resolve_config(hopper, {}).reward_config(1.0f);
+  EXPECT_TRUE(campaign.zero_slow_action_when_fast);
+  EXPECT_FALSE(campaign.zero_slow_action_in_gate);
+  EXPECT_TRUE(resolve_config(hopper, {"zero_slow_action_in_gate=true"}).reward_config(1.0f).zero_slow_action_in_gate);
 }
 
 // Every env of the paper resolves with its own config file (the settings the paper used).

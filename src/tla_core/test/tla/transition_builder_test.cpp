@@ -108,4 +108,24 @@ TEST(TransitionBuilder, ZeroSlowActionWhenFastRanForMultiDimensionalTasks) {
   EXPECT_EQ(out.gate[0].action[0], 0.7f);  // the gate keeps the slow action it saw
 }
 
+TEST(TransitionBuilder, ZeroSlowActionInTheGateStreamTooOnlyForWindowsTheFastPolicyRan) {
+  RewardConfig c = config();
+  c.zero_slow_action_when_fast = true;
+  c.zero_slow_action_in_gate = true;
+  TransitionBuilder builder(c);
+  builder.add(record(0, 0, 0.7f, true, 0.1f, 0));
+  builder.add(record(1, 1, 0.7f, true, 0.2f, 0));
+  builder.add(record(2, 2, 0.7f, true, 0.3f, 0));
+  const BuiltTransitions open = builder.add(record(3, 3, 0.4f, false, 0.4f, 0));  // starts a closed window
+  ASSERT_EQ(open.gate.size(), 1u);
+  EXPECT_EQ(open.slow[0].action[0], 0.0f);
+  EXPECT_EQ(open.gate[0].action[0], 0.0f);
+  EXPECT_EQ(open.gate[0].choice, 1);
+  const BuiltTransitions closed = builder.add(record(4, 4, 0.4f, false, 0.4f, 0, true));
+  ASSERT_EQ(closed.gate.size(), 1u);
+  EXPECT_EQ(closed.slow[0].action[0], 0.4f);
+  EXPECT_EQ(closed.gate[0].action[0], 0.4f);
+  EXPECT_EQ(closed.gate[0].choice, 0);
+}
+
 }  // namespace tla

@@ -44,6 +44,7 @@ struct TrainConfig {
   std::vector<int> hidden = {400, 300};
   std::string gate_target = "slow_critic";
   bool zero_slow_action_when_fast = false;
+  bool zero_slow_action_in_gate = false;  // also in the gate's windows; needs the one above
   // false: the asynchronous mode (not deterministic): the learner runs apart from the actors,
   // at most updates_per_step updates per training step; the env steps at control_rate steps
   // per second of env time (0: the env's own, 1/dt), time_scale env seconds per wall second.

@@ -17,8 +17,11 @@ struct RewardConfig {
   double energy_penalty = 0.0;       // p
   double consistency_penalty = 0.0;  // j
   float max_action = 1.0f;
-  // Multi-dimensional tasks: store a zero slow action for windows the fast policy ran.
+  // Multi-dimensional tasks: store a zero slow action for windows the fast policy ran, in the
+  // slow stream (the paper names the slow network's memory) and, with zero_slow_action_in_gate,
+  // in the gate stream too (the authors' code keeps one slow-action variable for both).
   bool zero_slow_action_when_fast = false;
+  bool zero_slow_action_in_gate = false;
 };
 
 struct LearningTransition {

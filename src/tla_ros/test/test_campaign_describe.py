@@ -5,6 +5,7 @@ early (counted from episodes.csv's terminal flag, not read off the mean length),
 from the history, and a clear error for a directory that is not a run's. No ROS master needed."""
 import os
 import shutil
+import subprocess
 import sys
 import tempfile
 import unittest
@@ -52,6 +53,19 @@ class DescribeTest(unittest.TestCase):
         self.assertIn('Hopper-v2 tla seed 1, 300 steps, at step 300', text)
         self.assertIn('last evaluation (step 300): 700.00 ± 5.00, 100.0 steps and 40.0 decisions (30.0 fast steps) '
                       'per episode, 0 of 2 episodes ended early', text)
+
+    def test_a_reader_that_goes_away_ends_it_quietly(self):
+        """`campaign describe RUN | head`: a pipe closed before it writes ends it with 141, no traceback."""
+        script = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'scripts', 'campaign')
+        read_end, write_end = os.pipe()
+        os.close(read_end)  # closed before the first write, so every write fails
+        try:
+            done = subprocess.run([sys.executable, script, 'describe', self.run], stdout=write_end,
+                                  stderr=subprocess.PIPE, text=True, timeout=60)
+        finally:
+            os.close(write_end)
+        self.assertEqual(done.returncode, 141, done.stderr)
+        self.assertEqual(done.stderr, '')
 
     def test_a_finished_run(self):
         self.write('final_evaluation.txt', 'final\n')

@@ -116,6 +116,8 @@ def main(argv):
     for run_dir in args.run_dirs:
         try:
             print('\n'.join(describe(run_dir, args.every, args.passes, args.early_from)))
+        except BrokenPipeError:
+            raise  # the reader went away: not the run's fault (the campaign script ends quietly)
         except (RunDescriptionError, OSError, ValueError, KeyError, yaml.YAMLError) as e:
             print('%s: %s' % (PROG, e), flush=True)
             status = 1

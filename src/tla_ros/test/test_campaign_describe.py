@@ -14,7 +14,7 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..'
 from tla_campaign import describe, run_dir as rd  # noqa: E402
 
 PROGRESS_COLUMNS = 'total_steps,return_mean,return_std,length,decisions,slow_steps,fast_steps'
-EPISODE_COLUMNS = 'episode,evaluation,total_steps,return,length,terminal,truncated'
+EPISODE_COLUMNS = 'episode,evaluation,total_steps,return,length,fast_steps,terminal,truncated'
 # (step, return mean, return std, mean length, episodes that ended early) of each evaluation
 EVALUATIONS = [(0, 10.0, 1.0, 20.0, 2), (100, 500.0, 20.0, 100.0, 0), (200, 450.0, 300.0, 60.0, 1),
                (300, 700.0, 5.0, 100.0, 0)]
@@ -30,10 +30,11 @@ class DescribeTest(unittest.TestCase):
         self.write('progress.csv', '\n'.join(progress) + '\n')
         episodes, number = [EPISODE_COLUMNS], 0
         for step, _, _, _, early in EVALUATIONS:
-            episodes.append('%d,0,%d,1.0,7,1,0' % (number, step))  # a training episode, ended by the env
+            # a training episode ended by the env, 7 steps (2 of them fast) returning step / 10
+            episodes.append('%d,0,%d,%g,7,2,1,0' % (number, step, step / 10))
             for i in range(2):
                 number += 1
-                episodes.append('%d,1,%d,1.0,50,%d,%d' % (number, step, i < early, i >= early))
+                episodes.append('%d,1,%d,1.0,50,0,%d,%d' % (number, step, i < early, i >= early))
         self.write('episodes.csv', '\n'.join(episodes) + '\n')
         history = rd.History(self.run, 'abc123', 'local')
         history.end(0)
@@ -96,6 +97,15 @@ class DescribeTest(unittest.TestCase):
         self.assertIn('curve: 0: 10.00, 200: 450.00\n', text)
         self.assertIn('processes: 1,', text)
         self.assertIn('from step 0: 0.00 h, exit 0, commit abc123', text)
+
+    def test_training_episodes_between_the_curves_steps(self):
+        text = self.text(every=200)
+        self.assertIn("training episodes between the curve's steps:\n"
+                      '  0-200: 2 episodes, 7.0 steps each, 2.14 return a step, fast layer on 28.6 % of steps\n'
+                      '  200-300: 1 episodes, 7.0 steps each, 4.29 return a step, fast layer on 28.6 % of steps\n',
+                      text)
+        self.write('config.yaml', 'env: Hopper-v2\nalgo: td3\nseed: 1\nsteps: 300\neval_episodes: 2\n')
+        self.assertIn('  0-200: 2 episodes, 7.0 steps each, 2.14 return a step\n', self.text(every=200))
 
     def test_a_directory_without_a_run_is_a_clear_error(self):
         os.remove(os.path.join(self.run, 'episodes.csv'))

@@ -1,7 +1,9 @@
 """What one run did, from its directory alone (a run directory, finished or still going, or its
 results): its final evaluation, its learning curve at a few steps, its best evaluation, the first
 step its evaluations pass given returns, how many evaluations had an episode that ended early
-(the env terminated it before its time limit), and the processes that ran it. The figures a
+(the env terminated it before its time limit), its training episodes between the curve's steps
+(their length, return per step and, for TLA, the fast layer's share of the steps), and the
+processes that ran it. The figures a
 reading of the run quotes, counted over every evaluation rather than read off a plot."""
 import csv
 import math
@@ -39,26 +41,43 @@ class Evaluation:
 
 
 def load(run_dir):
-    """(config, [Evaluation] in step order); raises RunDescriptionError naming a missing file."""
+    """(config, [Evaluation] in step order, training episodes in step order); raises
+    RunDescriptionError naming a missing file."""
     paths = {name: os.path.join(run_dir, name) for name in ('config.yaml', 'progress.csv', 'episodes.csv')}
     for name, path in paths.items():
         if not os.path.exists(path):
             raise RunDescriptionError('%s: no %s (expected a run directory or its results)' % (run_dir, name))
     with open(paths['config.yaml']) as f:
         config = yaml.safe_load(f) or {}
-    by_step = {}
+    by_step, training = {}, []
     for episode in read_csv(paths['episodes.csv']):
         if episode['evaluation'] == '1':
             by_step.setdefault(int(episode['total_steps']), []).append(episode)
+        else:
+            training.append(episode)
     evaluations = []
     for row in read_csv(paths['progress.csv']):  # one row per evaluation, one evaluation per step
         evaluations.append(Evaluation(row, by_step.get(int(row['total_steps']), [])))
-    return config, evaluations
+    return config, evaluations, training
+
+
+def training_line(start, end, episodes, gated):
+    """The training episodes that ended in (start, end]: how long, how much a step and, for a gated
+    algorithm, how often its fast layer acted."""
+    span = '  %d-%d: ' % (start, end)
+    if not episodes:
+        return span + 'no episode ended'
+    steps = sum(int(e['length']) for e in episodes)
+    line = span + '%d episodes, %.1f steps each, %.2f return a step' % (
+        len(episodes), steps / len(episodes), sum(float(e['return']) for e in episodes) / max(1, steps))
+    if gated:
+        line += ', fast layer on %.1f %% of steps' % (100.0 * sum(int(e['fast_steps']) for e in episodes) / max(1, steps))
+    return line
 
 
 def describe(run_dir, every=None, passes=(), early_from=0):
     """The description's lines."""
-    config, evaluations = load(run_dir)
+    config, evaluations, training = load(run_dir)
     if not evaluations:
         raise RunDescriptionError('%s: progress.csv has no evaluation yet' % run_dir)
     steps = int(config.get('steps', evaluations[-1].step))
@@ -86,6 +105,11 @@ def describe(run_dir, every=None, passes=(), early_from=0):
         early_from, len(early), len(later),
         (' (%.1f-%.1f steps per episode, std up to %.2f)' % (min(e.length for e in early), max(e.length for e in early),
                                                            max(e.return_std for e in early))) if early else ''))
+    lines.append('training episodes between the curve\'s steps:')
+    bounds = [e.step for e in curve] + ([last.step] if curve[-1].step != last.step else [])
+    for start, end in zip(bounds, bounds[1:]):
+        lines.append(training_line(start, end, [e for e in training if start < int(e['total_steps']) <= end],
+                                   config.get('algo') == 'tla'))
     history = rd.read_history(run_dir)
     seconds = sum(float(h['seconds']) for h in history)
     lines.append('processes: %d, %.2f h in all' % (len(history), seconds / 3600.0))

@@ -3,8 +3,8 @@ results): its final evaluation, its learning curve at a few steps, its best eval
 step its evaluations pass given returns, how many evaluations had an episode that ended early
 (the env terminated it before its time limit), its training episodes between the curve's steps
 (their length, return per step and, for TLA, the fast layer's share of the steps), and the
-processes that ran it. The figures a
-reading of the run quotes, counted over every evaluation rather than read off a plot."""
+processes that ran it. The figures a reading of the run quotes, counted over every evaluation and
+episode rather than read off a plot."""
 import csv
 import math
 import os
@@ -71,7 +71,8 @@ def training_line(start, end, episodes, gated):
     line = span + '%d episodes, %.1f steps each, %.2f return a step' % (
         len(episodes), steps / len(episodes), sum(float(e['return']) for e in episodes) / max(1, steps))
     if gated:
-        line += ', fast layer on %.1f %% of steps' % (100.0 * sum(int(e['fast_steps']) for e in episodes) / max(1, steps))
+        fast = sum(int(e['fast_steps']) for e in episodes)
+        line += ', fast layer on %.1f %% of steps' % (100.0 * fast / max(1, steps))
     return line
 
 

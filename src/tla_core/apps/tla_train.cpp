@@ -1,6 +1,7 @@
 // tla_train: trains (or evaluates) one run in a single process with the components of the
 // node graph. Example: tla_train --env Pendulum-v1 --algo tla --seed 0 --run-dir runs/pendulum
 // Evaluation of a finished run: tla_train --eval-only runs/pendulum [--episodes 100]
+// Each layer of a TLA run alone: tla_train --eval-only runs/pendulum --set eval_gate=open (or closed)
 // A run that was stopped goes on from its newest checkpoint: tla_train --resume runs/pendulum
 // Asynchronous mode: tla_train --env Pendulum-v1 --async --time-scale 10
 #include <CLI/CLI.hpp>
@@ -19,14 +20,19 @@ namespace {
 
 // Evaluates a finished run's final weights with its own config: 0 training steps, one
 // evaluation of `episodes` deterministic episodes on the run's evaluation env; the AUC column is
-// the training curve's.
+// the training curve's. A gate held open or closed (--set eval_gate=) writes a file of its own,
+// so the learned gate's evaluation.txt stays.
 int evaluate_run(const std::string& dir, int episodes, std::vector<std::string> overrides) {
   if (episodes > 0) overrides.push_back("eval_episodes=" + std::to_string(episodes));
   const tla::TrainConfig config = tla::resolve_config(dir + "/config.yaml", overrides);
   const tla::TrainResult result = tla::evaluate_saved_weights(dir, overrides);
   const tla::EvaluationResult& eval = result.evaluations.back();
+  const bool learned_gate = config.eval_gate == "learned";
   const std::string table = tla::write_weights_evaluation(
-      dir, eval, config.env + " " + tla::to_string(config.algo) + " seed " + std::to_string(config.seed));
+      dir, eval,
+      config.env + " " + tla::to_string(config.algo) + " seed " + std::to_string(config.seed) +
+          (learned_gate ? "" : ", gate " + config.eval_gate),
+      learned_gate ? "evaluation.txt" : "evaluation_gate_" + config.eval_gate + ".txt");
   std::cout << table;
   const double env_steps = eval.length * eval.episodes;
   std::printf("%.0f env steps in %.3f s (%.1f env steps/s)\n", env_steps, result.wall_seconds,
@@ -71,7 +77,8 @@ int main(int argc, char** argv) {
   app.add_option("--set", overrides, "override a config key: --set batch_size=128 (repeatable)");
   app.add_option("--run-dir", run_dir, "where to write config, progress.csv and weights (default: runs/<env>-<algo>-seed<seed>)");
   CLI::Option* eval_only_option = app.add_option(
-      "--eval-only", eval_only, "evaluate the final weights of this run directory (its config; writes evaluation.txt there)");
+      "--eval-only", eval_only, "evaluate the final weights of this run directory (its config; writes evaluation.txt there; with --set "
+      "eval_gate=open or closed, TLA's fast or slow layer alone, evaluation_gate_<open|closed>.txt)");
   app.add_option("--resume", resume_dir,
                  "go on with the run in this directory (its config.yaml) from its newest whole checkpoint; a run "
                  "with none starts from the beginning")

@@ -33,4 +33,16 @@ GateChoice GatePolicy::choose(const Mlp& gate_q, const Observation& obs, const V
   return choice;
 }
 
+FixedEvaluationGate::FixedEvaluationGate(std::unique_ptr<GateChooser> learned, bool open)
+    : learned_(std::move(learned)), open_(open) {}
+
+GateChoice FixedEvaluationGate::choose(const Mlp& gate_q, const Observation& obs, const Vector& held_action) {
+  GateChoice choice = learned_->choose(gate_q, obs, held_action);
+  if (obs.mode != ActMode::kEval) return choice;
+  choice.choice = open_ ? 1 : 0;
+  choice.open = open_;
+  choice.explored = false;
+  return choice;
+}
+
 }  // namespace tla

@@ -43,8 +43,14 @@ std::unique_ptr<Policy> make_policy(const TrainConfig& config, const char* strea
 std::unique_ptr<GateChooser> make_gate(const TrainConfig& config) {
   const EpisodeRng rng(config.seed, streams::kSwitch);
   const auto epsilon = static_cast<float>(config.gate_epsilon);
-  if (tabular(config)) return std::make_unique<TabularGatePolicy>(run_env(config), epsilon, rng);
-  return std::make_unique<GatePolicy>(epsilon, rng, config.gate_choices());
+  std::unique_ptr<GateChooser> learned;
+  if (tabular(config)) {
+    learned = std::make_unique<TabularGatePolicy>(run_env(config), epsilon, rng);
+  } else {
+    learned = std::make_unique<GatePolicy>(epsilon, rng, config.gate_choices());
+  }
+  if (config.eval_gate == "learned") return learned;
+  return std::make_unique<FixedEvaluationGate>(std::move(learned), config.eval_gate == "open");
 }
 
 namespace {

@@ -20,10 +20,11 @@ void load_weights(Learner& learner, const std::string& dir) {
   learner.load(load_network(dir + "/slow.bin"), load_network(dir + "/fast.bin"), load_network(dir + "/gate.bin"));
 }
 
-std::string write_weights_evaluation(const std::string& run_dir, EvaluationResult eval, const std::string& label) {
+std::string write_weights_evaluation(const std::string& run_dir, EvaluationResult eval, const std::string& label,
+                                     const std::string& file_name) {
   eval.auc = run_auc(run_dir);
   const std::string table = format_table({label}, {eval});
-  RunDirectory(run_dir).write_text("evaluation.txt", table);
+  RunDirectory(run_dir).write_text(file_name, table);
   return table;
 }
 

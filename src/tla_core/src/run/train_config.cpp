@@ -108,7 +108,7 @@ const std::map<std::string, Field>& fields() {
       TLA_COUNT(eval_frequency), TLA_INT(eval_episodes), TLA_INT(checkpoint_every), TLA_INT(slow_period), TLA_REAL(energy_penalty),
       TLA_REAL(consistency_penalty), TLA_REAL(exploration_noise), TLA_REAL(gate_epsilon), TLA_INT(batch_size),
       TLA_COUNT(replay_capacity), TLA_REAL(discount), TLA_REAL(polyak), TLA_REAL(policy_noise),
-      TLA_REAL(noise_clip), TLA_INT(policy_frequency), TLA_REAL(learning_rate), TLA_TEXT(gate_target), TLA_TEXT(contact_forces),
+      TLA_REAL(noise_clip), TLA_INT(policy_frequency), TLA_REAL(learning_rate), TLA_TEXT(gate_target), TLA_TEXT(contact_forces), TLA_TEXT(eval_gate),
       TLA_BOOL(zero_slow_action_when_fast),
       TLA_BOOL(zero_slow_action_in_gate), TLA_BOOL(sync), TLA_REAL(updates_per_step), TLA_REAL(control_rate), TLA_REAL(time_scale), TLA_INT(actor_groups), TLA_INT(actor_group),
       TLA_INT(decision_budget), TLA_REAL(budget_penalty), TLA_BOOL(parallel_updates), TLA_INT(max_repeat), TLA_REAL(repeat_learning_rate),
@@ -277,6 +277,10 @@ void TrainConfig::validate() const {
   gate_target_from_string(gate_target);
   require(contact_forces == "real" || contact_forces == "zero",
           "contact_forces: expected real or zero, got '" + contact_forces + "'");
+  require(eval_gate == "learned" || eval_gate == "open" || eval_gate == "closed",
+          "eval_gate: expected learned, open or closed, got '" + eval_gate + "'");
+  require(eval_gate == "learned" || algo == Algorithm::kTla || algo == Algorithm::kTlaTabular,
+          "eval_gate: expected learned for algo " + to_string(algo) + " (open and closed are TLA's gate)");
 }
 
 double TrainConfig::steps_per_second(double env_dt) const { return control_rate > 0 ? control_rate : 1.0 / env_dt; }

@@ -79,4 +79,42 @@ TEST(GatePolicy, EpsilonDecidesHowOftenTrainingExploresAndTheStreamIsTheEpisodes
 }
 
 }  // namespace
+
+TEST(FixedEvaluationGate, EvaluationHoldsItsChoiceAndTrainingKeepsTheLearnedOne) {
+  // One linear layer whose "open" output is the state's first entry: the learned gate opens on
+  // the states with a positive one and keeps the slow action on the others.
+  Mlp gate({3 + 1, 2}, OutputActivation::kLinear);
+  gate.weight(0).setZero();
+  gate.bias(0).setZero();
+  gate.weight(0)(1, 0) = 1.0f;
+  for (const bool open : {true, false}) {
+    SCOPED_TRACE(open);
+    FixedEvaluationGate fixed(std::make_unique<GatePolicy>(0.3f, EpisodeRng(4, "switch")), open);
+    GatePolicy learned(0.3f, EpisodeRng(4, "switch"));
+    int learned_open = 0;
+    for (std::uint64_t episode = 0; episode < 40; ++episode) {
+      const Vector state = Vector::Constant(3, 0.05f * (static_cast<float>(episode) - 19.5f));
+      const Vector held = Vector::Constant(1, 0.2f);
+      for (const ActMode mode : {ActMode::kWarmup, ActMode::kExplore, ActMode::kEval}) {
+        const GateChoice want = learned.choose(gate, observation(episode, mode, state), held);
+        const GateChoice got = fixed.choose(gate, observation(episode, mode, state), held);
+        EXPECT_EQ(got.q_values, want.q_values);
+        if (mode == ActMode::kEval) {
+          learned_open += want.open;
+          EXPECT_EQ(got.open, open);
+          EXPECT_EQ(got.choice, open ? 1 : 0);
+          EXPECT_FALSE(got.explored);
+        } else {
+          EXPECT_EQ(got.choice, want.choice);
+          EXPECT_EQ(got.open, want.open);
+          EXPECT_EQ(got.explored, want.explored);
+        }
+      }
+    }
+    // The learned gate opened on the 20 states with a positive first entry, so the held choice
+    // overrode it both ways.
+    EXPECT_EQ(learned_open, 20);
+  }
+}
+
 }  // namespace tla

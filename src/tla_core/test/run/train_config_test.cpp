@@ -57,6 +57,15 @@ TEST(TrainConfig, BadValuesNameTheKeyAndTheExpectation) {
   EXPECT_NE(error_of([] { resolve_config("", {"zero_slow_action_in_gate=true"}); })
                 .find("zero_slow_action_in_gate: expected false unless zero_slow_action_when_fast is true"),
             std::string::npos);
+  EXPECT_NE(error_of([] { resolve_config("", {"eval_gate=half"}); })
+                .find("eval_gate: expected learned, open or closed, got 'half'"),
+            std::string::npos);
+  EXPECT_NE(error_of([] { resolve_config("", {"algo=td3", "eval_gate=open"}); })
+                .find("eval_gate: expected learned for algo td3"),
+            std::string::npos);
+  EXPECT_NE(error_of([] { resolve_config("", {"algo=temporl", "eval_gate=closed"}); })
+                .find("eval_gate: expected learned for algo temporl"),
+            std::string::npos);
 }
 
 TEST(TrainConfig, TheGateStreamKeepsTheSlowActionItSawUnlessAsked) {

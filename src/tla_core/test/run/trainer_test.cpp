@@ -166,6 +166,42 @@ TEST(Trainer, SavedWeightsReproduceTheFinalEvaluation) {
 
 
 
+// eval_gate holds TLA's gate open or closed in the evaluation of saved weights, and leaves
+// training as it was: the fast layer acts at every step, or the slow action holds every window.
+TEST(Trainer, AnEvaluationGateHeldOpenOrClosedRunsOneLayerAlone) {
+  const std::string dir = ::testing::TempDir() + "/tla_trainer_eval_gate";
+  const std::vector<std::string> keys{"steps=400", "start_steps=100", "eval_frequency=200", "eval_episodes=2",
+                                      "hidden=[16,16]", "batch_size=16"};
+  const TrainResult trained = Trainer(resolve_config("", keys), dir).run([](const std::string&) {});
+  std::vector<std::string> open_keys = keys;
+  open_keys.push_back("eval_gate=open");
+  Trainer open_trainer(resolve_config("", open_keys), "");
+  const TrainResult trained_open = open_trainer.run([](const std::string&) {});
+  std::size_t training_episodes = 0;
+  for (std::size_t i = 0; i < trained.episodes.size(); ++i) {
+    if (trained.episodes[i].evaluation) continue;
+    ++training_episodes;
+    EXPECT_EQ(trained_open.episodes[i].episode_return, trained.episodes[i].episode_return) << i;
+  }
+  EXPECT_GT(training_episodes, 0u);
+  Trainer learned_trainer(resolve_config("", keys), "");
+  learned_trainer.run([](const std::string&) {});
+  EXPECT_EQ(open_trainer.learner().gate_network().parameters(), learned_trainer.learner().gate_network().parameters());
+
+  const int slow_period = resolve_config("", keys).slow_period;
+  for (const EpisodeSummary& episode : evaluate_saved_weights(dir, {"eval_gate=open"}).episodes) {
+    EXPECT_EQ(episode.fast_steps, episode.length);
+    EXPECT_EQ(episode.decisions, episode.length);
+  }
+  for (const EpisodeSummary& episode : evaluate_saved_weights(dir, {"eval_gate=closed"}).episodes) {
+    EXPECT_EQ(episode.fast_steps, 0);
+    EXPECT_EQ(episode.decisions, (episode.length + slow_period - 1) / slow_period);
+  }
+  // The learned gate's evaluation is the run's own.
+  const TrainResult learned = evaluate_saved_weights(dir, {"eval_gate=learned"});
+  EXPECT_EQ(learned.evaluations.back().return_mean, trained.evaluations.back().return_mean);
+}
+
 // A run written into the directory of an earlier run replaces its curve instead of appending
 // to it (a spliced progress.csv had two evaluations at step 0).
 TEST(Trainer, ARerunReplacesTheProgressOfTheEarlierRun) {

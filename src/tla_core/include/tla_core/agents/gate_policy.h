@@ -3,6 +3,8 @@
 // Q-network it chooses with; agents/tabular_policy.h has the gridworlds' table-driven gate.
 #pragma once
 
+#include <memory>
+
 #include "tla_core/common/observation.h"
 #include "tla_core/common/rng.h"
 #include "tla_core/nn/mlp.h"
@@ -34,6 +36,20 @@ class GatePolicy final : public GateChooser {
   float epsilon_;
   EpisodeRng rng_;
   int choices_;
+};
+
+// A TLA gate whose evaluation episodes hold one choice: open (the fast layer alone) or closed
+// (the slow layer alone), to read each layer's part in a trained controller. Training windows
+// are the wrapped chooser's; so are the Q-values of every window, which say what the learned
+// gate would have chosen.
+class FixedEvaluationGate final : public GateChooser {
+ public:
+  FixedEvaluationGate(std::unique_ptr<GateChooser> learned, bool open);
+  GateChoice choose(const Mlp& gate_q, const Observation& obs, const Vector& held_action) override;
+
+ private:
+  std::unique_ptr<GateChooser> learned_;
+  bool open_;
 };
 
 }  // namespace tla

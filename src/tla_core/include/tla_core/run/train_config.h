@@ -45,6 +45,10 @@ struct TrainConfig {
   std::string gate_target = "slow_critic";
   bool zero_slow_action_when_fast = false;
   bool zero_slow_action_in_gate = false;  // also in the gate's windows; needs the one above
+  // The gate of the evaluation episodes (TLA): "learned" (its Q-network), "open" (the fast layer
+  // acts at every step) or "closed" (the slow action is held for every window), to read what each
+  // layer does alone. Training is the same whichever is set.
+  std::string eval_gate = "learned";
   // false: the asynchronous mode (not deterministic): the learner runs apart from the actors,
   // at most updates_per_step updates per training step; the env steps at control_rate steps
   // per second of env time (0: the env's own, 1/dt), time_scale env seconds per wall second.

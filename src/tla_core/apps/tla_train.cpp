@@ -2,6 +2,7 @@
 // node graph. Example: tla_train --env Pendulum-v1 --algo tla --seed 0 --run-dir runs/pendulum
 // Evaluation of a finished run: tla_train --eval-only runs/pendulum [--episodes 100]
 // Each layer of a TLA run alone: tla_train --eval-only runs/pendulum --set eval_gate=open (or closed)
+// A checkpoint: tla_train --eval-only runs/pendulum --weights runs/pendulum/checkpoints/step_10000
 // A run that was stopped goes on from its newest checkpoint: tla_train --resume runs/pendulum
 // Asynchronous mode: tla_train --env Pendulum-v1 --async --time-scale 10
 #include <CLI/CLI.hpp>
@@ -18,21 +19,23 @@
 
 namespace {
 
-// Evaluates a finished run's final weights with its own config: 0 training steps, one
-// evaluation of `episodes` deterministic episodes on the run's evaluation env; the AUC column is
-// the training curve's. A gate held open or closed (--set eval_gate=) writes a file of its own,
-// so the learned gate's evaluation.txt stays.
-int evaluate_run(const std::string& dir, int episodes, std::vector<std::string> overrides) {
+// Evaluates a finished run's final weights (or those of `weights`, a checkpoint's) with its own
+// config: 0 training steps, one evaluation of `episodes` deterministic episodes on the run's
+// evaluation env; the AUC column is the training curve's. The table goes beside the weights
+// evaluated, and a gate held open or closed (--set eval_gate=) writes a file of its own, so no
+// evaluation replaces another's.
+int evaluate_run(const std::string& dir, const std::string& weights, int episodes, std::vector<std::string> overrides) {
   if (episodes > 0) overrides.push_back("eval_episodes=" + std::to_string(episodes));
   const tla::TrainConfig config = tla::resolve_config(dir + "/config.yaml", overrides);
-  const tla::TrainResult result = tla::evaluate_saved_weights(dir, overrides);
+  const tla::TrainResult result = tla::evaluate_saved_weights(dir, overrides, weights);
   const tla::EvaluationResult& eval = result.evaluations.back();
   const bool learned_gate = config.eval_gate == "learned";
-  const std::string table = tla::write_weights_evaluation(
-      dir, eval,
-      config.env + " " + tla::to_string(config.algo) + " seed " + std::to_string(config.seed) +
-          (learned_gate ? "" : ", gate " + config.eval_gate),
-      learned_gate ? "evaluation.txt" : "evaluation_gate_" + config.eval_gate + ".txt");
+  const std::string label = config.env + " " + tla::to_string(config.algo) + " seed " + std::to_string(config.seed) +
+                            (weights.empty() ? "" : ", " + std::filesystem::path(weights).filename().string()) +
+                            (learned_gate ? "" : ", gate " + config.eval_gate);
+  const std::string file = learned_gate ? "evaluation.txt" : "evaluation_gate_" + config.eval_gate + ".txt";
+  const std::string table =
+      tla::write_weights_evaluation(dir, eval, label, (weights.empty() ? dir : weights) + "/" + file);
   std::cout << table;
   const double env_steps = eval.length * eval.episodes;
   std::printf("%.0f env steps in %.3f s (%.1f env steps/s)\n", env_steps, result.wall_seconds,
@@ -63,6 +66,7 @@ int main(int argc, char** argv) {
   std::uint64_t steps = 0;
   std::vector<std::string> overrides;
   std::string eval_only;
+  std::string weights;
   std::string resume_dir;
   std::string crash_at;
   int episodes = 0;
@@ -85,6 +89,10 @@ int main(int argc, char** argv) {
       ->excludes("--env", "--algo", "--seed", "--steps", "--config", "--set", "--run-dir", "--eval-only");
   app.add_option("--crash-at", crash_at, "fault injection for tests: checkpoint:<step>:replay|state ends the process "
                                          "with SIGKILL inside that checkpoint's write");
+  app.add_option("--weights", weights,
+                 "with --eval-only: evaluate these weights ({slow,fast,gate}.bin, e.g. <run dir>/checkpoints/step_N) "
+                 "instead of the run's final ones; the table is written beside them")
+      ->needs(eval_only_option);
   app.add_option("--episodes", episodes, "with --eval-only: evaluation episodes (default: the run's eval_episodes)")
       ->check(CLI::PositiveNumber);
   app.add_flag("--async", async_mode,
@@ -105,7 +113,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   try {
-    if (!eval_only.empty()) return evaluate_run(eval_only, episodes, overrides);
+    if (!eval_only.empty()) return evaluate_run(eval_only, weights, episodes, overrides);
     const auto log = [](const std::string& line) { std::cout << line << std::endl; };
     if (!resume_dir.empty()) {
       const tla::TrainConfig config = tla::resolve_config(resume_dir + "/config.yaml", {});

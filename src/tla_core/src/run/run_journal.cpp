@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdio>
 
+#include "tla_core/common/durable_file.h"
 #include "tla_core/common/error.h"
 #include "tla_core/nn/network_file.h"
 
@@ -21,10 +22,10 @@ void load_weights(Learner& learner, const std::string& dir) {
 }
 
 std::string write_weights_evaluation(const std::string& run_dir, EvaluationResult eval, const std::string& label,
-                                     const std::string& file_name) {
+                                     const std::string& path) {
   eval.auc = run_auc(run_dir);
   const std::string table = format_table({label}, {eval});
-  RunDirectory(run_dir).write_text(file_name, table);
+  write_file_durably(path.empty() ? run_dir + "/evaluation.txt" : path, table);
   return table;
 }
 

@@ -211,10 +211,11 @@ TrainConfig evaluation_only(TrainConfig config) {
 
 }  // namespace
 
-TrainResult evaluate_saved_weights(const std::string& run_dir, const std::vector<std::string>& overrides) {
+TrainResult evaluate_saved_weights(const std::string& run_dir, const std::vector<std::string>& overrides,
+                                   const std::string& weights_dir) {
   reject_evaluation_only_keys(overrides);
   Trainer trainer(evaluation_only(resolve_config(run_dir + "/config.yaml", overrides)), "");
-  trainer.load_weights(run_dir + "/weights");
+  trainer.load_weights(weights_dir.empty() ? run_dir + "/weights" : weights_dir);
   return trainer.run([](const std::string&) {});
 }
 

@@ -245,5 +245,31 @@ TEST(TlaTrainEvalOnly, FlagsTheRunDirectoryDecidesAreRefused) {
   }
 }
 
+// --weights evaluates a checkpoint and writes the table beside it; a gate held open or closed
+// writes a file of its own. None of them replaces the evaluation of the run's final weights.
+TEST(TlaTrainEvalOnly, EachEvaluationGoesToAFileOfItsOwn) {
+  const std::string dir = run_dir("eval_files");
+  fs::remove_all(dir);
+  fs::copy(reference(kTla), dir, fs::copy_options::recursive);
+  const std::string checkpoint = dir + "/checkpoints/step_" + std::to_string(kTlaSecondCheckpoint);
+  run_to_end({"--eval-only", dir});
+  const std::string final_table = read_file(dir + "/evaluation.txt");
+  run_to_end({"--eval-only", dir, "--weights", checkpoint});
+  run_to_end({"--eval-only", dir, "--weights", checkpoint, "--set", "eval_gate=open"});
+  run_to_end({"--eval-only", dir, "--set", "eval_gate=closed"});
+  EXPECT_EQ(read_file(dir + "/evaluation.txt"), final_table);
+  const std::string label = "Pendulum-v1 tla seed 1, step_" + std::to_string(kTlaSecondCheckpoint);
+  EXPECT_NE(read_file(checkpoint + "/evaluation.txt").find(label), std::string::npos);
+  EXPECT_NE(read_file(checkpoint + "/evaluation_gate_open.txt").find(label + ", gate open"), std::string::npos);
+  EXPECT_NE(read_file(dir + "/evaluation_gate_closed.txt").find("Pendulum-v1 tla seed 1, gate closed"),
+            std::string::npos);
+  // --weights belongs to --eval-only.
+  TrainProcess training({"--env", "Pendulum-v1", "--weights", checkpoint});
+  const int status = training.wait();
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), static_cast<int>(CLI::ExitCodes::RequiresError));
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace tla

@@ -202,6 +202,24 @@ TEST(Trainer, AnEvaluationGateHeldOpenOrClosedRunsOneLayerAlone) {
   EXPECT_EQ(learned.evaluations.back().return_mean, trained.evaluations.back().return_mean);
 }
 
+// A checkpoint's weights (evaluate_saved_weights' weights_dir) are the ones its step's evaluation
+// ran with: evaluated again, they give that evaluation, not the final one.
+TEST(Trainer, ACheckpointsWeightsReproduceItsStepsEvaluation) {
+  const std::string dir = ::testing::TempDir() + "/tla_trainer_eval_checkpoint";
+  std::filesystem::remove_all(dir);
+  const TrainConfig config = resolve_config("", {"steps=600", "start_steps=100", "eval_frequency=200", "eval_episodes=2",
+                                                 "hidden=[16,16]", "batch_size=16"});
+  const TrainResult trained = Trainer(config, dir).run([](const std::string&) {});
+  ASSERT_EQ(trained.evaluations.size(), 4u);  // at 0, 200, 400 and 600 steps
+  const EvaluationResult& at_400 = trained.evaluations[2];
+  ASSERT_EQ(at_400.total_steps, 400u);
+  ASSERT_NE(at_400.return_mean, trained.evaluations.back().return_mean);
+  const EvaluationResult again = evaluate_saved_weights(dir, {}, dir + "/checkpoints/step_400").evaluations.back();
+  EXPECT_EQ(again.return_mean, at_400.return_mean);
+  EXPECT_EQ(again.decisions, at_400.decisions);
+  EXPECT_THROW(evaluate_saved_weights(dir, {}, dir + "/checkpoints/step_401"), InvalidInput);
+}
+
 // A run written into the directory of an earlier run replaces its curve instead of appending
 // to it (a spliced progress.csv had two evaluations at step 0).
 TEST(Trainer, ARerunReplacesTheProgressOfTheEarlierRun) {

@@ -70,10 +70,10 @@ class RunJournal {
 // Saved weights (<dir>/{slow,fast,gate}.bin) for the policies to act with. Throws InvalidInput
 // naming a file that cannot be read or a shape that does not fit the learner.
 void load_weights(Learner& learner, const std::string& dir);
-// The evaluation of a run's saved weights, written to <run_dir>/<file_name> as a table with
-// the training curve's AUC (the run's progress.csv); returns the table.
+// The evaluation of a run's saved weights, written as a table with the training curve's AUC (the
+// run's progress.csv) to `path` (default <run_dir>/evaluation.txt); returns the table.
 std::string write_weights_evaluation(const std::string& run_dir, EvaluationResult eval, const std::string& label,
-                                     const std::string& file_name = "evaluation.txt");
+                                     const std::string& path = "");
 
 // "evaluation at N steps: return R (std S), decisions D, fast steps F"
 std::string evaluation_line(const EvaluationResult& eval);

@@ -94,11 +94,13 @@ class Trainer {
   std::shared_ptr<const LearnerSnapshot> networks_;     // the copies the current step acts with
 };
 
-// One evaluation of a run directory's saved weights (run_dir/weights) with its config
-// (run_dir/config.yaml and `overrides`), in this process: `tla_train --eval-only`. An override of
-// a key the evaluation sets itself (steps, replay_capacity, sync, actor_groups, actor_group,
-// parallel_updates) throws InvalidInput.
-TrainResult evaluate_saved_weights(const std::string& run_dir, const std::vector<std::string>& overrides);
+// One evaluation of a run directory's saved weights (weights_dir, default run_dir/weights; or a
+// checkpoint's, run_dir/checkpoints/step_<N>) with its config (run_dir/config.yaml and
+// `overrides`), in this process: `tla_train --eval-only`. An override of a key the evaluation sets
+// itself (steps, replay_capacity, sync, actor_groups, actor_group, parallel_updates) throws
+// InvalidInput.
+TrainResult evaluate_saved_weights(const std::string& run_dir, const std::vector<std::string>& overrides,
+                                   const std::string& weights_dir = "");
 
 // One evaluation of these networks on the config's evaluation env, in this process, as
 // `tla_train --eval-only` runs it (no training steps, no clock): its episodes, numbered as that

@@ -78,8 +78,6 @@ TEST(GatePolicy, EpsilonDecidesHowOftenTrainingExploresAndTheStreamIsTheEpisodes
   }
 }
 
-}  // namespace
-
 TEST(FixedEvaluationGate, EvaluationHoldsItsChoiceAndTrainingKeepsTheLearnedOne) {
   // One linear layer whose "open" output is the state's first entry: the learned gate opens on
   // the states with a positive one and keeps the slow action on the others.
@@ -117,4 +115,5 @@ TEST(FixedEvaluationGate, EvaluationHoldsItsChoiceAndTrainingKeepsTheLearnedOne)
   }
 }
 
+}  // namespace
 }  // namespace tla

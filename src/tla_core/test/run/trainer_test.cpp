@@ -172,7 +172,8 @@ TEST(Trainer, AnEvaluationGateHeldOpenOrClosedRunsOneLayerAlone) {
   const std::string dir = ::testing::TempDir() + "/tla_trainer_eval_gate";
   const std::vector<std::string> keys{"steps=400", "start_steps=100", "eval_frequency=200", "eval_episodes=2",
                                       "hidden=[16,16]", "batch_size=16"};
-  const TrainResult trained = Trainer(resolve_config("", keys), dir).run([](const std::string&) {});
+  Trainer trainer(resolve_config("", keys), dir);
+  const TrainResult trained = trainer.run([](const std::string&) {});
   std::vector<std::string> open_keys = keys;
   open_keys.push_back("eval_gate=open");
   Trainer open_trainer(resolve_config("", open_keys), "");
@@ -184,9 +185,7 @@ TEST(Trainer, AnEvaluationGateHeldOpenOrClosedRunsOneLayerAlone) {
     EXPECT_EQ(trained_open.episodes[i].episode_return, trained.episodes[i].episode_return) << i;
   }
   EXPECT_GT(training_episodes, 0u);
-  Trainer learned_trainer(resolve_config("", keys), "");
-  learned_trainer.run([](const std::string&) {});
-  EXPECT_EQ(open_trainer.learner().gate_network().parameters(), learned_trainer.learner().gate_network().parameters());
+  EXPECT_EQ(open_trainer.learner().gate_network().parameters(), trainer.learner().gate_network().parameters());
 
   const int slow_period = resolve_config("", keys).slow_period;
   for (const EpisodeSummary& episode : evaluate_saved_weights(dir, {"eval_gate=open"}).episodes) {

@@ -33,9 +33,8 @@ int evaluate_run(const std::string& dir, const std::string& weights, int episode
   const std::string label = config.env + " " + tla::to_string(config.algo) + " seed " + std::to_string(config.seed) +
                             (weights.empty() ? "" : ", " + std::filesystem::path(weights).filename().string()) +
                             (learned_gate ? "" : ", gate " + config.eval_gate);
-  const std::string file = learned_gate ? "evaluation.txt" : "evaluation_gate_" + config.eval_gate + ".txt";
-  const std::string table =
-      tla::write_weights_evaluation(dir, eval, label, (weights.empty() ? dir : weights) + "/" + file);
+  const std::string table = tla::write_weights_evaluation(
+      dir, eval, label, (weights.empty() ? dir : weights) + "/" + tla::weights_evaluation_file(config));
   std::cout << table;
   const double env_steps = eval.length * eval.episodes;
   std::printf("%.0f env steps in %.3f s (%.1f env steps/s)\n", env_steps, result.wall_seconds,

@@ -29,6 +29,10 @@ std::string write_weights_evaluation(const std::string& run_dir, EvaluationResul
   return table;
 }
 
+std::string weights_evaluation_file(const TrainConfig& config) {
+  return config.eval_gate == "learned" ? "evaluation.txt" : "evaluation_gate_" + config.eval_gate + ".txt";
+}
+
 RunJournal::RunJournal(const TrainConfig& config, const std::string& run_dir)
     : config_yaml_(config.to_yaml()),
       label_(config.env + " seed " + std::to_string(config.seed)),

@@ -74,6 +74,10 @@ void load_weights(Learner& learner, const std::string& dir);
 // run's progress.csv) to `path` (default <run_dir>/evaluation.txt); returns the table.
 std::string write_weights_evaluation(const std::string& run_dir, EvaluationResult eval, const std::string& label,
                                      const std::string& path = "");
+// The file name an evaluation of saved weights is written under: evaluation.txt with the learned
+// gate, evaluation_gate_open.txt or evaluation_gate_closed.txt with one held by eval_gate, so that
+// reading a layer alone never replaces the controller's own table.
+std::string weights_evaluation_file(const TrainConfig& config);
 
 // "evaluation at N steps: return R (std S), decisions D, fast steps F"
 std::string evaluation_line(const EvaluationResult& eval);

@@ -29,10 +29,9 @@ int evaluate_run(const std::string& dir, const std::string& weights, int episode
   const tla::TrainConfig config = tla::resolve_config(dir + "/config.yaml", overrides);
   const tla::TrainResult result = tla::evaluate_saved_weights(dir, overrides, weights);
   const tla::EvaluationResult& eval = result.evaluations.back();
-  const bool learned_gate = config.eval_gate == "learned";
   const std::string label = config.env + " " + tla::to_string(config.algo) + " seed " + std::to_string(config.seed) +
                             (weights.empty() ? "" : ", " + std::filesystem::path(weights).filename().string()) +
-                            (learned_gate ? "" : ", gate " + config.eval_gate);
+                            tla::held_gate_label(config);
   const std::string table = tla::write_weights_evaluation(
       dir, eval, label, (weights.empty() ? dir : weights) + "/" + tla::weights_evaluation_file(config));
   std::cout << table;

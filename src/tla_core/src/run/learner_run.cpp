@@ -117,10 +117,9 @@ Input LearnerRun::add_episode(const EpisodeSummary& episode) {
   if (!evaluated) return Input::kUsed;
   events_.info(*evaluated);
   if (!learning()) {
-    const bool learned_gate = config_.eval_gate == "learned";
     const std::string table = write_weights_evaluation(
         options_.run_dir, journal_.recorder().last_evaluation(),
-        "evaluation of " + options_.weights_dir + (learned_gate ? "" : ", gate " + config_.eval_gate),
+        "evaluation of " + options_.weights_dir + held_gate_label(config_),
         options_.run_dir + "/" + weights_evaluation_file(config_));
     events_.info("evaluation (" + std::to_string(journal_.recorder().last_evaluation().episodes) + " episodes):\n" +
                  table);

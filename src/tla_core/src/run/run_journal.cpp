@@ -33,6 +33,10 @@ std::string weights_evaluation_file(const TrainConfig& config) {
   return config.eval_gate == "learned" ? "evaluation.txt" : "evaluation_gate_" + config.eval_gate + ".txt";
 }
 
+std::string held_gate_label(const TrainConfig& config) {
+  return config.eval_gate == "learned" ? "" : ", gate " + config.eval_gate;
+}
+
 RunJournal::RunJournal(const TrainConfig& config, const std::string& run_dir)
     : config_yaml_(config.to_yaml()),
       label_(config.env + " seed " + std::to_string(config.seed)),

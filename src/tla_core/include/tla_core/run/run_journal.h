@@ -78,6 +78,9 @@ std::string write_weights_evaluation(const std::string& run_dir, EvaluationResul
 // gate, evaluation_gate_open.txt or evaluation_gate_closed.txt with one held by eval_gate, so that
 // reading a layer alone never replaces the controller's own table.
 std::string weights_evaluation_file(const TrainConfig& config);
+// What an evaluation table's label adds for a gate held by eval_gate (", gate open" or
+// ", gate closed"); nothing with the learned gate.
+std::string held_gate_label(const TrainConfig& config);
 
 // "evaluation at N steps: return R (std S), decisions D, fast steps F"
 std::string evaluation_line(const EvaluationResult& eval);

@@ -50,7 +50,9 @@ target_link_libraries(render_episode tla_render CLI11::CLI11)
 install(TARGETS render_episode RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-catkin_install_python(PROGRAMS scripts/plot_run scripts/graph_benchmark scripts/async_benchmark scripts/deploy_benchmark scripts/monitor scripts/campaign scripts/actor_output DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+catkin_install_python(PROGRAMS scripts/plot_run scripts/graph_benchmark scripts/async_benchmark scripts/deploy_benchmark scripts/monitor scripts/campaign scripts/actor_output scripts/gate_values DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+# the module plot_run and gate_values import from their own directory
+install(FILES scripts/tla_bags.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
@@ -78,6 +80,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/sim_liveness.test)
   # plain unittest, no ROS master (catkin_add_nosetests would be skipped: nosetests is not installed)
   add_test(NAME plot_run_test COMMAND ${CATKIN_ENV} ${PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test/test_plot_run.py)
+  add_test(NAME gate_values_test COMMAND ${CATKIN_ENV} ${PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test/test_gate_values.py)
   add_test(NAME launch_end_test COMMAND ${CATKIN_ENV} ${PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test/test_launch_end.py)
   add_test(NAME async_test COMMAND ${CATKIN_ENV} ${PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test/test_async.py)
   add_test(NAME multi_machine_test COMMAND ${CATKIN_ENV} ${PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test/test_multi_machine.py)

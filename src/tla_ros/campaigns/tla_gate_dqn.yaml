@@ -4,8 +4,8 @@
 # slow TD3's target critic (gate_target: slow_critic; reference-implementation.md). The gate's
 # values (`gate_values`, results/Walker2d-v2/READING.md and results/HalfCheetah-v2/READING.md) read
 # as the code's target makes them: on Walker2d seed 2 they stay near what the slow layer alone goes
-# on to earn, a fifth of what the gated policy earns, so each window is priced as if the slow
-# layer acted alone after it. A DQN target values the gate's own policy instead. Cells:
+# on to earn, a fifth of what the gated policy earns: a reading this tests is that each window is
+# priced as if the slow layer acted alone after it. A DQN target values the gate's own policy. Cells:
 # <env>-gate-dqn, on the three locomotion tasks where TLA is more than one of the paper's std
 # below it. Hopper seed 1 (tier 2's worst) first:
 #   rosrun tla_ros campaign $(rospack find tla_ros)/campaigns/tla_gate_dqn.yaml --only 'Hopper-v2-gate-dqn/tla/seed1'

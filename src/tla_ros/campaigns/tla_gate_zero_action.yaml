@@ -7,8 +7,8 @@
 # from 100k to 750k steps with the fast layer open on 10-16 % of its training steps, where seeds 0
 # and 2 hop with it open on 33-41 % (`campaign describe results/Hopper-v2/tla/seed1 --every 50000`).
 # The gate's values (`gate_values`, results/Walker2d-v2/READING.md) sit near what the slow layer alone
-# earns: its target bootstraps from the slow critic, which, with the slow action zeroed in opened
-# windows, learns from the slow layer's own windows; unzeroed, the opened windows count for it too.
+# earns. Its target bootstraps from the slow critic; a reading this tests: with the slow action zeroed
+# in opened windows, that critic values the slow layer's own windows, and unzeroed, the opened ones too.
 # Cells: Hopper-v2-gate-zero (both buffers zeroed) and Hopper-v2-unzeroed (neither). Seed 1 first:
 #   rosrun tla_ros campaign $(rospack find tla_ros)/campaigns/tla_gate_zero_action.yaml --only '*/seed1'
 name: tla_gate_zero_action

@@ -81,6 +81,11 @@ def pick_topic(bag, bag_path, msg_type, preferred, note):
     return topic
 
 
+def episode_stats(bag, ns):
+    """{episode: tla_msgs/EpisodeStats} from the bag's <ns>/episode topic ({} when it has none)."""
+    return {msg.episode: msg for _, msg, _ in bag.read_messages(topics=[ns + '/episode'])}
+
+
 def id_list(ids, few=4):
     """Episode ids for a message: all of them, or the first and last few."""
     ids = list(ids)

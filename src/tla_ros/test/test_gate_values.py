@@ -127,6 +127,7 @@ class GateValuesTest(unittest.TestCase):
         _, rows = self.windows('--training')
         self.assertAlmostEqual(float(rows[(3, 2)]['realized']), 3.0)
         self.assertAlmostEqual(float(rows[(3, 0)]['realized']), 18.0 + 0.5 * 3.0)
+        self.assertNotIn((4, 0), rows, 'an episode the bag ends inside is left out with --training too')
 
     def test_a_warm_up_window_without_values_is_skipped(self):
         write_run(self.run_dir, episodes=((1, True, [1.0, 1.0, 1.0, 1.0], 'fell',

@@ -25,7 +25,7 @@ def read_config(run_dir, note):
         return config if isinstance(config, dict) else {}
     except ImportError:
         pass
-    except Exception as e:  # a malformed file should not stop the plots
+    except Exception as e:  # malformed: warned, and the caller treats it as missing
         note('%s: %s: config ignored' % (path, e))
         return {}
     config = {}

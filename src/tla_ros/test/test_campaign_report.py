@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """The campaign report's comparisons with the paper (scripts/tla_campaign/report.py): the Δσ cell
 when the paper's std is 0, the paper's jerk less its code's start at -100, the AUC left out at a
-budget other than the paper's, a metric some seeds lack, and process-hours against machine-hours.
-No ROS master needed."""
+budget other than the paper's, a metric some seeds lack, the summary table, and process-hours
+against machine-hours. No ROS master needed."""
 import csv
 import os
 import shutil
@@ -107,6 +107,23 @@ class Report(unittest.TestCase):
         text = '\n'.join(report.env_section('Env', found['Env'], {}, self.root, '', self.root))
         self.assertIn('| 3.00 ± 1.63 |', text)  # population std of 1, 3, 5
         self.assertIn('| 0.500 (1 of 3 seeds) |', text)
+
+    def test_the_summary_gives_each_env_a_row_and_bolds_a_return_outside_the_paper_std(self):
+        write_run(self.root, 'Hopper-v2', 'tla', 0, 1000, {'return_mean': '2000'})
+        write_run(self.root, 'Hopper-v2', 'tla', 1, 1000, {'return_mean': '3000'})
+        write_run(self.root, 'Hopper-v2', 'td3', 0, 1000, {'return_mean': '3400'})
+        write_run(self.root, 'Pendulum-v1', 'td3_ea', 0, 1000, {'return_mean': '-150'})
+        write_run(self.root, 'Pendulum-v1', 'td3', 0, 1000, {'return_mean': '-0.004'})
+        paper = {'Hopper-v2': {'tla': {'return': 3458.22, 'return_std': 117.92},
+                               'td3': {'return': 3439.12, 'return_std': 120.98}},
+                 'Pendulum-v1': {'td3': {'return': 0, 'return_std': 0}}}
+        lines = report.summary_section(report.collect(self.root), paper)
+        self.assertIn('| env | `tla` | `td3` | `td3_ea` |', lines)
+        # the paper's order of envs; a mean of 2500 is 8.1 of the paper's std below 3458.22
+        self.assertIn('| [Pendulum-v1](#pendulum-v1) | - | -0.00 (=, 1 seed) | -150.00 (1 seed) |', lines)
+        self.assertIn('| [Hopper-v2](#hopper-v2) | **2500.00 (-8.1σ, 2 seeds)** | 3400.00 (-0.3σ, 1 seed) | - |', lines)
+        self.assertLess(lines.index('| [Pendulum-v1](#pendulum-v1) | - | -0.00 (=, 1 seed) | -150.00 (1 seed) |'),
+                        lines.index('| [Hopper-v2](#hopper-v2) | **2500.00 (-8.1σ, 2 seeds)** | 3400.00 (-0.3σ, 1 seed) | - |'))
 
     def test_machine_hours_count_runs_side_by_side_once(self):
         # two runs side by side for an hour, then one alone for half an hour after a gap

@@ -1,9 +1,9 @@
-"""docs/results.md from results/ alone: per env and algorithm, the seeds done and mean ± std over
-seeds of the final evaluation's metrics beside the paper's (src/tla_ros/campaigns/
-paper_results.yaml), the cells more than one of the paper's std away, the reading of each env
-(results/<env>/READING.md, written by hand), learning curves per env, and what the runs cost
-(process-hours and machine-hours, machines, commits, from each run's campaign_history.csv). The
-same results give the same file."""
+"""docs/results.md from results/ alone: a summary of every env's final return per algorithm; per
+env and algorithm, the seeds done and mean ± std over seeds of the final evaluation's metrics
+beside the paper's (src/tla_ros/campaigns/paper_results.yaml), the cells more than one of the
+paper's std away, the reading of each env (results/<env>/READING.md, written by hand), learning
+curves per env, and what the runs cost (process-hours and machine-hours, machines, commits, from
+each run's campaign_history.csv). The same results give the same file."""
 import csv
 import datetime
 import math
@@ -228,6 +228,35 @@ def env_section(env, algos, paper, results_dir, plots_dir, out_dir):
     return lines + ['']
 
 
+def summary_section(found, paper_results):
+    """One table of every env's final return per algorithm, each env linked to its section."""
+    algos = sorted({algo for env in found.values() for algo in env}, key=algo_key)
+    _, _, column, fmt, scale = METRICS[0]
+    lines = ['## Summary', '',
+             'The final return, mean over the seeds done (their count in parentheses), and where the paper gives '
+             'its mean, the difference in units of the paper\'s std (Δσ, or = and ≠ where that std is 0); bold '
+             'where ours is more than one of the paper\'s std away. Each env\'s section has every metric, the '
+             'paper\'s values and the reading.', '',
+             '| env | ' + ' | '.join('`%s`' % a for a in algos) + ' |', '|---|' + '---|' * len(algos)]
+    for env in sorted(found, key=env_key):
+        paper = paper_results.get(env, {})
+        # GitHub's anchor of a heading: lower case, spaces to hyphens (env names have no other punctuation)
+        row = ['[%s](#%s)' % (env, env.lower().replace(' ', '-'))]
+        for algo in algos:
+            runs = found[env].get(algo, [])
+            values = [v for v in (r.value(column, scale) for r in runs) if v is not None]
+            if not values:
+                row.append('-')
+                continue
+            outside = []
+            distance = distance_text(values, paper.get(algo, {}), algo, fmt, outside)
+            against_paper = {'-': [], '=': ['='], '≠': ['≠']}.get(distance, [distance + 'σ'])
+            cell = '%s (%s)' % (fmt % mean_std(values)[0], ', '.join(against_paper + [seeds_text(len(runs))]))
+            row.append('**%s**' % cell if outside else cell)
+        lines.append('| ' + ' | '.join(row) + ' |')
+    return lines + ['']
+
+
 def union_seconds(intervals):
     """The time covered by at least one of these (start, end) intervals."""
     covered, end = 0.0, None
@@ -301,6 +330,7 @@ def report(found, results_dir, plots_dir, out_dir):
              'one at step 0), normalised by the env config\'s return range (`return_min`, `return_max`); `-` '
              'where the config has none. The paper does not give the range it normalised by, and its value is '
              'left out where its training budget is not the runs\'.', '']
+    lines += summary_section(found, paper_results)
     for env in sorted(found, key=env_key):
         lines += env_section(env, found[env], paper_results.get(env, {}), results_dir, plots_dir, out_dir)
     lines += cost_section(found)

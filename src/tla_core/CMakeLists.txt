@@ -110,8 +110,8 @@ add_library(tla_core
   src/run/control_clock.cpp
   src/tla/window_rule.cpp)
 target_include_directories(tla_core PUBLIC include PRIVATE ${DNNL_INCLUDE_DIR})
-# The networks' products go through nn/gemm (oneDNN or OpenBLAS by shape); Eigen's remaining products go to OpenBLAS
-# (4x plain Eigen on this machine). Every translation unit must agree on EIGEN_USE_BLAS, hence PUBLIC.
+# The networks' products go through nn/gemm (oneDNN or OpenBLAS by shape); Eigen's remaining products go to OpenBLAS.
+# Every translation unit must agree on EIGEN_USE_BLAS, hence PUBLIC.
 target_compile_definitions(tla_core PUBLIC EIGEN_USE_BLAS)
 # GCC 12 reports a false -Wmaybe-uninitialized inside its AVX-512 intrinsics when inlining Eigen.
 target_compile_options(tla_core PUBLIC -Wall -Wextra -Wno-maybe-uninitialized -O3 -march=native)

@@ -168,7 +168,7 @@ __attribute__((noipa)) Floats fma_chains(long rounds, float start) {
   return ((a0 + a1) + (a2 + a3)) + ((a4 + a5) + (a6 + a7)) + ((a8 + a9) + (a10 + a11));
 }
 
-constexpr long kFmaRounds = 1000000;  // per call of fma_chains: 2-3 ms
+constexpr long kFmaRounds = 1000000;  // per call of fma_chains
 
 // The rate of `chains` calls of fma_chains per iteration.
 void set_fma_rate(benchmark::State& state, int chains) {
@@ -339,7 +339,7 @@ class SummaryReporter : public benchmark::ConsoleReporter {
 };
 
 // Each distinct product of a TLA step on each library, in alternation (the VM's speed drifts),
-// the best of 15 bursts of at least 60 million multiply-accumulates (1-7 ms): the evidence for
+// the best of 15 bursts of at least 60 million multiply-accumulates each: the evidence for
 // nn/gemm's choice by shape.
 void report_products_by_library() {
   constexpr tla::GemmLibrary kLibraries[] = {tla::GemmLibrary::kOpenBlas, tla::GemmLibrary::kOneDnnSgemm,

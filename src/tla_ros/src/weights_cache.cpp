@@ -36,7 +36,7 @@ void WeightsCache::load_deployed(const std::string& weights_dir) {
 
 const tla::Mlp& WeightsCache::network() {
   if (pending_) {
-    // Checked on arrival already; load_weights checks again (20 us), only for weights in use.
+    // Checked on arrival already; load_weights checks again, only for weights in use.
     load_weights(*pending_, network_);
     pending_.reset();
   }

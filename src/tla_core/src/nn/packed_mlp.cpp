@@ -11,8 +11,7 @@ namespace tla {
 namespace {
 
 // One register of floats: 16 with AVX-512, else 8. A generic vector wider than the target's
-// registers GCC splits with stores and reloads through the stack: on Zen 2 the Hopper actor took
-// 1.6x the time so.
+// registers GCC splits with stores and reloads through the stack, which slows every layer.
 #if defined(__AVX512F__)
 constexpr unsigned kLaneWidth = 16;
 #else

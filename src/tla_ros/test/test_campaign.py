@@ -162,6 +162,44 @@ class Campaign(unittest.TestCase):
         self.assertEqual(bad.returncode, 2, out)
         self.assertIn("--only: no run of %s matches 'Hopper*'" % self.spec, out)
 
+    def test_several_specs_make_one_queue(self):
+        """Two specs run as one queue: the first spec's runs, then the second's, each in the spec's
+        own directory under --runs-dir; two specs of one name, a run in two specs, and several
+        specs for Slurm are refused."""
+        other = os.path.join(self.root, 'other.yaml')
+        with open(other, 'w') as f:
+            f.write('name: other\ngroups:\n  - envs: [Gridworld-Straight]\n    algos: [q]\n    seeds: 1\n'
+                    '    overrides: {steps: 3000, eval_frequency: 1000}\n')
+        runs, results = os.path.join(self.root, 'two', 'runs'), os.path.join(self.root, 'two', 'results')
+        command = [sys.executable, SCRIPT, other, self.spec, '--runs-dir', runs, '--results-dir', results,
+                   '--only', 'Gridworld*/seed0']
+        dry = subprocess.run(command + ['--dry-run'], capture_output=True, text=True, timeout=60)
+        self.assertEqual(dry.returncode, 0, dry.stdout + dry.stderr)
+        listed = [line.split(':')[0].strip() for line in dry.stdout.splitlines() if line.startswith('  ')]
+        self.assertEqual(listed, ['Gridworld-Straight/q/seed0', 'Gridworld-Slalom/tla_tabular/seed0'])
+        self.assertIn('other: 1 runs, 0 finished, 1 to run', dry.stdout)
+        self.assertIn('test: 1 runs, 0 finished, 1 to run', dry.stdout)
+        done = subprocess.run(command + ['--jobs', '2'], capture_output=True, text=True, timeout=300)
+        self.assertEqual(done.returncode, 0, done.stdout + done.stderr)
+        for spec, run in (('other', 'Gridworld-Straight/q/seed0'), ('test', 'Gridworld-Slalom/tla_tabular/seed0')):
+            self.assertTrue(os.path.exists(os.path.join(runs, spec, run, 'final_evaluation.txt')), spec)
+            self.assertTrue(os.path.isdir(os.path.join(runs, spec, 'bin')), spec)
+            self.assertTrue(os.path.exists(os.path.join(results, run, 'final_evaluation.txt')), run)
+        again = subprocess.run(command, capture_output=True, text=True, timeout=60)
+        self.assertEqual(again.returncode, 0, again.stdout + again.stderr)
+        self.assertIn('campaign: other, test: all runs done', again.stdout)
+        # the spec given twice, a second spec that holds a run of the first, and Slurm with two
+        twin = os.path.join(self.root, 'twin.yaml')
+        with open(twin, 'w') as f:
+            f.write(SPEC.replace('name: test', 'name: twin'))
+        for specs, extra, message in (([self.spec, self.spec], [], 'are both named test'),
+                                      ([self.spec, twin], [], 'is in %s and in %s' % (self.spec, twin)),
+                                      ([other, self.spec], ['--backend', 'slurm'], '--backend slurm: one spec at a time')):
+            bad = subprocess.run([sys.executable, SCRIPT] + specs + ['--dry-run', '--runs-dir', runs] + extra,
+                                 capture_output=True, text=True, timeout=60)
+            self.assertEqual(bad.returncode, 2, bad.stdout + bad.stderr)
+            self.assertIn(message, bad.stderr)
+
     def test_threads_sets_how_each_run_updates(self):
         """--threads 1 starts a run with its updates on one thread (parallel_updates=false), also
         with --jobs 1, whose default is two threads; --threads 3 is refused."""

@@ -1,6 +1,7 @@
-"""The local backend: the runs of a campaign on this machine, --jobs at a time, with progress and
-an ETA every 30 s. SIGINT or SIGTERM stops the runs, which go on from their newest checkpoint
-when the campaign starts again."""
+"""The local backend: the runs of one or more campaigns on this machine, as one queue, --jobs at
+a time, with progress and an ETA every 30 s. SIGINT or SIGTERM stops the runs, which go on from
+their newest checkpoint when the campaign starts again."""
+import collections
 import os
 import signal
 import time
@@ -20,8 +21,14 @@ def eta_text(steps_made, elapsed, steps_left):
     return '%.1f h' % (steps_left / (steps_made / elapsed) / 3600.0)
 
 
-def run_local(runs, todo, runs_dir, results_dir, jobs, tla_train, env, commit, one_thread):
-    """one_thread: start each run with its learner's updates on one thread (two runs at a time
+# A run to make: its spec's run, its directory, and the tla_train snapshot of its campaign with
+# the environment that loads the snapshot's library.
+Queued = collections.namedtuple('Queued', 'run run_dir tla_train env')
+
+
+def run_local(total, todo, results_dir, jobs, commit, one_thread):
+    """total: the runs of the campaigns, finished or not; todo: the Queued runs to make, in order.
+    one_thread: start each run with its learner's updates on one thread (two runs at a time
     share the two cores best that way, docs/benchmarks.md)."""
     active, failed, stopping = [], [], []
 
@@ -34,12 +41,13 @@ def run_local(runs, todo, runs_dir, results_dir, jobs, tla_train, env, commit, o
     steps_made = 0  # by the processes of this invocation that ended
     last_report = last_history = 0.0
     pending = list(todo)
-    finished_count = len(runs) - len(todo)
+    finished_count = total - len(todo)
     while (pending or active) and not stopping:
         while pending and len(active) < jobs:
-            run = pending.pop(0)
-            process = RunProcess.start(run, os.path.join(runs_dir, run.name), os.path.join(results_dir, run.name),
-                                       tla_train, env, commit, 'local', one_thread)
+            queued = pending.pop(0)
+            run = queued.run
+            process = RunProcess.start(run, queued.run_dir, os.path.join(results_dir, run.name), queued.tla_train,
+                                       queued.env, commit, 'local', one_thread)
             if process is None:
                 print('%s: %s is running in another process; skipped' % (PROG, run.name), flush=True)
                 failed.append(run.name)
@@ -74,9 +82,9 @@ def run_local(runs, todo, runs_dir, results_dir, jobs, tla_train, env, commit, o
                 current.append('%s %s/%s' % (process.run.name, step, total or '?'))
                 running_made += process.steps_this_time()
                 left += (total or 0) - step
-            left += sum(run.steps or 0 for run in pending)
+            left += sum(queued.run.steps or 0 for queued in pending)
             print('%s: %d of %d runs done; running: %s; ETA %s' % (
-                PROG, finished_count, len(runs), ', '.join(current),
+                PROG, finished_count, total, ', '.join(current),
                 eta_text(steps_made + running_made, time.time() - started, left)), flush=True)
     if stopping:
         for process in active:

@@ -114,16 +114,20 @@ class Report(unittest.TestCase):
         write_run(self.root, 'Hopper-v2', 'td3', 0, 1000, {'return_mean': '3400'})
         write_run(self.root, 'Pendulum-v1', 'td3_ea', 0, 1000, {'return_mean': '-150'})
         write_run(self.root, 'Pendulum-v1', 'td3', 0, 1000, {'return_mean': '-0.004'})
-        paper = {'Hopper-v2': {'tla': {'return': 3458.22, 'return_std': 117.92},
+        paper = {'Hopper-v2': {'steps': 1000, 'tla': {'return': 3458.22, 'return_std': 117.92},
                                'td3': {'return': 3439.12, 'return_std': 120.98}},
-                 'Pendulum-v1': {'td3': {'return': 0, 'return_std': 0}}}
+                 'Pendulum-v1': {'steps': 30000, 'td3': {'return': 0, 'return_std': 0}}}
         lines = report.summary_section(report.collect(self.root), paper)
-        self.assertIn('| env | `tla` | `td3` | `td3_ea` |', lines)
-        # the paper's order of envs; a mean of 2500 is 8.1 of the paper's std below 3458.22
-        self.assertIn('| [Pendulum-v1](#pendulum-v1) | - | -0.00 (=, 1 seed) | -150.00 (1 seed) |', lines)
-        self.assertIn('| [Hopper-v2](#hopper-v2) | **2500.00 (-8.1σ, 2 seeds)** | 3400.00 (-0.3σ, 1 seed) | - |', lines)
-        self.assertLess(lines.index('| [Pendulum-v1](#pendulum-v1) | - | -0.00 (=, 1 seed) | -150.00 (1 seed) |'),
-                        lines.index('| [Hopper-v2](#hopper-v2) | **2500.00 (-8.1σ, 2 seeds)** | 3400.00 (-0.3σ, 1 seed) | - |'))
+        self.assertIn('| env | steps | `tla` | `td3` | `td3_ea` |', lines)
+        # the paper's order of envs; a mean of 2500 is 8.1 of the paper's std below 3458.22; a
+        # budget that is not the paper's says so
+        pendulum = '| [Pendulum-v1](#pendulum-v1) | 1k (paper: 30k) | - | -0.00 (=, 1 seed) | -150.00 (1 seed) |'
+        hopper = '| [Hopper-v2](#hopper-v2) | 1k | **2500.00 (-8.1σ, 2 seeds)** | 3400.00 (-0.3σ, 1 seed) | - |'
+        self.assertIn(pendulum, lines)
+        self.assertIn(hopper, lines)
+        self.assertLess(lines.index(pendulum), lines.index(hopper))
+        self.assertEqual([report.steps_text(s) for s in (30000, 1000000, 2500, 2000000, None)],
+                         ['30k', '1M', '2500', '2M', '?'])
 
     def test_machine_hours_count_runs_side_by_side_once(self):
         # two runs side by side for an hour, then one alone for half an hour after a gap

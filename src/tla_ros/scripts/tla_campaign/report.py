@@ -228,6 +228,25 @@ def env_section(env, algos, paper, results_dir, plots_dir, out_dir):
     return lines + ['']
 
 
+def steps_text(steps):
+    """A training budget as the tables write it: 30k, 1M, 500k."""
+    if steps is None:
+        return '?'
+    if steps >= 1000000 and steps % 1000000 == 0:
+        return '%dM' % (steps // 1000000)
+    return '%dk' % (steps // 1000) if steps % 1000 == 0 else str(steps)
+
+
+def budget_text(runs, paper):
+    """The env's training steps, and the paper's where they differ (a Δσ at another budget is no
+    like-for-like comparison)."""
+    ours = sorted({run_steps(r.run_dir) for algo in runs.values() for r in algo}, key=lambda s: (s is None, s))
+    text = ', '.join(steps_text(s) for s in ours)
+    if 'steps' in paper and ours != [paper['steps']]:
+        text += ' (paper: %s)' % steps_text(paper['steps'])
+    return text
+
+
 def summary_section(found, paper_results):
     """One table of every env's final return per algorithm, each env linked to its section."""
     algos = sorted({algo for env in found.values() for algo in env}, key=algo_key)
@@ -235,13 +254,14 @@ def summary_section(found, paper_results):
     lines = ['## Summary', '',
              'The final return, mean over the seeds done (their count in parentheses), and where the paper gives '
              'its mean, the difference in units of the paper\'s std (Δσ, or = and ≠ where that std is 0); bold '
-             'where ours is more than one of the paper\'s std away. Each env\'s section has every metric, the '
-             'paper\'s values and the reading.', '',
-             '| env | ' + ' | '.join('`%s`' % a for a in algos) + ' |', '|---|' + '---|' * len(algos)]
+             'where ours is more than one of the paper\'s std away; steps is the training budget, with the '
+             'paper\'s where it differs. Each env\'s section has every metric, the paper\'s values and the '
+             'reading.', '',
+             '| env | steps | ' + ' | '.join('`%s`' % a for a in algos) + ' |', '|---|---|' + '---|' * len(algos)]
     for env in sorted(found, key=env_key):
         paper = paper_results.get(env, {})
         # GitHub's anchor of a heading: lower case, spaces to hyphens (env names have no other punctuation)
-        row = ['[%s](#%s)' % (env, env.lower().replace(' ', '-'))]
+        row = ['[%s](#%s)' % (env, env.lower().replace(' ', '-')), budget_text(found[env], paper)]
         for algo in algos:
             runs = found[env].get(algo, [])
             values = [v for v in (r.value(column, scale) for r in runs) if v is not None]

@@ -26,8 +26,8 @@ def eta_text(steps_made, elapsed, steps_left):
 Queued = collections.namedtuple('Queued', 'run run_dir tla_train env')
 
 
-def run_local(total, todo, results_dir, jobs, commit, one_thread):
-    """total: the runs of the campaigns, finished or not; todo: the Queued runs to make, in order.
+def run_local(run_count, todo, results_dir, jobs, commit, one_thread):
+    """run_count: the runs of the campaigns, finished or not; todo: the Queued runs to make, in order.
     one_thread: start each run with its learner's updates on one thread (two runs at a time
     share the two cores best that way, docs/benchmarks.md)."""
     active, failed, stopping = [], [], []
@@ -41,7 +41,7 @@ def run_local(total, todo, results_dir, jobs, commit, one_thread):
     steps_made = 0  # by the processes of this invocation that ended
     last_report = last_history = 0.0
     pending = list(todo)
-    finished_count = total - len(todo)
+    finished_count = run_count - len(todo)
     while (pending or active) and not stopping:
         while pending and len(active) < jobs:
             queued = pending.pop(0)
@@ -78,13 +78,13 @@ def run_local(total, todo, results_dir, jobs, commit, one_thread):
             last_report = time.time()
             current, running_made, left = [], 0, 0
             for process in active:
-                total, step = process.steps()
-                current.append('%s %s/%s' % (process.run.name, step, total or '?'))
+                length, step = process.steps()
+                current.append('%s %s/%s' % (process.run.name, step, length or '?'))
                 running_made += process.steps_this_time()
-                left += (total or 0) - step
+                left += (length or 0) - step
             left += sum(queued.run.steps or 0 for queued in pending)
             print('%s: %d of %d runs done; running: %s; ETA %s' % (
-                PROG, finished_count, total, ', '.join(current),
+                PROG, finished_count, run_count, ', '.join(current),
                 eta_text(steps_made + running_made, time.time() - started, left)), flush=True)
     if stopping:
         for process in active:

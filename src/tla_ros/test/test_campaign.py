@@ -164,8 +164,8 @@ class Campaign(unittest.TestCase):
 
     def test_several_specs_make_one_queue(self):
         """Two specs run as one queue: the first spec's runs, then the second's, each in the spec's
-        own directory under --runs-dir; two specs of one name, a run in two specs, and several
-        specs for Slurm are refused."""
+        own directory under --runs-dir; two specs of one name, a run in two specs, several specs
+        for Slurm, and a --runs-dir that holds a one-spec campaign's runs are refused."""
         other = os.path.join(self.root, 'other.yaml')
         with open(other, 'w') as f:
             f.write('name: other\ngroups:\n  - envs: [Gridworld-Straight]\n    algos: [q]\n    seeds: 1\n'
@@ -192,9 +192,13 @@ class Campaign(unittest.TestCase):
         twin = os.path.join(self.root, 'twin.yaml')
         with open(twin, 'w') as f:
             f.write(SPEC.replace('name: test', 'name: twin'))
+        # and a run that a one-spec campaign made in the --runs-dir itself, which this one would start again
+        os.makedirs(os.path.join(self.root, 'one', 'Gridworld-Slalom', 'tla_tabular', 'seed1'))
         for specs, extra, message in (([self.spec, self.spec], [], 'are both named test'),
                                       ([self.spec, twin], [], 'is in %s and in %s' % (self.spec, twin)),
-                                      ([other, self.spec], ['--backend', 'slurm'], '--backend slurm: one spec at a time')):
+                                      ([other, self.spec], ['--backend', 'slurm'], '--backend slurm: one spec at a time'),
+                                      ([other, self.spec], ['--runs-dir', os.path.join(self.root, 'one')],
+                                       'holds the run Gridworld-Slalom/tla_tabular/seed1 of a one-spec campaign')):
             bad = subprocess.run([sys.executable, SCRIPT] + specs + ['--dry-run', '--runs-dir', runs] + extra,
                                  capture_output=True, text=True, timeout=60)
             self.assertEqual(bad.returncode, 2, bad.stdout + bad.stderr)

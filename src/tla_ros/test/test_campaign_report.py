@@ -121,13 +121,19 @@ class Report(unittest.TestCase):
         self.assertIn('| env | steps | `tla` | `td3` | `td3_ea` |', lines)
         # the paper's order of envs; a mean of 2500 is 8.1 of the paper's std below 3458.22; a
         # budget that is not the paper's says so
-        pendulum = '| [Pendulum-v1](#pendulum-v1) | 1k (paper: 30k) | - | -0.00 (=, 1 seed) | -150.00 (1 seed) |'
+        pendulum = '| [Pendulum-v1](#pendulum-v1) | 1k (paper: 30k) | - | 0.00 (=, 1 seed) | -150.00 (1 seed) |'
         hopper = '| [Hopper-v2](#hopper-v2) | 1k | **2500.00 (-8.1σ, 2 seeds)** | 3400.00 (-0.3σ, 1 seed) | - |'
         self.assertIn(pendulum, lines)
         self.assertIn(hopper, lines)
         self.assertLess(lines.index(pendulum), lines.index(hopper))
         self.assertEqual([report.steps_text(s) for s in (30000, 1000000, 2500, 2000000, None)],
                          ['30k', '1M', '2500', '2M', '?'])
+        # a seed without a return is counted out; a heading's anchor as GitHub makes it
+        write_run(self.root, 'Hopper-v2', 'td3', 1, 1000, {'return_mean': 'nan'})
+        lines = report.summary_section(report.collect(self.root), paper)
+        self.assertIn('| [Hopper-v2](#hopper-v2) | 1k | **2500.00 (-8.1σ, 2 seeds)** | 3400.00 (-0.3σ, 1 of 2 seeds) '
+                      '| - |', lines)
+        self.assertEqual(report.heading_anchor('Hopper-v2-lr3e-4.5 (x)'), 'hopper-v2-lr3e-45-x')
 
     def test_machine_hours_count_runs_side_by_side_once(self):
         # two runs side by side for an hour, then one alone for half an hour after a gap

@@ -43,11 +43,17 @@ def mean_std(values):
     return mean, math.sqrt(sum((v - mean) ** 2 for v in values) / len(values))
 
 
+def number_text(fmt, value):
+    """value in fmt, without the sign of a value that rounds to 0 (-0.00)."""
+    text = fmt % value
+    return fmt % 0.0 if float(text) == 0.0 else text
+
+
 def cell_text(values, fmt, runs):
     if not values:
         return '-'
     mean, std = mean_std(values)
-    text = (fmt % mean) + ' ± ' + (fmt % std) if len(values) > 1 else fmt % mean
+    text = number_text(fmt, mean) + ' ± ' + (fmt % std) if len(values) > 1 else number_text(fmt, mean)
     # a metric some runs have no value of (nan) is the mean of the others: say how many
     return text if len(values) == runs else '%s (%d of %d seeds)' % (text, len(values), runs)
 
@@ -68,10 +74,7 @@ def paper_jerk_text(ref, fmt):
         return '-'
     if 'length' not in ref:
         return fmt % ref['jerk']
-    less_start = fmt % (ref['jerk'] - JERK_START / ref['length'])
-    if float(less_start) == 0.0:
-        less_start = fmt % 0.0  # not "-0.000"
-    return '%s (%s)' % (fmt % ref['jerk'], less_start)
+    return '%s (%s)' % (fmt % ref['jerk'], number_text(fmt, ref['jerk'] - JERK_START / ref['length']))
 
 
 def run_steps(run_dir):
@@ -247,6 +250,12 @@ def budget_text(runs, paper):
     return text
 
 
+def heading_anchor(heading):
+    """The anchor GitHub gives a heading: lower case, punctuation but hyphens and underscores
+    dropped, spaces to hyphens."""
+    return re.sub(r'[^\w\- ]', '', heading.lower()).replace(' ', '-')
+
+
 def summary_section(found, paper_results):
     """One table of every env's final return per algorithm, each env linked to its section."""
     algos = sorted({algo for env in found.values() for algo in env}, key=algo_key)
@@ -255,13 +264,12 @@ def summary_section(found, paper_results):
              'The final return, mean over the seeds done (their count in parentheses), and where the paper gives '
              'its mean, the difference in units of the paper\'s std (Δσ, or = and ≠ where that std is 0); bold '
              'where ours is more than one of the paper\'s std away; steps is the training budget, with the '
-             'paper\'s where it differs. Each env\'s section has every metric, the paper\'s values and the '
-             'reading.', '',
+             'paper\'s where it differs (a return after fewer steps than the paper\'s is expected to fall short '
+             'of it). Each env\'s section has every metric, the paper\'s values and the reading.', '',
              '| env | steps | ' + ' | '.join('`%s`' % a for a in algos) + ' |', '|---|---|' + '---|' * len(algos)]
     for env in sorted(found, key=env_key):
         paper = paper_results.get(env, {})
-        # GitHub's anchor of a heading: lower case, spaces to hyphens (env names have no other punctuation)
-        row = ['[%s](#%s)' % (env, env.lower().replace(' ', '-')), budget_text(found[env], paper)]
+        row = ['[%s](#%s)' % (env, heading_anchor(env)), budget_text(found[env], paper)]
         for algo in algos:
             runs = found[env].get(algo, [])
             values = [v for v in (r.value(column, scale) for r in runs) if v is not None]
@@ -271,7 +279,8 @@ def summary_section(found, paper_results):
             outside = []
             distance = distance_text(values, paper.get(algo, {}), algo, fmt, outside)
             against_paper = {'-': [], '=': ['='], '≠': ['≠']}.get(distance, [distance + 'σ'])
-            cell = '%s (%s)' % (fmt % mean_std(values)[0], ', '.join(against_paper + [seeds_text(len(runs))]))
+            seeds = seeds_text(len(runs)) if len(values) == len(runs) else '%d of %d seeds' % (len(values), len(runs))
+            cell = '%s (%s)' % (number_text(fmt, mean_std(values)[0]), ', '.join(against_paper + [seeds]))
             row.append('**%s**' % cell if outside else cell)
         lines.append('| ' + ' | '.join(row) + ' |')
     return lines + ['']

@@ -117,7 +117,7 @@ class Report(unittest.TestCase):
         paper = {'Hopper-v2': {'steps': 1000, 'tla': {'return': 3458.22, 'return_std': 117.92},
                                'td3': {'return': 3439.12, 'return_std': 120.98}},
                  'Pendulum-v1': {'steps': 30000, 'td3': {'return': 0, 'return_std': 0}}}
-        lines = report.summary_section(report.collect(self.root), paper)
+        lines = report.summary_section(report.collect(self.root), paper, self.root)
         self.assertIn('| env | steps | `tla` | `td3` | `td3_ea` |', lines)
         # the paper's order of envs; a mean of 2500 is 8.1 of the paper's std below 3458.22; a
         # budget that is not the paper's says so
@@ -130,7 +130,10 @@ class Report(unittest.TestCase):
                          ['30k', '1M', '2500', '2M', '?'])
         # a seed without a return is counted out; a heading's anchor as GitHub makes it
         write_run(self.root, 'Hopper-v2', 'td3', 1, 1000, {'return_mean': 'nan'})
-        lines = report.summary_section(report.collect(self.root), paper)
+        with open(os.path.join(self.root, 'READING.md'), 'w') as f:
+            f.write('**Reading across the envs.** Hopper falls short.\n')
+        lines = report.summary_section(report.collect(self.root), paper, self.root)
+        self.assertEqual(lines[-2], '**Reading across the envs.** Hopper falls short.')
         self.assertIn('| [Hopper-v2](#hopper-v2) | 1k | **2500.00 (-8.1σ, 2 seeds)** | 3400.00 (-0.3σ, 1 of 2 seeds) '
                       '| - |', lines)
         self.assertEqual(report.heading_anchor('Hopper-v2-lr3e-4.5 (x)'), 'hopper-v2-lr3e-45-x')

@@ -1,9 +1,10 @@
-"""docs/results.md from results/ alone: a summary of every env's final return per algorithm; per
-env and algorithm, the seeds done and mean ± std over seeds of the final evaluation's metrics
-beside the paper's (src/tla_ros/campaigns/paper_results.yaml), the cells more than one of the
-paper's std away, the reading of each env (results/<env>/READING.md, written by hand), learning
-curves per env, and what the runs cost (process-hours and machine-hours, machines, commits, from
-each run's campaign_history.csv). The same results give the same file."""
+"""docs/results.md from results/ alone: a summary of every env's final return per algorithm, with
+the reading across the envs (results/READING.md, written by hand); per env and algorithm, the
+seeds done and mean ± std over seeds of the final evaluation's metrics beside the paper's
+(src/tla_ros/campaigns/paper_results.yaml), the cells more than one of the paper's std away, the
+reading of each env (results/<env>/READING.md, written by hand), learning curves per env, and
+what the runs cost (process-hours and machine-hours, machines, commits, from each run's
+campaign_history.csv). The same results give the same file."""
 import csv
 import datetime
 import math
@@ -256,8 +257,9 @@ def heading_anchor(heading):
     return re.sub(r'[^\w\- ]', '', heading.lower()).replace(' ', '-')
 
 
-def summary_section(found, paper_results):
-    """One table of every env's final return per algorithm, each env linked to its section."""
+def summary_section(found, paper_results, results_dir):
+    """One table of every env's final return per algorithm, each env linked to its section, and the
+    reading across the envs (results/READING.md, written by hand) when there is one."""
     algos = sorted({algo for env in found.values() for algo in env}, key=algo_key)
     _, _, column, fmt, scale = METRICS[0]
     lines = ['## Summary', '',
@@ -283,6 +285,10 @@ def summary_section(found, paper_results):
             cell = '%s (%s)' % (number_text(fmt, mean_std(values)[0]), ', '.join(against_paper + [seeds]))
             row.append('**%s**' % cell if outside else cell)
         lines.append('| ' + ' | '.join(row) + ' |')
+    reading = os.path.join(results_dir, READING)
+    if os.path.exists(reading):
+        with open(reading) as f:
+            lines += ['', f.read().strip()]
     return lines + ['']
 
 
@@ -360,7 +366,7 @@ def report(found, results_dir, plots_dir, out_dir):
              'one at step 0), normalised by the env config\'s return range (`return_min`, `return_max`); `-` '
              'where the config has none. The paper does not give the range it normalised by, and its value is '
              'left out where its training budget is not the runs\'.', '']
-    lines += summary_section(found, paper_results)
+    lines += summary_section(found, paper_results, results_dir)
     for env in sorted(found, key=env_key):
         lines += env_section(env, found[env], paper_results.get(env, {}), results_dir, plots_dir, out_dir)
     lines += cost_section(found)

@@ -138,6 +138,26 @@ class Report(unittest.TestCase):
                       '| - |', lines)
         self.assertEqual(report.heading_anchor('Hopper-v2-lr3e-4.5 (x)'), 'hopper-v2-lr3e-45-x')
 
+    def test_each_layer_alone_is_set_beside_the_learned_gate(self):
+        header = 'run  episodes  return  (std)  decisions  fast_steps  repeat_%  jerk  MMACs  length  AUC\n'
+        for seed in (0, 1):
+            run_dir = write_run(self.root, 'Env', 'tla', seed, 1000, {'return_mean': '3147.32', 'return_std': '1350.55',
+                                                                     'length': '789.8'})
+            if seed == 0:  # seed 1 has not been through `campaign layers`
+                for gate, figures in (('open', '2192.20 2071.86 536.00 536.00 1.71 0.3266 88.801 536.0 nan'),
+                                      ('closed', '704.66 184.76 48.90 0.00 85.71 0.0408 8.108 342.3 nan')):
+                    with open(os.path.join(run_dir, 'evaluation_gate_%s.txt' % gate), 'w') as f:
+                        f.write(header + 'Env tla seed 0, gate %s  10  %s\n' % (gate, figures))
+        text = '\n'.join(report.env_section('Env', report.collect(self.root)['Env'], {}, self.root, '', self.root))
+        self.assertIn('| 0 | 3147.32 ± 1350.55 (789.8 steps) | 2192.20 ± 2071.86 (536.0 steps) | '
+                      '704.66 ± 184.76 (342.3 steps) |', text)
+        self.assertNotIn('| 1 | 3147.32', text)
+        # a table that is not one row of figures is named
+        with open(os.path.join(self.root, 'bad.txt'), 'w') as f:
+            f.write(header + 'Env tla seed 0, gate open  10  2192.20\n')
+        with self.assertRaisesRegex(report.layer_tables.LayersError, 'bad.txt: expected a header and one row'):
+            report.layer_tables.read_table(os.path.join(self.root, 'bad.txt'))
+
     def test_machine_hours_count_runs_side_by_side_once(self):
         # two runs side by side for an hour, then one alone for half an hour after a gap
         write_run(self.root, 'Env', 'tla', 0, 1000, {'return_mean': '1'},

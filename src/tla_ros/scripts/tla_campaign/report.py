@@ -15,6 +15,7 @@ import sys
 
 import yaml
 
+from . import layers as layer_tables
 from . import run_dir as rd
 
 HERE = os.path.dirname(os.path.realpath(__file__))
@@ -208,6 +209,7 @@ def env_section(env, algos, paper, results_dir, plots_dir, out_dir):
         paper_budget = '{:,}'.format(paper['steps']) if 'steps' in paper else 'a number it does not give of'
         lines += ['', 'AUC: the paper\'s is for %s training steps and these runs train %s, so it is not set beside '
                       'theirs.' % (paper_budget, ', '.join(budgets))]
+    lines += layers_table(algos.get('tla', []))
     spot_check = os.path.join(results_dir, env, 'spot_check.txt')
     if os.path.exists(spot_check):
         with open(spot_check) as f:
@@ -290,6 +292,27 @@ def summary_section(found, paper_results, results_dir):
         with open(reading) as f:
             lines += ['', f.read().strip()]
     return lines + ['']
+
+
+def layers_table(runs):
+    """Each layer of the TLA seeds alone (`campaign layers`' tables in their results) beside the
+    learned gate: return ± std and episode length."""
+    rows = []
+    for r in runs:
+        paths = [os.path.join(r.run_dir, layer_tables.gate_file(gate)) for gate in layer_tables.GATES]
+        if not all(os.path.exists(path) for path in paths):
+            continue
+        learned = {'return': r.value('return_mean', 1.0), 'std': r.value('return_std', 1.0),
+                   'length': r.value('length', 1.0)}
+        cells = ['%.2f ± %.2f (%.1f steps)' % (t['return'], t['std'], t['length'])
+                 for t in [learned] + [layer_tables.read_table(path) for path in paths]]
+        rows.append('| %d | %s |' % (r.seed, ' | '.join(cells)))
+    if not rows:
+        return []
+    return ['', 'Each layer of TLA alone, from the final weights (`campaign layers`): the gate held open at every '
+                'window (the fast layer acts at every step) or held shut (the slow layer alone), beside the '
+                'learned gate; return ± std over the ten evaluation episodes, and their mean length.', '',
+            '| `tla` seed | learned gate | fast layer alone | slow layer alone |', '|---|---|---|---|'] + rows
 
 
 def union_seconds(intervals):

@@ -12,7 +12,9 @@ import subprocess
 import tempfile
 
 # final_evaluation.txt last: it marks a results directory finished, so a copy cut short is not.
-RESULT_FILES = ['config.yaml', 'progress.csv', 'episodes.csv', 'campaign_history.csv', 'final_evaluation.txt']
+# evaluation_gate_*.txt: TLA's layers alone (campaign layers), where they have been evaluated
+RESULT_FILES = ['config.yaml', 'progress.csv', 'episodes.csv', 'campaign_history.csv', 'final_evaluation.txt',
+                'evaluation_gate_open.txt', 'evaluation_gate_closed.txt']
 HISTORY = 'campaign_history.csv'
 STARTED_FORMAT = '%Y-%m-%dT%H:%M:%SZ'  # the history's started_utc (UTC)
 HISTORY_COLUMNS = ['started_utc', 'seconds', 'exit_status', 'from_step', 'commit', 'host', 'cpu', 'isa',
@@ -46,9 +48,9 @@ def replace_file(path, fill):
         raise
 
 
-def copy_results(run_dir, results_dir):
+def copy_results(run_dir, results_dir, names=RESULT_FILES):
     os.makedirs(results_dir, exist_ok=True)
-    for name in RESULT_FILES:
+    for name in names:
         source = os.path.join(run_dir, name)
         if os.path.exists(source):
             replace_file(os.path.join(results_dir, name), lambda temporary: shutil.copyfile(source, temporary))

@@ -2,7 +2,8 @@
 """scripts/campaign on a spec of four short runs (the tabular agent on a gridworld and TLA on
 Pendulum), two at a time: every run finishes and its small files reach the results directory; a
 campaign killed mid-run (SIGKILL, its runs with it) and started again skips what finished, goes on
-with the rest from their checkpoints, and ends on the same files as the campaign never stopped;
+with the rest from their checkpoints, and ends on the same files as the campaign never stopped
+(a TLA run's layers alone among them);
 a bad spec ends with exit status 2. No ROS master needed."""
 import csv
 import filecmp
@@ -31,6 +32,11 @@ groups:
 RUNS = ['Gridworld-Slalom/tla_tabular/seed0', 'Gridworld-Slalom/tla_tabular/seed1', 'Pendulum-v1/tla/seed3',
         'Pendulum-v1/tla/seed4']
 FILES = ['config.yaml', 'progress.csv', 'final_evaluation.txt', 'episodes.csv']
+LAYERS = ['evaluation_gate_open.txt', 'evaluation_gate_closed.txt']  # a TLA run's layers alone
+
+
+def result_files(run):
+    return FILES + (LAYERS if '/tla/' in run else [])
 
 
 class Campaign(unittest.TestCase):
@@ -53,7 +59,7 @@ class Campaign(unittest.TestCase):
         out = straight.communicate(timeout=600)[0]
         self.assertEqual(straight.returncode, 0, out)
         for run in RUNS:
-            for name in FILES:
+            for name in result_files(run):
                 self.assertTrue(os.path.exists(os.path.join(self.root, 'straight', 'results', run, name)), run + name)
             self.assertFalse(os.path.exists(os.path.join(self.root, 'straight', 'results', run, 'weights')))
         self.check_report(os.path.join(self.root, 'straight', 'results'))
@@ -82,7 +88,7 @@ class Campaign(unittest.TestCase):
         self.assertEqual(history[0]['from_step'], '0')
         self.assertGreater(int(history[1]['from_step']), 0)
         for run in RUNS:
-            for name in FILES:
+            for name in result_files(run):
                 a = os.path.join(self.root, 'straight', 'results', run, name)
                 b = os.path.join(self.root, 'stopped', 'results', run, name)
                 self.assertTrue(filecmp.cmp(a, b, shallow=False), run + '/' + name + ' differs')

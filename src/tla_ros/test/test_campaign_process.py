@@ -2,8 +2,9 @@
 """One run's process in a campaign (scripts/tla_campaign/process.py), with a stand-in for
 tla_train: a run that another campaign finished meanwhile is not started again (a resume would
 take it back to its last checkpoint), the run stays locked until its history and results are
-written, not only while its process runs, and a run whose campaign ended as it started does not
-go on alone. No ROS master needed."""
+written, not only while its process runs, a finished TLA run's results carry each layer alone
+(campaign layers) or campaign.log says why not, and a run whose campaign ended as it started does
+not go on alone. No ROS master needed."""
 import csv
 import os
 import shutil
@@ -16,14 +17,20 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..'
 from tla_campaign import process, run_dir as rd  # noqa: E402
 from tla_campaign.spec import Run  # noqa: E402
 
-# Writes what tla_train leaves in a run directory that finished, and notes that it ran.
+# Writes what tla_train leaves in a run directory that finished, and notes that it ran; with
+# --eval-only, the table of the gate it is asked to hold.
 FAKE_TLA_TRAIN = '''#!/bin/sh
+if [ "$1" = --eval-only ]; then
+  printf 'run episodes return (std) decisions fast_steps repeat_%% jerk MMACs length AUC\\n' > "$2/evaluation_gate_${4#eval_gate=}.txt"
+  printf 'Pendulum-v1 tla seed 0, gate x 10 -150.0 1.0 40.0 0.0 80.0 0.1 9.0 200.0 nan\\n' >> "$2/evaluation_gate_${4#eval_gate=}.txt"
+  exit 0
+fi
 while [ $# -gt 0 ]; do
   case "$1" in --run-dir|--resume) dir="$2"; shift;; esac
   shift
 done
 echo ran >> "$dir/ran"
-echo 'steps: 10' > "$dir/config.yaml"
+printf 'steps: 10\\nalgo: tla\\n' > "$dir/config.yaml"
 printf 'total_steps,return_mean\\n10,1.5\\n' > "$dir/progress.csv"
 echo final > "$dir/final_evaluation.txt"
 '''
@@ -67,6 +74,28 @@ class RunProcessTest(unittest.TestCase):
         self.assertEqual([row['exit_status'] for row in self.history()], ['0'])
         self.assertTrue(rd.finished(self.results_dir))
 
+    def test_a_finished_tla_run_has_each_layer_alone_in_its_results(self):
+        run = self.start()
+        run.popen.wait()
+        self.assertTrue(run.finish())
+        for gate in ('open', 'closed'):
+            with open(os.path.join(self.results_dir, 'evaluation_gate_%s.txt' % gate)) as f:
+                self.assertIn('-150.0', f.read())
+
+    def test_layers_that_cannot_be_evaluated_leave_the_run_finished_and_say_why(self):
+        with open(self.tla_train) as f:
+            script = f.read()
+        with open(self.tla_train, 'w') as f:
+            f.write(script.replace('if [ "$1" = --eval-only ]; then', 'if [ "$1" = --eval-only ]; then\n  exit 4'))
+        run = self.start()
+        run.popen.wait()
+        self.assertTrue(run.finish())
+        self.assertTrue(rd.finished(self.results_dir))
+        self.assertFalse(os.path.exists(os.path.join(self.results_dir, 'evaluation_gate_open.txt')))
+        with open(os.path.join(self.run_dir, 'campaign.log')) as f:
+            self.assertIn('# campaign layers: %s: tla_train --eval-only with eval_gate=open failed (exit 4)'
+                          % self.run_dir, f.read())
+
     def test_a_run_finished_meanwhile_is_not_started_again(self):
         first = self.start()
         first.popen.wait()
@@ -88,6 +117,7 @@ class RunProcessTest(unittest.TestCase):
         first = self.start()
         first.popen.wait()  # the run has finished; its campaign is killed before finish()
         os.close(first.lock)
+        first.log.close()
         self.assertIs(self.start(), process.ALREADY_FINISHED)
         self.assertEqual([row['exit_status'] for row in self.history()], [rd.KILLED])
         self.assertEqual([row['exit_status'] for row in rd.read_history(self.results_dir)], [rd.KILLED])

@@ -2,7 +2,8 @@
 the gate held open at every window (the fast layer acts at every step) and held shut (the slow
 layer alone), beside the learned gate's final evaluation. The two tables go into the run
 directory (evaluation_gate_open.txt, evaluation_gate_closed.txt) and into its results beside its
-other small files, where docs/results.md reads them."""
+other small files, where docs/results.md reads them. A campaign makes them as each TLA run
+finishes (process.py); `campaign layers` makes them for a run finished before."""
 import argparse
 import os
 import subprocess
@@ -44,9 +45,10 @@ def run_name(run_dir):
     return '/'.join(parts[-3:])
 
 
-def evaluate_layers(run_dir, tla_train, again=False):
+def evaluate_layers(run_dir, tla_train, again=False, env=None):
     """{gate: table} of the run's final weights with the gate held open and shut; an evaluation
-    already made is read, not made again, unless again."""
+    already made is read, not made again, unless again. env: tla_train's environment (a campaign's
+    snapshot needs its library path)."""
     if not rd.finished(run_dir):
         raise LayersError('%s: not a finished run (no final_evaluation.txt)' % run_dir)
     with open(os.path.join(run_dir, 'config.yaml')) as f:
@@ -58,7 +60,7 @@ def evaluate_layers(run_dir, tla_train, again=False):
         path = os.path.join(run_dir, gate_file(gate))
         if again or not os.path.exists(path):
             done = subprocess.run([tla_train, '--eval-only', run_dir, '--set', 'eval_gate=' + gate],
-                                  capture_output=True, text=True)
+                                  capture_output=True, text=True, env=env)
             if done.returncode != 0:
                 raise LayersError('%s: tla_train --eval-only with eval_gate=%s failed (exit %d): %s' % (
                     run_dir, gate, done.returncode, (done.stderr or done.stdout).strip()[-400:]))

@@ -1,11 +1,12 @@
 """One run's tla_train process: it holds the run's lock, appends its output to campaign.log, and
 when it ends it adds a row to the run's history and copies a finished run's small files to the
-results directory."""
+results directory, for a TLA run with each layer evaluated alone first (campaign layers)."""
 import ctypes
 import os
 import signal
 import subprocess
 
+from . import layers
 from . import run_dir as rd
 
 
@@ -24,10 +25,11 @@ ALREADY_FINISHED = 'already finished'  # RunProcess.start's answer for a run fin
 
 
 class RunProcess:
-    def __init__(self, run, run_dir, results_dir, popen, log, history, log_offset, lock):
+    def __init__(self, run, run_dir, results_dir, popen, log, history, log_offset, lock, tla_train, env):
         self.run, self.run_dir, self.results_dir = run, run_dir, results_dir
         self.popen, self.log, self.history = popen, log, history
         self.log_offset, self.lock = log_offset, lock
+        self.tla_train, self.env = tla_train, env  # the binary the run was made with, for its layers
 
     @classmethod
     def start(cls, run, run_dir, results_dir, tla_train, env, commit, backend, one_thread):
@@ -59,7 +61,7 @@ class RunProcess:
         except BaseException:
             os.close(lock)
             raise
-        return cls(run, run_dir, results_dir, popen, log, history, log_offset, lock)
+        return cls(run, run_dir, results_dir, popen, log, history, log_offset, lock, tla_train, env)
 
     def finish(self):
         """After the process ended: True when the run is complete (its results copied). The run's
@@ -69,12 +71,24 @@ class RunProcess:
             self.history.end(self.popen.returncode)
             complete = self.popen.returncode == 0 and rd.finished(self.run_dir)
             if complete:
+                if self.run.algo == 'tla':
+                    self.evaluate_layers()
                 rd.copy_results(self.run_dir, self.results_dir)
             return complete
         finally:
             if self.lock is not None:
                 os.close(self.lock)
                 self.lock = None
+
+    def evaluate_layers(self):
+        """TLA's fast and slow layers alone from the final weights, for the results. One that
+        cannot be made is said in campaign.log; the run is finished all the same, and
+        `campaign layers` can make it later."""
+        try:
+            layers.evaluate_layers(self.run_dir, self.tla_train, env=self.env)
+        except (layers.LayersError, OSError) as e:
+            with open(os.path.join(self.run_dir, 'campaign.log'), 'a') as log:
+                log.write('# campaign layers: %s\n' % e)
 
     def steps_this_time(self):
         """Steps the process has made since it started (a resumed run started at its checkpoint)."""

@@ -85,9 +85,20 @@ class Layers(unittest.TestCase):
         self.assertIn('%s: algo is td3; only a TLA run has two layers to hold apart' % td3, done.stdout)
         self.assertIn('%s: not a finished run (no final_evaluation.txt)' % going, done.stdout)
         self.assertIn('eval_gate=open failed (exit 3): tla_train: no weights in %s' % broken, done.stdout)
-        self.assertIn('Hopper-v2/tla/seed0: no finished results in %s; the tables stay in the run directory'
-                      % self.results, done.stdout)
+        self.assertIn("Hopper-v2/tla/seed0: %s holds no results of this run (its final_evaluation.txt is not the "
+                      "run's); the tables stay in the run directory" % self.results, done.stdout)
         self.assertTrue(os.path.exists(os.path.join(alone, 'evaluation_gate_closed.txt')))
+
+    def test_the_tables_go_only_beside_the_same_runs_results(self):
+        # results of another run of the same name (another spec's, or the repository's)
+        run = self.run_dir('Hopper-v2', 'tla')
+        other = os.path.join(self.results, 'Hopper-v2', 'tla', 'seed0', 'final_evaluation.txt')
+        with open(other, 'w') as f:
+            f.write(HEADER + 'Hopper-v2 seed 0  10  3251.04 10.0 325.6 251.0 65.1 0.2 9.0 918.5 nan\n')
+        done = self.layers(run)
+        self.assertEqual(done.returncode, 0, done.stdout + done.stderr)
+        self.assertIn('holds no results of this run', done.stdout)
+        self.assertFalse(os.path.exists(os.path.join(os.path.dirname(other), 'evaluation_gate_open.txt')))
 
 
 if __name__ == '__main__':

@@ -21,6 +21,7 @@ from tla_campaign.spec import Run  # noqa: E402
 # --eval-only, the table of the gate it is asked to hold.
 FAKE_TLA_TRAIN = '''#!/bin/sh
 if [ "$1" = --eval-only ]; then
+  echo "$LAYERS_MARK" >> "$2/layers_env"
   printf 'run episodes return (std) decisions fast_steps repeat_%% jerk MMACs length AUC\\n' > "$2/evaluation_gate_${4#eval_gate=}.txt"
   printf 'Pendulum-v1 tla seed 0, gate x 10 -150.0 1.0 40.0 0.0 80.0 0.1 9.0 200.0 nan\\n' >> "$2/evaluation_gate_${4#eval_gate=}.txt"
   exit 0
@@ -54,7 +55,9 @@ class RunProcessTest(unittest.TestCase):
         shutil.rmtree(self.root)
 
     def start(self):
-        return process.RunProcess.start(self.run, self.run_dir, self.results_dir, self.tla_train, dict(os.environ),
+        # the environment the campaign gives its binary, which the layers' evaluations must get too
+        env = dict(os.environ, LAYERS_MARK='snapshot env')
+        return process.RunProcess.start(self.run, self.run_dir, self.results_dir, self.tla_train, env,
                                         'abc123', 'local', one_thread=True)
 
     def history(self):
@@ -81,6 +84,32 @@ class RunProcessTest(unittest.TestCase):
         for gate in ('open', 'closed'):
             with open(os.path.join(self.results_dir, 'evaluation_gate_%s.txt' % gate)) as f:
                 self.assertIn('-150.0', f.read())
+        with open(os.path.join(self.run_dir, 'layers_env')) as f:
+            self.assertEqual(f.read(), 'snapshot env\nsnapshot env\n')
+
+    def test_a_run_of_another_algorithm_has_no_layers(self):
+        self.run = Run('Pendulum-v1', 'td3', 0, self.run.config, None, {})
+        self.run_dir = os.path.join(self.root, 'runs', self.run.name)
+        run = self.start()
+        run.popen.wait()
+        self.assertTrue(run.finish())
+        self.assertFalse(os.path.exists(os.path.join(self.run_dir, 'layers_env')))
+
+    def test_any_error_of_the_layers_leaves_the_run_finished(self):
+        # a config.yaml that is not YAML, read after the run ended: not a LayersError
+        with open(self.tla_train) as f:
+            script = f.read()
+        with open(self.tla_train, 'w') as f:
+            f.write(script.replace('echo final >', 'echo "algo: [" > "$dir/config.yaml"\necho final >'))
+        run = self.start()
+        run.popen.wait()
+        self.assertTrue(run.finish())
+        self.assertTrue(rd.finished(self.results_dir))
+        lock = rd.take_lock(self.run_dir)
+        self.assertIsNotNone(lock, 'the lock outlived finish()')
+        os.close(lock)
+        with open(os.path.join(self.run_dir, 'campaign.log')) as f:
+            self.assertIn('# campaign layers: ', f.read())
 
     def test_layers_that_cannot_be_evaluated_leave_the_run_finished_and_say_why(self):
         with open(self.tla_train) as f:

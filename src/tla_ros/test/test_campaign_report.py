@@ -3,7 +3,9 @@
 when the paper's std is 0, the paper's jerk less its code's start at -100, the AUC left out at a
 budget other than the paper's, a metric some seeds lack, the summary table, and process-hours
 against machine-hours. No ROS master needed."""
+import contextlib
 import csv
+import io
 import os
 import shutil
 import sys
@@ -152,11 +154,15 @@ class Report(unittest.TestCase):
         self.assertIn('| 0 | 3147.32 ± 1350.55 (789.8 steps) | 2192.20 ± 2071.86 (536.0 steps) | '
                       '704.66 ± 184.76 (342.3 steps) |', text)
         self.assertNotIn('| 1 | 3147.32', text)
-        # a table that is not one row of figures is named
-        with open(os.path.join(self.root, 'bad.txt'), 'w') as f:
+        # a table that is not one row of figures: its seed is left out, and named
+        bad = os.path.join(self.root, 'Env', 'tla', 'seed0', 'evaluation_gate_open.txt')
+        with open(bad, 'w') as f:
             f.write(header + 'Env tla seed 0, gate open  10  2192.20\n')
-        with self.assertRaisesRegex(report.layer_tables.LayersError, 'bad.txt: expected a header and one row'):
-            report.layer_tables.read_table(os.path.join(self.root, 'bad.txt'))
+        stderr = io.StringIO()
+        with contextlib.redirect_stderr(stderr):
+            text = '\n'.join(report.env_section('Env', report.collect(self.root)['Env'], {}, self.root, '', self.root))
+        self.assertNotIn('Each layer of TLA alone', text)
+        self.assertIn('evaluation_gate_open.txt: expected a header and one row of 10 figures', stderr.getvalue())
 
     def test_machine_hours_count_runs_side_by_side_once(self):
         # two runs side by side for an hour, then one alone for half an hour after a gap

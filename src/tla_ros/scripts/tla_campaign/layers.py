@@ -14,6 +14,8 @@ from . import run_dir as rd
 
 PROG = 'campaign layers'
 GATES = ('open', 'closed')  # the fast layer alone, the slow layer alone
+# An evaluation is seconds to minutes (ten time-limited episodes); one that takes longer has hung.
+EVALUATION_SECONDS = 1800
 # The columns of an evaluation table after its label (tla_core's format_table): the label has
 # spaces of its own, so a row is read from its end.
 COLUMNS = ['episodes', 'return', 'std', 'decisions', 'fast_steps', 'repetition', 'jerk', 'mmacs', 'length', 'auc']
@@ -25,6 +27,9 @@ class LayersError(Exception):
 
 def gate_file(gate):
     return 'evaluation_gate_%s.txt' % gate
+
+
+TABLES = [gate_file(gate) for gate in GATES]
 
 
 def read_table(path):
@@ -45,10 +50,10 @@ def run_name(run_dir):
     return '/'.join(parts[-3:])
 
 
-def evaluate_layers(run_dir, tla_train, again=False, env=None):
+def evaluate_layers(run_dir, tla_train, again=False, env=None, timeout=EVALUATION_SECONDS, preexec_fn=None):
     """{gate: table} of the run's final weights with the gate held open and shut; an evaluation
     already made is read, not made again, unless again. env: tla_train's environment (a campaign's
-    snapshot needs its library path)."""
+    snapshot needs its library path); preexec_fn: for tla_train's process."""
     if not rd.finished(run_dir):
         raise LayersError('%s: not a finished run (no final_evaluation.txt)' % run_dir)
     with open(os.path.join(run_dir, 'config.yaml')) as f:
@@ -59,13 +64,28 @@ def evaluate_layers(run_dir, tla_train, again=False, env=None):
     for gate in GATES:
         path = os.path.join(run_dir, gate_file(gate))
         if again or not os.path.exists(path):
-            done = subprocess.run([tla_train, '--eval-only', run_dir, '--set', 'eval_gate=' + gate],
-                                  capture_output=True, text=True, env=env)
+            try:
+                done = subprocess.run([tla_train, '--eval-only', run_dir, '--set', 'eval_gate=' + gate],
+                                      capture_output=True, text=True, env=env, timeout=timeout, preexec_fn=preexec_fn)
+            except subprocess.TimeoutExpired:
+                raise LayersError('%s: tla_train --eval-only with eval_gate=%s took more than %d s; stopped' % (
+                    run_dir, gate, timeout))
             if done.returncode != 0:
                 raise LayersError('%s: tla_train --eval-only with eval_gate=%s failed (exit %d): %s' % (
                     run_dir, gate, done.returncode, (done.stderr or done.stdout).strip()[-400:]))
         tables[gate] = read_table(path)
     return tables
+
+
+def same_final_evaluation(run_dir, results):
+    """Whether results holds this run's results (another run of the same name, from another spec,
+    would have another final evaluation)."""
+    try:
+        with open(os.path.join(run_dir, 'final_evaluation.txt'), 'rb') as a, \
+                open(os.path.join(results, 'final_evaluation.txt'), 'rb') as b:
+            return a.read() == b.read()
+    except OSError:
+        return False
 
 
 def main(argv, results_default, tla_train_default):
@@ -74,16 +94,21 @@ def main(argv, results_default, tla_train_default):
     parser.add_argument('--results-dir', default=results_default,
                         help='where the runs\' results are (default: the workspace\'s results/); the two tables '
                              'are copied to <results-dir>/<env>[-<variant>]/<algo>/seed<N>/ when it is there')
-    parser.add_argument('--tla-train', default=tla_train_default)
+    parser.add_argument('--tla-train', default=tla_train_default,
+                        help='the tla_train binary (default: the workspace\'s; a campaign snapshot\'s, '
+                             '<runs-dir>/bin/<hash>/tla_train, loads the library beside it)')
     parser.add_argument('--again', action='store_true', help='evaluate again where the tables are already made')
+    parser.add_argument('--timeout', type=float, default=EVALUATION_SECONDS,
+                        help='seconds for each evaluation (default %(default)s)')
     args = parser.parse_args(argv)
     if not os.path.exists(args.tla_train):
         parser.error('--tla-train: no file %s (build the workspace first: catkin_make)' % args.tla_train)
+    env = rd.snapshot_env(os.path.dirname(os.path.abspath(args.tla_train)))
     failed = 0
     print('%-36s %20s %20s %20s' % ('run', 'learned gate', 'fast layer alone', 'slow layer alone'))
     for run_dir in args.run_dirs:
         try:
-            tables = evaluate_layers(run_dir, args.tla_train, args.again)
+            tables = evaluate_layers(run_dir, args.tla_train, args.again, env, args.timeout)
             learned = read_table(os.path.join(run_dir, 'final_evaluation.txt'))
         except (LayersError, OSError) as e:
             print('%s: %s' % (PROG, e))
@@ -92,9 +117,9 @@ def main(argv, results_default, tla_train_default):
         cells = ['%.2f ± %.2f' % (t['return'], t['std']) for t in (learned, tables['open'], tables['closed'])]
         print('%-36s %20s %20s %20s' % tuple([run_name(run_dir)] + cells))
         results = os.path.join(args.results_dir, run_name(run_dir))
-        if rd.finished(results):
-            rd.copy_results(run_dir, results, [gate_file(gate) for gate in GATES])
+        if same_final_evaluation(run_dir, results):
+            rd.copy_results(run_dir, results, TABLES)
         else:
-            print('%s: %s: no finished results in %s; the tables stay in the run directory' % (
-                PROG, run_name(run_dir), args.results_dir))
+            print('%s: %s: %s holds no results of this run (its final_evaluation.txt is not the run\'s); the '
+                  'tables stay in the run directory' % (PROG, run_name(run_dir), args.results_dir))
     return 1 if failed else 0

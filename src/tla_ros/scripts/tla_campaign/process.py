@@ -29,7 +29,7 @@ class RunProcess:
         self.run, self.run_dir, self.results_dir = run, run_dir, results_dir
         self.popen, self.log, self.history = popen, log, history
         self.log_offset, self.lock = log_offset, lock
-        self.tla_train, self.env = tla_train, env  # the binary the run was made with, for its layers
+        self.tla_train, self.env = tla_train, env  # this campaign's snapshot, for the run's layers
 
     @classmethod
     def start(cls, run, run_dir, results_dir, tla_train, env, commit, backend, one_thread):
@@ -71,9 +71,9 @@ class RunProcess:
             self.history.end(self.popen.returncode)
             complete = self.popen.returncode == 0 and rd.finished(self.run_dir)
             if complete:
-                if self.run.algo == 'tla':
-                    self.evaluate_layers()
                 rd.copy_results(self.run_dir, self.results_dir)
+                if self.run.algo == 'tla' and self.evaluate_layers():
+                    rd.copy_results(self.run_dir, self.results_dir, layers.TABLES)
             return complete
         finally:
             if self.lock is not None:
@@ -81,14 +81,16 @@ class RunProcess:
                 self.lock = None
 
     def evaluate_layers(self):
-        """TLA's fast and slow layers alone from the final weights, for the results. One that
-        cannot be made is said in campaign.log; the run is finished all the same, and
-        `campaign layers` can make it later."""
+        """TLA's fast and slow layers alone from the final weights, for the results: whether they
+        were made. One that cannot be made, whatever the reason, is said in campaign.log; the run
+        is finished all the same, and `campaign layers` can make it later."""
         try:
-            layers.evaluate_layers(self.run_dir, self.tla_train, env=self.env)
-        except (layers.LayersError, OSError) as e:
+            layers.evaluate_layers(self.run_dir, self.tla_train, env=self.env, preexec_fn=end_with(os.getpid()))
+            return True
+        except Exception as e:  # best effort: nothing here may stop the campaign
             with open(os.path.join(self.run_dir, 'campaign.log'), 'a') as log:
                 log.write('# campaign layers: %s\n' % e)
+            return False
 
     def steps_this_time(self):
         """Steps the process has made since it started (a resumed run started at its checkpoint)."""

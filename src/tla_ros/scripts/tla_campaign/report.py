@@ -296,22 +296,28 @@ def summary_section(found, paper_results, results_dir):
 
 def layers_table(runs):
     """Each layer of the TLA seeds alone (`campaign layers`' tables in their results) beside the
-    learned gate: return ± std and episode length."""
+    learned gate: return ± std and episode length. A table that cannot be read is named on stderr
+    and its seed left out."""
     rows = []
     for r in runs:
         paths = [os.path.join(r.run_dir, layer_tables.gate_file(gate)) for gate in layer_tables.GATES]
         if not all(os.path.exists(path) for path in paths):
             continue
+        try:
+            tables = [layer_tables.read_table(path) for path in paths]
+        except (layer_tables.LayersError, OSError) as e:
+            print('campaign report: %s: left out of the layers table: %s' % (r.run_dir, e), file=sys.stderr)
+            continue
         learned = {'return': r.value('return_mean', 1.0), 'std': r.value('return_std', 1.0),
                    'length': r.value('length', 1.0)}
-        cells = ['%.2f ± %.2f (%.1f steps)' % (t['return'], t['std'], t['length'])
-                 for t in [learned] + [layer_tables.read_table(path) for path in paths]]
+        cells = [('%.2f ± %.2f (%.1f steps)' % (t['return'], t['std'], t['length'])
+                  if None not in (t['return'], t['std'], t['length']) else '-') for t in [learned] + tables]
         rows.append('| %d | %s |' % (r.seed, ' | '.join(cells)))
     if not rows:
         return []
     return ['', 'Each layer of TLA alone, from the final weights (`campaign layers`): the gate held open at every '
                 'window (the fast layer acts at every step) or held shut (the slow layer alone), beside the '
-                'learned gate; return ± std over the ten evaluation episodes, and their mean length.', '',
+                'learned gate; return ± std over the evaluation episodes, and their mean length.', '',
             '| `tla` seed | learned gate | fast layer alone | slow layer alone |', '|---|---|---|---|'] + rows
 
 

@@ -12,9 +12,9 @@ import subprocess
 import tempfile
 
 # final_evaluation.txt last: it marks a results directory finished, so a copy cut short is not.
-# evaluation_gate_*.txt: TLA's layers alone (campaign layers), where they have been evaluated
-RESULT_FILES = ['config.yaml', 'progress.csv', 'episodes.csv', 'campaign_history.csv', 'final_evaluation.txt',
-                'evaluation_gate_open.txt', 'evaluation_gate_closed.txt']
+# evaluation_gate_*.txt: TLA's layers alone (campaign layers), where they have been evaluated.
+RESULT_FILES = ['config.yaml', 'progress.csv', 'episodes.csv', 'campaign_history.csv', 'evaluation_gate_open.txt',
+                'evaluation_gate_closed.txt', 'final_evaluation.txt']
 HISTORY = 'campaign_history.csv'
 STARTED_FORMAT = '%Y-%m-%dT%H:%M:%SZ'  # the history's started_utc (UTC)
 HISTORY_COLUMNS = ['started_utc', 'seconds', 'exit_status', 'from_step', 'commit', 'host', 'cpu', 'isa',

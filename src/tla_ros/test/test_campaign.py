@@ -169,8 +169,8 @@ class Campaign(unittest.TestCase):
         self.assertIn("--only: no run of %s matches 'Hopper*'" % self.spec, out)
 
     def test_several_specs_make_one_queue(self):
-        """Two specs run as one queue: the first spec's runs, then the second's, each in the spec's
-        own directory under --runs-dir; two specs of one name, a run in two specs, several specs
+        """Two specs run as one queue: the first spec's runs, then the second's (in each, the runs
+        that have begun first), each in the spec's own directory under --runs-dir; two specs of one name, a run in two specs, several specs
         for Slurm, and a --runs-dir that holds a one-spec campaign's runs are refused."""
         other = os.path.join(self.root, 'other.yaml')
         with open(other, 'w') as f:
@@ -185,6 +185,16 @@ class Campaign(unittest.TestCase):
         self.assertEqual(listed, ['Gridworld-Straight/q/seed0', 'Gridworld-Slalom/tla_tabular/seed0'])
         self.assertIn('other: 1 runs, 0 finished, 1 to run', dry.stdout)
         self.assertIn('test: 1 runs, 0 finished, 1 to run', dry.stdout)
+        # in a spec, a run that has begun goes on before one that starts; the specs keep their order
+        begun = os.path.join(runs, 'test', 'Gridworld-Slalom', 'tla_tabular', 'seed1')
+        os.makedirs(begun)
+        open(os.path.join(begun, 'config.yaml'), 'w').close()
+        dry = subprocess.run(command[:-1] + ['Gridworld*', '--dry-run'], capture_output=True, text=True, timeout=60)
+        listed = [line.strip() for line in dry.stdout.splitlines() if line.startswith('  ')]
+        self.assertEqual(listed, ['Gridworld-Straight/q/seed0: start',
+                                  'Gridworld-Slalom/tla_tabular/seed1: resume from step 0',
+                                  'Gridworld-Slalom/tla_tabular/seed0: start'])
+        shutil.rmtree(begun)
         done = subprocess.run(command + ['--jobs', '2'], capture_output=True, text=True, timeout=300)
         self.assertEqual(done.returncode, 0, done.stdout + done.stderr)
         for spec, run in (('other', 'Gridworld-Straight/q/seed0'), ('test', 'Gridworld-Slalom/tla_tabular/seed0')):

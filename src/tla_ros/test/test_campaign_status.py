@@ -1,0 +1,97 @@
+#!/usr/bin/env python3
+"""campaign status (scripts/tla_campaign/status.py) on run directories made by hand: a finished
+run (in its run directory or only in the results), one running (its history row kept up to date,
+its last progress line read), one whose campaign was killed (a stale running row: stopped, at its
+checkpoint), one stopped, one not started; and the command over a spec, touching nothing. No ROS
+master and no tla_train needed."""
+import csv
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+import unittest
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'scripts'))
+from tla_campaign import run_dir as rd, status  # noqa: E402
+
+SCRIPT = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'scripts', 'campaign')
+SPEC = 'name: watch\ngroups:\n  - envs: [Pendulum-v1]\n    algos: [tla]\n    seeds: 5\n'
+
+
+class Status(unittest.TestCase):
+    def setUp(self):
+        self.root = tempfile.mkdtemp(prefix='tla_status_test_')
+        self.runs, self.results = os.path.join(self.root, 'runs'), os.path.join(self.root, 'results')
+
+    def tearDown(self):
+        shutil.rmtree(self.root, ignore_errors=True)
+
+    def run_dir(self, seed, history_status=None, log='', checkpoint=None, finished=False, where=None):
+        path = os.path.join(where or self.runs, 'Pendulum-v1', 'tla', 'seed%d' % seed)
+        os.makedirs(path)
+        with open(os.path.join(path, 'config.yaml'), 'w') as f:
+            f.write('steps: 30000\n')
+        with open(os.path.join(path, 'campaign.log'), 'w') as f:
+            f.write(log)
+        if history_status:
+            with open(os.path.join(path, rd.HISTORY), 'w', newline='') as f:
+                writer = csv.DictWriter(f, rd.HISTORY_COLUMNS)
+                writer.writeheader()
+                writer.writerow(dict({c: '' for c in rd.HISTORY_COLUMNS}, started_utc='2026-01-01T00:00:00Z',
+                                     seconds='60.0', exit_status=history_status, from_step='0'))
+        if checkpoint:
+            os.makedirs(os.path.join(path, 'resume', 'step_%d' % checkpoint))
+            open(os.path.join(path, 'resume', 'step_%d' % checkpoint, 'MANIFEST'), 'w').close()
+        if finished:
+            with open(os.path.join(path, 'progress.csv'), 'w') as f:
+                f.write('total_steps,return_mean\n30000,-160.23\n')
+            open(os.path.join(path, 'final_evaluation.txt'), 'w').close()
+        return path
+
+    def test_each_state_of_a_run(self):
+        log = ('step 5000/30000  120.0 steps/s  last eval -900.12  ETA 208 s  (...)\n'
+               'step 12000/30000  118.5 steps/s  last eval -412.50  ETA 152 s  (...)\n')
+        running = self.run_dir(0, rd.RUNNING, log)
+        killed = self.run_dir(1, rd.RUNNING, log, checkpoint=10000)
+        old = time.time() - 10 * status.STALE_SECONDS
+        os.utime(os.path.join(killed, rd.HISTORY), (old, old))
+        stopped = self.run_dir(2, '-15', log, checkpoint=10000)
+        finished = self.run_dir(3, '0', finished=True)
+        in_results = self.run_dir(4, '0', finished=True, where=self.results)
+
+        def results(path):
+            return os.path.join(self.results, os.path.relpath(path, self.runs))
+        self.assertEqual(status.run_status(running, results(running)),
+                         ('running', 'running: step 12,000 of 30,000 (40 %), 118.5 steps/s, last evaluation -412.50, '
+                                     '0.0 h left'))
+        self.assertEqual(status.run_status(killed, results(killed)),
+                         ('stopped', 'stopped: goes on from step 10,000 of 30,000'))
+        self.assertEqual(status.run_status(stopped, results(stopped)),
+                         ('stopped', 'stopped: goes on from step 10,000 of 30,000'))
+        self.assertEqual(status.run_status(finished, results(finished)), ('finished', 'finished, final return -160.23'))
+        self.assertEqual(status.run_status(os.path.join(self.runs, 'none'), in_results),
+                         ('finished', 'finished, final return -160.23'))
+        self.assertEqual(status.run_status(os.path.join(self.runs, 'none'), os.path.join(self.results, 'none')),
+                         ('waiting', 'not started'))
+
+    def test_the_command_counts_a_specs_runs_and_touches_nothing(self):
+        spec = os.path.join(self.root, 'watch.yaml')
+        with open(spec, 'w') as f:
+            f.write(SPEC)
+        self.run_dir(0, rd.RUNNING, 'step 100/30000  10.0 steps/s  last eval -1200.00  ETA 2990 s\n')
+        self.run_dir(1, '-15', checkpoint=5000)
+        self.run_dir(2, '0', finished=True)
+        before = sorted(os.path.join(d, n) for d, _, names in os.walk(self.root) for n in names)
+        done = subprocess.run([sys.executable, SCRIPT, 'status', spec, '--runs-dir', self.runs, '--results-dir',
+                               self.results], capture_output=True, text=True, timeout=60)
+        self.assertEqual(done.returncode, 0, done.stdout + done.stderr)
+        self.assertIn('watch: 5 runs: 1 finished, 1 running, 1 stopped, 2 not started', done.stdout)
+        self.assertIn('  Pendulum-v1/tla/seed3: not started', done.stdout)
+        after = sorted(os.path.join(d, n) for d, _, names in os.walk(self.root) for n in names)
+        self.assertEqual(before, after, 'status wrote or locked something')
+
+
+if __name__ == '__main__':
+    unittest.main()

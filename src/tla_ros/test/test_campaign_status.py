@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
 """campaign status (scripts/tla_campaign/status.py) on run directories made by hand: a finished
-run (in its run directory or only in the results), one running (its history row kept up to date,
-its last progress line read), one whose campaign was killed (a stale running row: stopped, at its
-checkpoint), one stopped, one not started; and the command over a spec, touching nothing. No ROS
-master and no tla_train needed."""
+run (in its run directory or only in the results), one running (its history row or its log kept
+up to date, the current process's last progress line read, "ETA -" and "last eval -" included),
+one whose campaign was killed (a stale running row: stopped, at its checkpoint), one stopped by a
+signal, one that failed, one not started, one whose history cannot be read; and the command over
+a spec, touching nothing. No ROS master and no tla_train needed."""
 import csv
 import os
 import shutil
@@ -56,7 +57,8 @@ class Status(unittest.TestCase):
         running = self.run_dir(0, rd.RUNNING, log)
         killed = self.run_dir(1, rd.RUNNING, log, checkpoint=10000)
         old = time.time() - 10 * status.STALE_SECONDS
-        os.utime(os.path.join(killed, rd.HISTORY), (old, old))
+        for name in (rd.HISTORY, 'campaign.log'):
+            os.utime(os.path.join(killed, name), (old, old))
         stopped = self.run_dir(2, '-15', log, checkpoint=10000)
         finished = self.run_dir(3, '0', finished=True)
         in_results = self.run_dir(4, '0', finished=True, where=self.results)
@@ -65,11 +67,37 @@ class Status(unittest.TestCase):
             return os.path.join(self.results, os.path.relpath(path, self.runs))
         self.assertEqual(status.run_status(running, results(running)),
                          ('running', 'running: step 12,000 of 30,000 (40 %), 118.5 steps/s, last evaluation -412.50, '
-                                     '0.0 h left'))
+                                     '3 min left'))
         self.assertEqual(status.run_status(killed, results(killed)),
-                         ('stopped', 'stopped: goes on from step 10,000 of 30,000'))
+                         ('stopped', 'stopped (its campaign was killed): goes on from step 10,000 of 30,000'))
         self.assertEqual(status.run_status(stopped, results(stopped)),
-                         ('stopped', 'stopped: goes on from step 10,000 of 30,000'))
+                         ('stopped', 'stopped (its process was stopped by signal 15): goes on from step 10,000 of '
+                                     '30,000'))
+        failed = self.run_dir(5, '3', log)
+        self.assertEqual(status.run_status(failed, results(failed)),
+                         ('stopped', 'stopped (its last process failed with exit status 3): goes on from step 0 of '
+                                     '30,000'))
+        # its history row not brought up to date for a while (its campaign busy), its log is
+        os.utime(os.path.join(running, rd.HISTORY), (old, old))
+        self.assertEqual(status.run_status(running, results(running))[0], 'running')
+        os.utime(os.path.join(running, 'campaign.log'), (old, old))
+        self.assertEqual(status.run_status(running, results(running))[0], 'stopped')
+        # a resumed process that has logged nothing yet is not shown the last one's steps; then its
+        # first line, before any evaluation and with no step made lately
+        with open(os.path.join(running, 'campaign.log'), 'a') as f:
+            f.write('$ tla_train --resume %s\n# commit abc, from step 10000\n' % running)
+        self.assertEqual(status.run_status(running, results(running)), ('running', 'running, no step logged yet'))
+        with open(os.path.join(running, 'campaign.log'), 'a') as f:
+            f.write('step 10000/30000  0.0 steps/s  last eval -  ETA -  (...)\n')
+        self.assertEqual(status.run_status(running, results(running)),
+                         ('running', 'running: step 10,000 of 30,000 (33 %), 0.0 steps/s, last evaluation none yet, '
+                                     'no step made lately'))
+        with open(os.path.join(failed, rd.HISTORY), 'w') as f:
+            f.write('started_utc,seconds\n2026-01-01T00:00:00Z,60.0\n')
+        self.assertEqual(status.run_status(failed, results(failed))[0], 'stopped')
+        os.remove(os.path.join(failed, rd.HISTORY))
+        os.mkdir(os.path.join(failed, rd.HISTORY))  # a history that cannot be read at all
+        self.assertEqual(status.run_status(failed, results(failed))[0], 'unknown')
         self.assertEqual(status.run_status(finished, results(finished)), ('finished', 'finished, final return -160.23'))
         self.assertEqual(status.run_status(os.path.join(self.runs, 'none'), in_results),
                          ('finished', 'finished, final return -160.23'))
@@ -83,14 +111,22 @@ class Status(unittest.TestCase):
         self.run_dir(0, rd.RUNNING, 'step 100/30000  10.0 steps/s  last eval -1200.00  ETA 2990 s\n')
         self.run_dir(1, '-15', checkpoint=5000)
         self.run_dir(2, '0', finished=True)
-        before = sorted(os.path.join(d, n) for d, _, names in os.walk(self.root) for n in names)
+        before = self.files()
         done = subprocess.run([sys.executable, SCRIPT, 'status', spec, '--runs-dir', self.runs, '--results-dir',
                                self.results], capture_output=True, text=True, timeout=60)
         self.assertEqual(done.returncode, 0, done.stdout + done.stderr)
         self.assertIn('watch: 5 runs: 1 finished, 1 running, 1 stopped, 2 not started', done.stdout)
         self.assertIn('  Pendulum-v1/tla/seed3: not started', done.stdout)
-        after = sorted(os.path.join(d, n) for d, _, names in os.walk(self.root) for n in names)
-        self.assertEqual(before, after, 'status wrote or locked something')
+        self.assertEqual(before, self.files(), 'status wrote or locked something')
+
+    def files(self):
+        """Every file below the root with its size and modification time."""
+        found = []
+        for directory, _, names in os.walk(self.root):
+            for name in names:
+                info = os.stat(os.path.join(directory, name))
+                found.append((os.path.join(directory, name), info.st_size, info.st_mtime_ns))
+        return sorted(found)
 
 
 if __name__ == '__main__':

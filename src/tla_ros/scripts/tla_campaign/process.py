@@ -1,6 +1,7 @@
 """One run's tla_train process: it holds the run's lock, appends its output to campaign.log, and
 when it ends it adds a row to the run's history and copies a finished run's small files to the
-results directory, for a TLA run with each layer evaluated alone first (campaign layers)."""
+results directory; for a TLA run it then evaluates each layer alone (campaign layers) and copies
+those two tables too."""
 import ctypes
 import os
 import signal

@@ -60,6 +60,14 @@ class RunProcessTest(unittest.TestCase):
         return process.RunProcess.start(self.run, self.run_dir, self.results_dir, self.tla_train, env,
                                         'abc123', 'local', one_thread=True)
 
+    def edit_stand_in(self, old, new):
+        """The stand-in tla_train with one line of its script changed."""
+        with open(self.tla_train) as f:
+            script = f.read()
+        self.assertIn(old, script)
+        with open(self.tla_train, 'w') as f:
+            f.write(script.replace(old, new))
+
     def history(self):
         with open(os.path.join(self.run_dir, rd.HISTORY)) as f:
             return list(csv.DictReader(f))
@@ -97,10 +105,7 @@ class RunProcessTest(unittest.TestCase):
 
     def test_any_error_of_the_layers_leaves_the_run_finished(self):
         # a config.yaml that is not YAML, read after the run ended: not a LayersError
-        with open(self.tla_train) as f:
-            script = f.read()
-        with open(self.tla_train, 'w') as f:
-            f.write(script.replace('echo final >', 'echo "algo: [" > "$dir/config.yaml"\necho final >'))
+        self.edit_stand_in('echo final >', 'echo "algo: [" > "$dir/config.yaml"\necho final >')
         run = self.start()
         run.popen.wait()
         self.assertTrue(run.finish())
@@ -112,10 +117,7 @@ class RunProcessTest(unittest.TestCase):
             self.assertIn('# campaign layers: ', f.read())
 
     def test_layers_that_cannot_be_evaluated_leave_the_run_finished_and_say_why(self):
-        with open(self.tla_train) as f:
-            script = f.read()
-        with open(self.tla_train, 'w') as f:
-            f.write(script.replace('if [ "$1" = --eval-only ]; then', 'if [ "$1" = --eval-only ]; then\n  exit 4'))
+        self.edit_stand_in('if [ "$1" = --eval-only ]; then', 'if [ "$1" = --eval-only ]; then\n  exit 4')
         run = self.start()
         run.popen.wait()
         self.assertTrue(run.finish())

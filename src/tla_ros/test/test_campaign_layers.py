@@ -2,7 +2,8 @@
 """campaign layers (scripts/tla_campaign/layers.py) with a stand-in tla_train that writes the
 table it is asked for: a finished TLA run gets both layers evaluated once (again only with
 --again) and the tables copied to its results; a run of another algorithm, an unfinished run and
-a failing tla_train are named and counted, and the others go on. No ROS master needed."""
+a failing tla_train, a config that is not a mapping and a run a campaign holds are named and
+counted, and the others go on; a timeout that is not positive is refused. No ROS master needed."""
 import os
 import shutil
 import subprocess
@@ -11,6 +12,8 @@ import tempfile
 import unittest
 
 SCRIPT = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'scripts', 'campaign')
+sys.path.insert(0, os.path.dirname(SCRIPT))
+from tla_campaign import run_dir as rd  # noqa: E402
 HEADER = 'run  episodes  return  (std)  decisions  fast_steps  repeat_%  jerk  MMACs  length  AUC\n'
 # Writes <run dir>/evaluation_gate_<gate>.txt for `--eval-only <run dir> --set eval_gate=<gate>`,
 # logs each call, and fails for a run directory named "broken".
@@ -88,6 +91,40 @@ class Layers(unittest.TestCase):
         self.assertIn("Hopper-v2/tla/seed0: %s holds no results of this run (its final_evaluation.txt is not the "
                       "run's); the tables stay in the run directory" % self.results, done.stdout)
         self.assertTrue(os.path.exists(os.path.join(alone, 'evaluation_gate_closed.txt')))
+
+    def test_a_config_that_is_not_a_mapping_is_named_and_the_others_go_on(self):
+        not_yaml = self.run_dir('Hopper-v2', 'tla')
+        with open(os.path.join(not_yaml, 'config.yaml'), 'w') as f:
+            f.write('algo: [\n')
+        a_list = self.run_dir('Walker2d-v2', 'tla')
+        with open(os.path.join(a_list, 'config.yaml'), 'w') as f:
+            f.write('- algo\n')
+        good = self.run_dir('Ant-v2', 'tla')
+        done = self.layers(not_yaml, a_list, good)
+        self.assertEqual(done.returncode, 1, done.stdout + done.stderr)
+        self.assertNotIn('Traceback', done.stderr)
+        self.assertIn('%s: its config cannot be read: %s/config.yaml: not YAML' % (not_yaml, not_yaml), done.stdout)
+        self.assertIn('%s: its config cannot be read: %s/config.yaml: expected a mapping of config keys' % (
+            a_list, a_list), done.stdout)
+        self.assertRegex(done.stdout, r'Ant-v2/tla/seed0 +6610\.54')
+
+    def test_a_run_a_campaign_holds_is_left_to_it(self):
+        run = self.run_dir('Hopper-v2', 'tla')
+        lock = rd.take_lock(run)
+        try:
+            done = self.layers(run, os.path.join(self.root, 'nowhere'))
+        finally:
+            os.close(lock)
+        self.assertEqual(done.returncode, 1, done.stdout + done.stderr)
+        self.assertIn('%s: a campaign holds this run' % run, done.stdout)
+        self.assertIn('%s: no such run directory' % os.path.join(self.root, 'nowhere'), done.stdout)
+        self.assertEqual(self.calls_made(), [])
+
+    def test_a_timeout_that_is_not_positive_is_refused(self):
+        done = self.layers(self.run_dir('Hopper-v2', 'tla'), '--timeout', '-1')
+        self.assertEqual(done.returncode, 2, done.stdout + done.stderr)
+        self.assertIn('--timeout: expected seconds > 0, got -1', done.stderr)
+        self.assertEqual(self.calls_made(), [])
 
     def test_the_tables_go_only_beside_the_same_runs_results(self):
         # results of another run of the same name (another spec's, or the repository's)

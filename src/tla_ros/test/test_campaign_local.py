@@ -1,11 +1,13 @@
 #!/usr/bin/env python3
 """The local backend's queue (scripts/tla_campaign/local.py) with stand-in processes: runs start in
 the queue's order, --jobs at a time; the progress line counts the campaigns' runs, done and all,
-also while a run has no length yet; a run that fails is named at the end. No tla_train and no ROS
+also while a run has no length yet, and a finished run whose layers are evaluated once; a run that
+fails is named at the end; a stop reaches every run going. No tla_train and no ROS
 master needed."""
 import contextlib
 import io
 import os
+import signal
 import sys
 import time
 import unittest
@@ -16,40 +18,51 @@ from tla_campaign import local  # noqa: E402
 
 
 class StandIn:
-    """A run's process that ends after `polls` polls, at its last step, with `status`."""
+    """A run's process that ends after `polls` polls, at its last step, with `status`; one of a
+    layers-only run (no process) is complete when it ends."""
     started = []
+    stopped = []
 
-    def __init__(self, queued, length, polls, status):
+    def __init__(self, queued, length, polls, status, layers_only):
         self.run, self.length, self.polls, self.status = queued.run, length, polls, status
         self.run_dir = '/nonexistent/' + queued.run.name
-        self.history = SimpleNamespace(from_step=0, update=lambda: None)
-        self.popen = SimpleNamespace(poll=self.poll, returncode=None, terminate=lambda: None, wait=lambda: None)
+        self.from_step = 0
+        self.popen = None if layers_only else SimpleNamespace(returncode=None)
 
     @classmethod
     def start(cls, run, run_dir, results_dir, tla_train, env, commit, backend, one_thread):
         cls.started.append(run.name)
-        length, polls, status = run.behaviour
-        return cls(SimpleNamespace(run=run), length, polls, status)
+        length, polls, status, layers_only = run.behaviour
+        return cls(SimpleNamespace(run=run), length, polls, status, layers_only)
 
     def poll(self):
         self.polls -= 1
-        if self.polls <= 0:
+        if self.polls > 0:
+            return None
+        if self.popen is not None:
             self.popen.returncode = self.status
-        return self.popen.returncode
-
-    def steps(self):
-        return self.length, 0 if self.popen.returncode is None else (self.length or 0)
-
-    def steps_this_time(self):
-        return self.steps()[1]
-
-    def finish(self):
         return self.status == 0
 
+    def stop(self):
+        StandIn.stopped.append(self.run.name)
+        self.polls = 0
 
-def queued(name, length, polls, status=0):
-    run = SimpleNamespace(name=name, steps=length, behaviour=(length, polls, status))
-    return local.Queued(run, '/nonexistent/' + name, 'tla_train', {})
+    def wait(self):
+        return self.poll()
+
+    def evaluating_layers(self):
+        return self.popen is None
+
+    def steps(self):
+        return self.length, 0 if self.polls > 0 and self.popen is not None else (self.length or 0)
+
+    def steps_this_time(self):
+        return 0 if self.popen is None else self.steps()[1]
+
+
+def queued(name, length, polls, status=0, layers_only=False):
+    run = SimpleNamespace(name=name, steps=length, behaviour=(length, polls, status, layers_only))
+    return local.Queued(run, '/nonexistent/' + name, 'tla_train', {}, layers_only)
 
 
 class LocalQueue(unittest.TestCase):
@@ -58,7 +71,7 @@ class LocalQueue(unittest.TestCase):
         # a progress line at every poll, and no waiting between polls
         local.RunProcess, local.REPORT_SECONDS = StandIn, 0.0
         local.time = SimpleNamespace(time=time.time, sleep=lambda seconds: None)
-        StandIn.started = []
+        StandIn.started, StandIn.stopped = [], []
 
     def tearDown(self):
         local.RunProcess, local.REPORT_SECONDS, local.time = self.saved
@@ -89,6 +102,39 @@ class LocalQueue(unittest.TestCase):
         self.assertEqual(StandIn.started, ['a/q/seed0', 'b/q/seed0'])
         self.assertIn('campaign: a/q/seed0 failed (exit 3)', out)
         self.assertIn('all runs done, 1 failed: a/q/seed0', out)
+
+    def test_a_finished_run_whose_layers_are_evaluated_is_not_counted_again(self):
+        # three runs in all: a/ finished before, with its layers still to evaluate; b/ to make
+        todo = [queued('a/tla/seed0', 1000, 3, layers_only=True), queued('b/tla/seed0', 2000, 4)]
+        status, out = self.run_queue(3, todo, 2)
+        self.assertEqual(status, 0, out)
+        self.assertIn('campaign: evaluating the layers of a/tla/seed0, finished before', out)
+        progress = [line for line in out.splitlines() if 'runs done; running' in line]
+        self.assertIn('campaign: 2 of 3 runs done; running: a/tla/seed0 1000/1000 (its layers alone), '
+                      'b/tla/seed0 0/2000', progress[0])
+        self.assertIn('campaign: 2 of 3 runs done; running: b/tla/seed0 0/2000', '\n'.join(progress))
+        self.assertIn('campaign: finished a/tla/seed0', out)
+
+    def test_a_stop_reaches_every_run_going_and_says_they_go_on(self):
+        todo = [queued('a/q/seed0', 1000, 10 ** 6), queued('b/q/seed0', 1000, 10 ** 6), queued('c/q/seed0', 10, 1)]
+        sleeps = []
+
+        def sleep(seconds):  # the campaign is signalled during its third wait
+            sleeps.append(seconds)
+            if len(sleeps) == 3:
+                os.kill(os.getpid(), signal.SIGTERM)
+        local.time = SimpleNamespace(time=time.time, sleep=sleep)
+        saved = signal.getsignal(signal.SIGTERM), signal.getsignal(signal.SIGINT)
+        try:
+            status, out = self.run_queue(3, todo, 2)
+        finally:
+            signal.signal(signal.SIGTERM, saved[0])
+            signal.signal(signal.SIGINT, saved[1])
+        self.assertEqual(status, 0, out)
+        self.assertEqual(len(sleeps), 3, 'the campaign went on after its stop')
+        self.assertEqual(StandIn.started, ['a/q/seed0', 'b/q/seed0'])
+        self.assertEqual(StandIn.stopped, ['a/q/seed0', 'b/q/seed0'])
+        self.assertIn('campaign: stopped; 2 runs were going, each goes on from its newest checkpoint next time', out)
 
 
 if __name__ == '__main__':

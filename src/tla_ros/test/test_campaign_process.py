@@ -3,8 +3,9 @@
 tla_train: a run that another campaign finished meanwhile is not started again (a resume would
 take it back to its last checkpoint), the run stays locked until its history and results are
 written, not only while its process runs, a finished TLA run's results carry each layer alone
-(campaign layers) or campaign.log says why not, and a run whose campaign ended as it started does
-not go on alone. No ROS master needed."""
+(campaign layers) or campaign.log says why not, made while the caller polls (a stop gives them up,
+and the next start of the finished run makes them), and a run whose campaign ended as it started
+does not go on alone. No ROS master needed."""
 import csv
 import os
 import shutil
@@ -76,19 +77,18 @@ class RunProcessTest(unittest.TestCase):
         run = self.start()
         run.popen.wait()
         # Its process has ended, but the campaign has not yet written what it ended with.
-        self.assertIsNone(rd.take_lock(self.run_dir), 'another campaign could take the run before finish()')
+        self.assertIsNone(rd.take_lock(self.run_dir), 'another campaign could take the run before it said how it ended')
         self.assertIsNone(self.start())
-        self.assertTrue(run.finish())
+        self.assertTrue(run.wait())
         lock = rd.take_lock(self.run_dir)
-        self.assertIsNotNone(lock, 'the lock outlived finish()')
+        self.assertIsNotNone(lock, 'the lock outlived the run')
         os.close(lock)
         self.assertEqual([row['exit_status'] for row in self.history()], ['0'])
         self.assertTrue(rd.finished(self.results_dir))
 
     def test_a_finished_tla_run_has_each_layer_alone_in_its_results(self):
         run = self.start()
-        run.popen.wait()
-        self.assertTrue(run.finish())
+        self.assertTrue(run.wait())
         for gate in ('open', 'closed'):
             with open(os.path.join(self.results_dir, 'evaluation_gate_%s.txt' % gate)) as f:
                 self.assertIn('-150.0', f.read())
@@ -99,19 +99,17 @@ class RunProcessTest(unittest.TestCase):
         self.run = Run('Pendulum-v1', 'td3', 0, self.run.config, None, {})
         self.run_dir = os.path.join(self.root, 'runs', self.run.name)
         run = self.start()
-        run.popen.wait()
-        self.assertTrue(run.finish())
+        self.assertTrue(run.wait())
         self.assertFalse(os.path.exists(os.path.join(self.run_dir, 'layers_env')))
 
     def test_any_error_of_the_layers_leaves_the_run_finished(self):
         # a config.yaml that is not YAML, read after the run ended: not a LayersError
         self.edit_stand_in('echo final >', 'echo "algo: [" > "$dir/config.yaml"\necho final >')
         run = self.start()
-        run.popen.wait()
-        self.assertTrue(run.finish())
+        self.assertTrue(run.wait())
         self.assertTrue(rd.finished(self.results_dir))
         lock = rd.take_lock(self.run_dir)
-        self.assertIsNotNone(lock, 'the lock outlived finish()')
+        self.assertIsNotNone(lock, 'the lock outlived the run')
         os.close(lock)
         with open(os.path.join(self.run_dir, 'campaign.log')) as f:
             self.assertIn('# campaign layers: ', f.read())
@@ -119,8 +117,7 @@ class RunProcessTest(unittest.TestCase):
     def test_layers_that_cannot_be_evaluated_leave_the_run_finished_and_say_why(self):
         self.edit_stand_in('if [ "$1" = --eval-only ]; then', 'if [ "$1" = --eval-only ]; then\n  exit 4')
         run = self.start()
-        run.popen.wait()
-        self.assertTrue(run.finish())
+        self.assertTrue(run.wait())
         self.assertTrue(rd.finished(self.results_dir))
         self.assertFalse(os.path.exists(os.path.join(self.results_dir, 'evaluation_gate_open.txt')))
         with open(os.path.join(self.run_dir, 'campaign.log')) as f:
@@ -129,8 +126,7 @@ class RunProcessTest(unittest.TestCase):
 
     def test_a_run_finished_meanwhile_is_not_started_again(self):
         first = self.start()
-        first.popen.wait()
-        self.assertTrue(first.finish())
+        self.assertTrue(first.wait())
         with open(os.path.join(self.results_dir, 'progress.csv'), 'w') as f:
             f.write('stale copy\n')
         # A campaign that found the run unfinished at its start, before the first one ended.
@@ -144,21 +140,91 @@ class RunProcessTest(unittest.TestCase):
         self.assertIsNotNone(lock, 'the lock was kept')
         os.close(lock)
 
-    def test_a_row_left_running_by_a_campaign_killed_after_the_run_finished_is_marked_killed(self):
+    def test_a_campaign_killed_after_the_run_finished_leaves_its_row_killed_and_its_layers_to_the_next(self):
         first = self.start()
-        first.popen.wait()  # the run has finished; its campaign is killed before finish()
+        first.popen.wait()  # the run has finished; its campaign is killed before it said so
         os.close(first.lock)
         first.log.close()
-        self.assertIs(self.start(), process.ALREADY_FINISHED)
+        second = self.start()
+        self.assertIsNotNone(second)
+        self.assertIsNone(second.popen, 'tla_train trained the run again')
         self.assertEqual([row['exit_status'] for row in self.history()], [rd.KILLED])
         self.assertEqual([row['exit_status'] for row in rd.read_history(self.results_dir)], [rd.KILLED])
+        self.assertTrue(second.wait())
+        self.assertEqual(second.steps_this_time(), 0)
+        with open(os.path.join(self.run_dir, 'ran')) as f:
+            self.assertEqual(f.read(), 'ran\n')
+        for table in rd.LAYER_TABLES:
+            self.assertTrue(os.path.exists(os.path.join(self.results_dir, table)), table)
+        self.assertIs(self.start(), process.ALREADY_FINISHED)  # now that it has its layers
+
+    def hold_evaluations(self):
+        """The stand-in's evaluations wait until the test lets them go (a file named go)."""
+        self.go = os.path.join(self.root, 'go')
+        self.edit_stand_in('if [ "$1" = --eval-only ]; then',
+                           'if [ "$1" = --eval-only ]; then\n  while [ ! -e %s ]; do sleep 0.05; done' % self.go)
+
+    def test_the_layers_are_evaluated_while_the_campaign_goes_on(self):
+        self.hold_evaluations()
+        run = self.start()
+        run.popen.wait()
+        self.assertIsNone(run.poll())  # the run has ended, its layers are being evaluated
+        self.assertTrue(run.evaluating_layers())
+        self.assertEqual(run.steps(), (10, 0))  # the stand-in logs no step
+        self.assertTrue(rd.finished(self.results_dir), 'the results wait for the layers')
+        for _ in range(10):
+            self.assertIsNone(run.poll())
+        self.assertIsNone(rd.take_lock(self.run_dir), 'the run was released before its layers were made')
+        open(self.go, 'w').close()
+        self.assertTrue(run.wait())
+        self.assertFalse(run.evaluating_layers())
+        for table in rd.LAYER_TABLES:
+            self.assertTrue(os.path.exists(os.path.join(self.results_dir, table)), table)
+        with open(os.path.join(self.run_dir, 'campaign.log')) as f:
+            self.assertIn('# campaign layers: %s --eval-only %s --set eval_gate=closed' % (
+                self.tla_train, self.run_dir), f.read())
+
+    def test_a_stop_gives_up_the_layers_and_the_next_campaign_makes_them(self):
+        self.hold_evaluations()
+        run = self.start()
+        run.popen.wait()
+        self.assertIsNone(run.poll())
+        run.stop()
+        self.assertTrue(run.wait(), 'the run finished; a stop in its layers does not undo that')
+        self.assertTrue(rd.finished(self.results_dir))
+        self.assertFalse(os.path.exists(os.path.join(self.results_dir, rd.LAYER_TABLES[0])))
+        with open(os.path.join(self.run_dir, 'campaign.log')) as f:
+            self.assertIn("# campaign layers: given up at the campaign's stop", f.read())
+        open(self.go, 'w').close()
+        self.assertTrue(self.start().wait())
+        for table in rd.LAYER_TABLES:
+            self.assertTrue(os.path.exists(os.path.join(self.results_dir, table)), table)
+
+    def test_a_stop_before_the_run_ends_leaves_no_layers_started(self):
+        self.edit_stand_in('echo ran >>', 'exec sleep 30\necho ran >>')
+        run = self.start()
+        self.assertIsNone(run.poll())
+        run.stop()
+        self.assertFalse(run.wait())
+        self.assertFalse(os.path.exists(os.path.join(self.run_dir, 'layers_env')))
+        self.assertEqual([row['exit_status'] for row in self.history()], ['-15'])
+
+    def test_an_evaluation_that_hangs_is_stopped_and_the_run_stays_finished(self):
+        self.hold_evaluations()
+        run = self.start()
+        run.popen.wait()
+        self.assertIsNone(run.poll())
+        run.layer_evaluation.timeout = 0.3
+        self.assertTrue(run.wait())
+        with open(os.path.join(self.run_dir, 'campaign.log')) as f:
+            self.assertIn('eval_gate=open took more than 0.3 s; stopped', f.read())
+        self.assertFalse(os.path.exists(os.path.join(self.results_dir, rd.LAYER_TABLES[0])))
 
     def test_a_process_that_fails_releases_the_lock(self):
         with open(self.tla_train, 'w') as f:
             f.write('#!/bin/sh\nexit 3\n')
         run = self.start()
-        run.popen.wait()
-        self.assertFalse(run.finish())
+        self.assertFalse(run.wait())
         self.assertEqual([row['exit_status'] for row in self.history()], ['3'])
         self.assertFalse(os.path.exists(self.results_dir))
         lock = rd.take_lock(self.run_dir)

@@ -3,8 +3,9 @@
 run (in its run directory or only in the results), one running (its history row or its log kept
 up to date, the current process's last progress line read, "ETA -" and "last eval -" included),
 one whose campaign was killed (a stale running row: stopped, at its checkpoint), one stopped by a
-signal, one that failed, one not started, one whose history cannot be read; and the command over
-a spec, touching nothing. No ROS master and no tla_train needed."""
+signal, one that failed, one not started, one whose history cannot be read, one whose lock a
+process here holds (running, however old its files); and the command over a spec, touching
+nothing, and over several specs with --only. No ROS master and no tla_train needed."""
 import csv
 import os
 import shutil
@@ -104,6 +105,33 @@ class Status(unittest.TestCase):
         self.assertEqual(status.run_status(os.path.join(self.runs, 'none'), os.path.join(self.results, 'none')),
                          ('waiting', 'not started'))
 
+    def test_a_run_whose_lock_is_held_here_is_running_however_old_its_files(self):
+        log = 'step 360000/1000000  40.2 steps/s  last eval 635.61  ETA 15920 s  (...)\n'
+        path = self.run_dir(0, rd.RUNNING, log)
+        old = time.time() - 10 * status.STALE_SECONDS
+        for name in (rd.HISTORY, 'campaign.log'):
+            os.utime(os.path.join(path, name), (old, old))
+        lock = rd.take_lock(path)
+        try:
+            self.assertTrue(rd.locked_here(path))
+            self.assertEqual(status.run_status(path, os.path.join(self.results, 'x')),
+                             ('running', 'running: step 360,000 of 1,000,000 (36 %), 40.2 steps/s, last evaluation '
+                                         '635.61, 4.4 h left'))
+        finally:
+            os.close(lock)
+        self.assertFalse(rd.locked_here(path))
+        self.assertEqual(status.run_status(path, os.path.join(self.results, 'x'))[0], 'stopped')
+
+    def test_a_history_that_is_not_text_or_has_no_status_is_told(self):
+        path = self.run_dir(0, '')
+        self.assertEqual(status.run_status(path, os.path.join(self.results, 'x')),
+                         ('stopped', 'stopped: goes on from step 0 of 30,000'))
+        with open(os.path.join(path, rd.HISTORY), 'wb') as f:
+            f.write(b'started_utc,seconds\n\xff\xfe\x00,1\n')
+        state, text = status.run_status(path, os.path.join(self.results, 'x'))
+        self.assertEqual(state, 'unknown')
+        self.assertIn('its history cannot be read', text)
+
     def test_the_command_counts_a_specs_runs_and_touches_nothing(self):
         spec = os.path.join(self.root, 'watch.yaml')
         with open(spec, 'w') as f:
@@ -119,11 +147,34 @@ class Status(unittest.TestCase):
         self.assertIn('  Pendulum-v1/tla/seed3: not started', done.stdout)
         self.assertEqual(before, self.files(), 'status wrote or locked something')
 
+    def test_the_command_over_several_specs_and_only_some_runs(self):
+        specs = []
+        for name in ('watch', 'other'):
+            specs.append(os.path.join(self.root, name + '.yaml'))
+            with open(specs[-1], 'w') as f:
+                f.write(SPEC.replace('watch', name).replace('Pendulum-v1', 'Pendulum-v1' if name == 'watch'
+                                                                         else 'MountainCarContinuous-v0'))
+        runs = os.path.join(self.runs, 'watch')
+        self.run_dir(0, '-15', checkpoint=5000, where=runs)
+        unreadable = self.run_dir(1, '0', where=runs)
+        os.remove(os.path.join(unreadable, rd.HISTORY))
+        os.mkdir(os.path.join(unreadable, rd.HISTORY))
+        done = subprocess.run([sys.executable, SCRIPT, 'status'] + specs + [
+            '--runs-dir', self.runs, '--results-dir', self.results, '--only', 'Pendulum-v1/tla/seed[01]'],
+            capture_output=True, text=True, timeout=60)
+        self.assertEqual(done.returncode, 0, done.stdout + done.stderr)
+        self.assertIn('watch: 2 runs: 0 finished, 0 running, 1 stopped, 0 not started, 1 unknown (run directories in '
+                      '%s)' % runs, done.stdout)
+        self.assertNotIn('other', done.stdout, '--only left the spec no run: it is not listed')
+        self.assertNotIn('seed2', done.stdout)
+        self.assertIn('Pendulum-v1/tla/seed0: stopped (its process was stopped by signal 15): goes on from step '
+                      '5,000', done.stdout)
+
     def files(self):
-        """Every file below the root with its size and modification time."""
+        """Every file and directory below the root, with its size and modification time."""
         found = []
-        for directory, _, names in os.walk(self.root):
-            for name in names:
+        for directory, subdirectories, names in os.walk(self.root):
+            for name in names + subdirectories:
                 info = os.stat(os.path.join(directory, name))
                 found.append((os.path.join(directory, name), info.st_size, info.st_mtime_ns))
         return sorted(found)

@@ -79,15 +79,6 @@ def paper_jerk_text(ref, fmt):
     return '%s (%s)' % (fmt % ref['jerk'], number_text(fmt, ref['jerk'] - JERK_START / ref['length']))
 
 
-def run_steps(run_dir):
-    """The run's training steps (its config.yaml's), None if it has no record of them."""
-    try:
-        with open(os.path.join(run_dir, 'config.yaml')) as f:
-            return int((yaml.safe_load(f) or {})['steps'])
-    except (OSError, KeyError, TypeError, ValueError):
-        return None
-
-
 def seeds_text(count):
     return '%d seed%s' % (count, '' if count == 1 else 's')
 
@@ -186,7 +177,7 @@ def env_section(env, algos, paper, results_dir, plots_dir, out_dir):
     for algo in sorted(algos, key=algo_key):
         runs = algos[algo]
         ref = paper.get(algo, {})
-        steps = {run_steps(r.run_dir) for r in runs}
+        steps = {rd.config_steps(r.run_dir) for r in runs}
         row = ['`%s`' % algo, ' '.join(str(r.seed) for r in runs)]
         for name, heading, column, fmt, scale in METRICS:
             values = [v for v in (r.value(column, scale) for r in runs) if v is not None]
@@ -246,7 +237,7 @@ def steps_text(steps):
 def budget_text(runs, paper):
     """The env's training steps, and the paper's where they differ (a Δσ at another budget is no
     like-for-like comparison)."""
-    ours = sorted({run_steps(r.run_dir) for algo in runs.values() for r in algo}, key=lambda s: (s is None, s))
+    ours = sorted({rd.config_steps(r.run_dir) for algo in runs.values() for r in algo}, key=lambda s: (s is None, s))
     text = ', '.join(steps_text(s) for s in ours)
     if 'steps' in paper and ours != [paper['steps']]:
         text += ' (paper: %s)' % steps_text(paper['steps'])
@@ -300,7 +291,7 @@ def layers_table(runs):
     and its seed left out."""
     rows = []
     for r in runs:
-        paths = [os.path.join(r.run_dir, layer_tables.gate_file(gate)) for gate in layer_tables.GATES]
+        paths = [os.path.join(r.run_dir, table) for table in layer_tables.TABLES]
         if not all(os.path.exists(path) for path in paths):
             continue
         try:

@@ -11,15 +11,23 @@ import shutil
 import subprocess
 import tempfile
 
+import yaml
+
+# TLA's fast layer alone (the gate held open) and slow layer alone (held shut), from the final
+# weights (campaign layers), where they have been evaluated.
+LAYER_GATES = ('open', 'closed')
+LAYER_TABLES = ['evaluation_gate_%s.txt' % gate for gate in LAYER_GATES]
 # final_evaluation.txt last: it marks a results directory finished, so a copy cut short is not.
-# evaluation_gate_*.txt: TLA's layers alone (campaign layers), where they have been evaluated.
-RESULT_FILES = ['config.yaml', 'progress.csv', 'episodes.csv', 'campaign_history.csv', 'evaluation_gate_open.txt',
-                'evaluation_gate_closed.txt', 'final_evaluation.txt']
+RESULT_FILES = ['config.yaml', 'progress.csv', 'episodes.csv', 'campaign_history.csv'] + LAYER_TABLES + [
+    'final_evaluation.txt']
 HISTORY = 'campaign_history.csv'
 STARTED_FORMAT = '%Y-%m-%dT%H:%M:%SZ'  # the history's started_utc (UTC)
 HISTORY_COLUMNS = ['started_utc', 'seconds', 'exit_status', 'from_step', 'commit', 'host', 'cpu', 'isa',
                    'openblas_coretype', 'backend']
-STEP_LINE = re.compile(r'step (\d+)/(\d+)')
+# tla_train's progress line: "step 153574/1000000  51.2 steps/s  last eval 230.27  ETA 16542 s"
+# ("last eval -" before the first evaluation, "ETA -" while no step is made)
+PROGRESS = re.compile(r'step (\d+)/(\d+)\s+([\d.]+) steps/s\s+last eval (\S+)\s+ETA (\d+ s|-)')
+PROGRESS_WINDOW = 16384  # bytes at the log's end that hold its last progress line
 CHECKPOINT = re.compile(r'^step_(\d+)$')
 
 
@@ -88,24 +96,72 @@ def checkpoint_step(run_dir):
     return max(steps)
 
 
-def run_steps(run_dir, log_offset=0):
-    """The run's length and the last step its log reported after log_offset (where the log of
-    the current process starts)."""
-    total, done = None, 0
+def read_config(directory):
+    """The config.yaml of a run directory (or of its results) as a mapping; ValueError naming the
+    file when it is not one, OSError when it cannot be read."""
+    path = os.path.join(directory, 'config.yaml')
+    with open(path) as f:
+        try:
+            config = yaml.safe_load(f)
+        except yaml.YAMLError as e:
+            raise ValueError('%s: not YAML (%s)' % (path, str(e).replace('\n', ' ')))
+    if not isinstance(config, dict):
+        raise ValueError('%s: expected a mapping of config keys (algo: tla, steps: ...), got %s'
+                         % (path, type(config).__name__))
+    return config
+
+
+def config_steps(directory):
+    """The run's training steps, from its config.yaml; None when it has no readable record of them."""
     try:
-        with open(os.path.join(run_dir, 'config.yaml')) as f:
-            for line in f:
-                if line.startswith('steps:'):
-                    total = int(line.split(':')[1])
+        return int(read_config(directory)['steps'])
+    except (OSError, KeyError, TypeError, ValueError):
+        return None
+
+
+def last_progress(run_dir, log_offset=None):
+    """The last progress line of the run's current process in campaign.log, as a PROGRESS match, or
+    None: the log after log_offset (where the campaign that started the process began its part),
+    or, for a reader that does not know it, after the campaign's "$ command" line that begins each
+    process's part."""
+    try:
         with open(os.path.join(run_dir, 'campaign.log'), 'rb') as f:
             f.seek(0, os.SEEK_END)
-            f.seek(max(log_offset, f.tell() - 4096))
-            matches = STEP_LINE.findall(f.read().decode(errors='replace'))
-            if matches:
-                done = int(matches[-1][0])
-    except (OSError, ValueError):
-        pass
-    return total, done
+            start = max(log_offset or 0, f.tell() - PROGRESS_WINDOW)
+            f.seek(start)
+            text = f.read().decode(errors='replace')
+    except OSError:
+        return None
+    if log_offset is None:
+        marker = text.rfind('\n$ ')
+        text = text[marker + 1:] if marker >= 0 else text
+    matches = list(PROGRESS.finditer(text))
+    return matches[-1] if matches else None
+
+
+def run_steps(run_dir, log_offset=None):
+    """The run's length (None if not known yet) and the last step its current process logged (0
+    if none), as last_progress finds it."""
+    progress = last_progress(run_dir, log_offset)
+    return config_steps(run_dir), int(progress.group(1)) if progress else 0
+
+
+def locked_here(run_dir):
+    """Whether a process of this machine holds the run's lock (/proc/locks: it writes nothing, and
+    unlike a probing flock it cannot take the lock from a campaign about to take it); None when
+    this cannot be told."""
+    try:
+        st = os.stat(os.path.join(run_dir, 'campaign.lock'))
+    except OSError:
+        return False  # no campaign has taken it yet
+    try:
+        with open('/proc/locks') as f:
+            locks = f.read()
+    except OSError:
+        return None
+    inode = '%02x:%02x:%d' % (os.major(st.st_dev), os.minor(st.st_dev), st.st_ino)
+    return any(fields[1] == 'FLOCK' and fields[5] == inode for fields in
+               (line.split() for line in locks.splitlines()) if len(fields) > 5)
 
 
 def take_lock(run_dir):

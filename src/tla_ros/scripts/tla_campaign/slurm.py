@@ -117,18 +117,25 @@ def run_task(runs_by_name, runs_file, runs_dir, results_dir, tla_train, commit, 
         print('%s: %s has finished already' % (PROG, run.name), flush=True)
         return 0
 
-    def forward(signum, frame):  # preemption or scancel: the run stops; its checkpoint stays
-        process.popen.send_signal(signum)
-    signal.signal(signal.SIGTERM, forward)
-    signal.signal(signal.SIGINT, forward)
-    print('%s: %s on %s from step %d' % (PROG, run.name, rd.machine()[0], process.history.from_step), flush=True)
+    stopping = []  # preemption or scancel: the run stops; its checkpoint stays
+
+    def stop(signum, frame):  # (the loop below stops the run: a handler that did could cut into a poll)
+        stopping.append(signum)
+    signal.signal(signal.SIGTERM, stop)
+    signal.signal(signal.SIGINT, stop)
+    if process.popen is None:
+        print('%s: %s finished before; evaluating its layers on %s' % (PROG, run.name, rd.machine()[0]), flush=True)
+    else:
+        print('%s: %s on %s from step %d' % (PROG, run.name, rd.machine()[0], process.from_step), flush=True)
+    stopped = False
     while True:
-        try:
-            process.popen.wait(timeout=rd.HISTORY_SECONDS)
+        complete = process.poll()
+        if complete is not None:
             break
-        except subprocess.TimeoutExpired:
-            process.history.update()
-    complete = process.finish()
+        if stopping and not stopped:
+            process.stop()
+            stopped = True
+        time.sleep(1.0)
     print('%s: %s %s' % (PROG, run.name, 'finished' if complete else 'stopped (exit %s)' % process.popen.returncode),
           flush=True)
     return 0 if complete else 1

@@ -6,16 +6,13 @@ started."""
 import csv
 import datetime
 import os
-import re
 
 from . import run_dir as rd
 
-# tla_train's progress line: "step 153574/1000000  51.2 steps/s  last eval 230.27  ETA 16542 s"
-# ("last eval -" before the first evaluation, "ETA -" while no step is made)
-PROGRESS = re.compile(r'step (\d+)/(\d+)\s+([\d.]+) steps/s\s+last eval (\S+)\s+ETA (\d+ s|-)')
 # A running run's files change at least every rd.HISTORY_SECONDS (its history row) or every few
-# seconds (tla_train's progress lines in campaign.log, even while its campaign is busy with
-# another run); a run whose files are older than this has no process.
+# seconds (tla_train's progress lines in campaign.log). A run whose lock no process of this
+# machine holds, and whose files are older than this, has no process (one on another machine,
+# through a shared run directory, is told by its files alone).
 STALE_SECONDS = 6 * rd.HISTORY_SECONDS
 
 
@@ -26,21 +23,6 @@ def final_return(directory):
         return float(rows[-1]['return_mean']) if rows else None
     except (OSError, KeyError, ValueError, csv.Error):
         return None
-
-
-def last_progress(run_dir):
-    """The last progress line the run's current process wrote to campaign.log (after the campaign's
-    "$ command" line that starts each process's part), as a match, or None."""
-    try:
-        with open(os.path.join(run_dir, 'campaign.log'), 'rb') as f:
-            f.seek(0, os.SEEK_END)
-            f.seek(max(0, f.tell() - 16384))
-            text = f.read().decode(errors='replace')
-    except OSError:
-        return None
-    start = text.rfind('\n$ ')
-    matches = list(PROGRESS.finditer(text[start + 1:] if start >= 0 else text))
-    return matches[-1] if matches else None
 
 
 def modified(path):
@@ -65,12 +47,12 @@ def run_status(run_dir, results_dir, now=None):
         return 'waiting', 'not started'
     try:
         rows = rd.read_history(run_dir)
-        last_status = rows[-1].get('exit_status') if rows else None
-    except (OSError, csv.Error) as e:
+        last_status = (rows[-1].get('exit_status') or None) if rows else None
+    except (OSError, ValueError, csv.Error) as e:  # (a history that is not UTF-8 is a ValueError)
         return 'unknown', 'its history cannot be read: %s' % e
-    fresh = now - max(modified(os.path.join(run_dir, rd.HISTORY)), modified(os.path.join(run_dir, 'campaign.log')))
-    if last_status == rd.RUNNING and fresh <= STALE_SECONDS:
-        progress = last_progress(run_dir)
+    age = now - max(modified(os.path.join(run_dir, rd.HISTORY)), modified(os.path.join(run_dir, 'campaign.log')))
+    if rd.locked_here(run_dir) or (last_status == rd.RUNNING and age <= STALE_SECONDS):
+        progress = rd.last_progress(run_dir)
         if progress is None:
             return 'running', 'running, no step logged yet'
         step, length, rate, last_eval, eta = progress.groups()
@@ -78,7 +60,7 @@ def run_status(run_dir, results_dir, now=None):
         return 'running', 'running: step {:,} of {:,} ({:.0f} %), {} steps/s, last evaluation {}, {}'.format(
             int(step), int(length), 100.0 * int(step) / max(1, int(length)), rate,
             last_eval if last_eval != '-' else 'none yet', left)
-    total = rd.run_steps(run_dir)[0]
+    total = rd.config_steps(run_dir)
     if last_status in (rd.RUNNING, rd.KILLED):
         ended = 'its campaign was killed'
     elif last_status in (None, '0'):

@@ -115,6 +115,21 @@ class LocalQueue(unittest.TestCase):
         self.assertIn('campaign: 2 of 3 runs done; running: b/tla/seed0 0/2000', '\n'.join(progress))
         self.assertIn('campaign: finished a/tla/seed0', out)
 
+    def test_a_finished_run_another_process_holds_is_no_failure(self):
+        saved = StandIn.__dict__['start']
+
+        def start(run, *args):
+            return None if run.name == 'a/tla/seed0' else saved.__get__(None, StandIn)(run, *args)
+        StandIn.start = staticmethod(start)
+        try:
+            status, out = self.run_queue(2, [queued('a/tla/seed0', 10, 1, layers_only=True),
+                                             queued('b/tla/seed0', 10, 1)], 2)
+        finally:
+            StandIn.start = saved
+        self.assertEqual(status, 0, out)
+        self.assertIn('campaign: a/tla/seed0 is being finished in another process; skipped', out)
+        self.assertIn('campaign: all runs done\n', out)
+
     def test_a_stop_reaches_every_run_going_and_says_they_go_on(self):
         todo = [queued('a/q/seed0', 1000, 10 ** 6), queued('b/q/seed0', 1000, 10 ** 6), queued('c/q/seed0', 10, 1)]
         sleeps = []

@@ -209,6 +209,16 @@ class RunProcessTest(unittest.TestCase):
         self.assertFalse(os.path.exists(os.path.join(self.run_dir, 'layers_env')))
         self.assertEqual([row['exit_status'] for row in self.history()], ['-15'])
 
+    def test_a_stop_as_the_run_ends_starts_no_evaluation(self):
+        run = self.start()
+        run.popen.wait()  # the run has finished; the stop comes before the campaign polls it
+        run.stop()
+        self.assertTrue(run.wait())
+        self.assertFalse(os.path.exists(os.path.join(self.run_dir, 'layers_env')), 'an evaluation was started')
+        with open(os.path.join(self.run_dir, 'campaign.log')) as f:
+            self.assertNotIn('# campaign layers:', f.read())
+        self.assertTrue(rd.finished(self.results_dir))
+
     def test_an_evaluation_that_hangs_is_stopped_and_the_run_stays_finished(self):
         self.hold_evaluations()
         run = self.start()

@@ -122,15 +122,13 @@ class LayerEvaluation:
             return ''
 
     def stop(self):
-        """Gives up the evaluation being made; a table it may have begun to write is removed, so
-        that a later evaluation makes it whole."""
+        """Gives up the evaluation being made (tla_train writes a table whole, through a temporary
+        it renames, so a killed evaluation leaves the earlier table or none)."""
         if self.process is not None:
             self.process.kill()
             self.process.wait()
             self.log.close()
             self.process = None
-            if os.path.exists(self.path(self.gate)):
-                os.remove(self.path(self.gate))
 
 
 def evaluate_layers(run_dir, tla_train, again=False, env=None, timeout=EVALUATION_SECONDS, poll_seconds=0.2):

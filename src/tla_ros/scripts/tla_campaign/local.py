@@ -51,6 +51,9 @@ def run_local(run_count, todo, results_dir, jobs, commit, one_thread):
             process = RunProcess.start(run, queued.run_dir, os.path.join(results_dir, run.name), queued.tla_train,
                                        queued.env, commit, 'local', one_thread)
             if process is None:
+                if run.name in layers_only:  # finished; the process that holds it makes its layers
+                    print('%s: %s is being finished in another process; skipped' % (PROG, run.name), flush=True)
+                    continue
                 print('%s: %s is running in another process; skipped' % (PROG, run.name), flush=True)
                 failed.append(run.name)
                 continue
@@ -66,6 +69,8 @@ def run_local(run_count, todo, results_dir, jobs, commit, one_thread):
                                             if process.from_step else ''), flush=True)
         time.sleep(1.0)
         for process in list(active):
+            if stopping:  # (a run that ends now starts no evaluation of its layers only to give it up)
+                break
             complete = process.poll()
             if complete is None:
                 continue

@@ -159,9 +159,31 @@ def locked_here(run_dir):
             locks = f.read()
     except OSError:
         return None
-    inode = '%02x:%02x:%d' % (os.major(st.st_dev), os.minor(st.st_dev), st.st_ino)
-    return any(fields[1] == 'FLOCK' and fields[5] == inode for fields in
-               (line.split() for line in locks.splitlines()) if len(fields) > 5)
+    # /proc/locks names a file by its filesystem's device, which on btrfs or an overlay is not
+    # the st_dev that stat gives: the device of the mount that holds the file is accepted too.
+    devices = {(os.major(st.st_dev), os.minor(st.st_dev)), mount_device(os.path.join(run_dir, 'campaign.lock'))}
+    for fields in (line.split() for line in locks.splitlines()):
+        if len(fields) > 5 and fields[1] == 'FLOCK':
+            major, minor, inode = fields[5].split(':')
+            if int(inode) == st.st_ino and (int(major, 16), int(minor, 16)) in devices:
+                return True
+    return False
+
+
+def mount_device(path):
+    """(major, minor) of the mount that holds path, from /proc/self/mountinfo; None if unknown."""
+    path, best = os.path.realpath(path), (None, '')
+    try:
+        with open('/proc/self/mountinfo') as f:
+            for line in f:
+                fields = line.split()
+                point = fields[4].replace('\\040', ' ')
+                if (path == point or path.startswith(point.rstrip('/') + '/')) and len(point) >= len(best[1]):
+                    major, minor = fields[2].split(':')
+                    best = ((int(major), int(minor)), point)
+    except (OSError, IndexError, ValueError):
+        return None
+    return best[0]
 
 
 def take_lock(run_dir):

@@ -5,7 +5,6 @@ seeds done and mean ± std over seeds of the final evaluation's metrics beside t
 reading of each env (results/<env>/READING.md, written by hand), learning curves per env, and
 what the runs cost (process-hours and machine-hours, machines, commits, from each run's
 campaign_history.csv). The same results give the same file."""
-import csv
 import datetime
 import math
 import os
@@ -31,12 +30,6 @@ READING = 'READING.md'
 METRICS = [('return', 'return', 'return_mean', '%.2f', 1.0), ('decisions', 'decisions', 'decisions', '%.1f', 1.0),
            ('repetition', 'repetition %', 'action_repetition', '%.1f', 1.0), ('jerk', 'jerk', 'jerk', '%.3f', 1.0),
            ('mmacs', 'MMACs', 'macs', '%.2f', 1e-6), ('auc', 'AUC', 'auc', '%.3f', 1.0)]
-
-
-def final_row(run_dir):
-    with open(os.path.join(run_dir, 'progress.csv')) as f:
-        rows = list(csv.DictReader(f))
-    return rows[-1] if rows else None
 
 
 def mean_std(values):
@@ -131,7 +124,7 @@ def collect(results_dir):
                 run_dir = os.path.join(algo_dir, seed_dir)
                 if not rd.finished(run_dir):
                     continue
-                row = final_row(run_dir)
+                row = rd.final_progress_row(run_dir)
                 if row:
                     found.setdefault(env, {}).setdefault(algo, []).append(RunResult(seed_number(seed_dir), row, run_dir))
     return found

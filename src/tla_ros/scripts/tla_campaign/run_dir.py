@@ -119,6 +119,15 @@ def config_steps(directory):
         return None
 
 
+def final_progress_row(directory):
+    """The last row of a run's progress.csv (its final evaluation, once the run is finished) as a
+    mapping of column to text, or None when it has no rows; OSError and csv.Error as reading raises
+    them."""
+    with open(os.path.join(directory, 'progress.csv'), newline='') as f:
+        rows = list(csv.DictReader(f))
+    return rows[-1] if rows else None
+
+
 def last_progress(run_dir, log_offset=None):
     """The last progress line of the run's current process in campaign.log, as a PROGRESS match, or
     None: the log after log_offset (where the campaign that started the process began its part),

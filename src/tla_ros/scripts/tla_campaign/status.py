@@ -18,9 +18,8 @@ STALE_SECONDS = 6 * rd.HISTORY_SECONDS
 
 def final_return(directory):
     try:
-        with open(os.path.join(directory, 'progress.csv')) as f:
-            rows = list(csv.DictReader(f))
-        return float(rows[-1]['return_mean']) if rows else None
+        row = rd.final_progress_row(directory)
+        return float(row['return_mean']) if row else None
     except (OSError, KeyError, ValueError, csv.Error):
         return None
 

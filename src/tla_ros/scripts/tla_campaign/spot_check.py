@@ -5,22 +5,16 @@ runs go through tla_train alone; this is what says the graph would have computed
 import filecmp
 import os
 import shutil
-import socket
 import subprocess
 import time
 
 import yaml
 
+from . import launch as roslaunch
 from . import run_dir as rd
 
 PROG = 'campaign spot-check'
 RECORD = 'spot_check.txt'  # in results/<env>/: the report's line on the env's spot-check
-
-
-def free_port():
-    with socket.socket() as s:
-        s.bind(('localhost', 0))
-        return s.getsockname()[1]
 
 
 def read_rows(path):
@@ -56,14 +50,10 @@ def check(run, work_dir, tla_train, steps, timeout):
     done = subprocess.run(command, capture_output=True, text=True, timeout=timeout)
     if done.returncode != 0:
         return ['tla_train failed (exit %d): %s' % (done.returncode, done.stdout[-2000:] + done.stderr[-2000:])]
-    port = free_port()
-    env = dict(os.environ, ROS_MASTER_URI='http://localhost:%d' % port)
-    launch = subprocess.Popen(['roslaunch', '-p', str(port), 'tla_ros', 'train.launch', 'env:=' + run.env,
-                               'algo:=' + run.algo, 'seed:=%d' % run.seed, 'steps:=%d' % steps,
-                               'config_file:=' + os.path.join(trainer, 'config.yaml'), 'run_dir:=' + graph,
-                               'required:=false'],
-                              stdout=open(os.path.join(work_dir, 'roslaunch.log'), 'w'), stderr=subprocess.STDOUT,
-                              env=env)
+    with open(os.path.join(work_dir, 'roslaunch.log'), 'w') as log:
+        launch = roslaunch.start('tla_ros', 'train.launch', [
+            'env:=' + run.env, 'algo:=' + run.algo, 'seed:=%d' % run.seed, 'steps:=%d' % steps,
+            'config_file:=' + os.path.join(trainer, 'config.yaml'), 'run_dir:=' + graph, 'required:=false'], log)
     deadline = time.time() + timeout
     try:
         while not os.path.exists(os.path.join(graph, 'final_evaluation.txt')):
@@ -71,12 +61,7 @@ def check(run, work_dir, tla_train, steps, timeout):
                 return ['the graph run did not finish (see %s)' % os.path.join(work_dir, 'roslaunch.log')]
             time.sleep(0.5)
     finally:
-        launch.send_signal(2)
-        try:
-            launch.wait(timeout=30)
-        except subprocess.TimeoutExpired:
-            launch.kill()
-            launch.wait()
+        roslaunch.stop(launch)
     differences = []
     graph_rows, trainer_rows = read_rows(os.path.join(graph, 'episodes.csv')), read_rows(os.path.join(trainer, 'episodes.csv'))
     if graph_rows != trainer_rows:

@@ -3,9 +3,10 @@
 the node graph's three evaluations (learned gate, held shut, held open) give the figures of
 tla_train's tables, the held gates open no window or every one, the summary's means are those
 of the windows gate_values found; a tla_train table that differs is named and exits 1, a
-checkpoint without tla_train's tables is compared with none, and inputs it cannot read (another
-algorithm, an unfinished run, missing weights, bad options) are named, and an evaluation past its
-timeout is stopped with its nodes. Starts its own ROS masters (roslaunch -p)."""
+checkpoint is compared with the tables tla_train wrote beside it (with none before), inputs it cannot read (another
+algorithm, an unfinished run, bad config values, missing weights, bad options) are named, an
+evaluation past its timeout is stopped with its nodes, and it replaces only the directories it
+made. Starts its own ROS masters (roslaunch -p)."""
 import csv
 import os
 import re
@@ -76,7 +77,11 @@ class Gates(unittest.TestCase):
             self.assertAlmostEqual(float(row[5]), 100.0 * sum(opened) / len(opened), places=1)
             chosen = [float(w['q_open'] if o else w['q_keep']) for w, o in zip(windows, opened)]
             self.assertAlmostEqual(float(row[7]), sum(chosen) / len(chosen), places=2)
-            self.assertAlmostEqual(float(row[8]), sum(float(w['realized']) for w in windows) / len(windows), places=2)
+            realized = sum(float(w['realized']) for w in windows) / len(windows)
+            self.assertAlmostEqual(float(row[8]), realized, places=2)
+            self.assertAlmostEqual(float(row[9]), sum(chosen) / len(chosen) / realized, places=3)
+            gap = sum(float(w['q_open']) - float(w['q_keep']) for w in windows) / len(windows)
+            self.assertAlmostEqual(float(row[10]), gap, places=2)
             self.assertTrue(os.path.exists(os.path.join(out, gate, 'evaluation.bag')))
         self.assertEqual(rows['closed'][5], '0.0', 'the gate held shut opens no window')
         self.assertEqual(rows['open'][5], '100.0', 'the gate held open opens every window')
@@ -98,22 +103,60 @@ class Gates(unittest.TestCase):
         self.assertTrue(rows['learned'][4].endswith('same'), done.stdout)
         self.assertRegex(done.stdout, r"gate open: the graph's .* differ in jerk \([\d.]+ against [\d.]+\)\n")
 
-    def test_a_checkpoint_without_tla_trains_tables_is_compared_with_none(self):
+    def test_a_checkpoint_is_compared_with_the_tables_tla_train_wrote_beside_it(self):
         checkpoint = os.path.join(self.run_dir, 'checkpoints', 'step_1000')
         self.assertTrue(os.path.isdir(checkpoint), os.listdir(os.path.dirname(checkpoint)))
-        done = self.gates(self.run_dir, '--weights', checkpoint, '--episodes', '1', '--max-action', '2')
+        args = [self.run_dir, '--weights', checkpoint, '--episodes', '1', '--max-action', '2']
+        done = self.gates(*args)
         self.assertEqual(done.returncode, 0, done.stdout + done.stderr)
         rows = self.rows(done.stdout)
         self.assertEqual([rows[g][4] for g in ('learned', 'closed', 'open')], ['none'] * 3, done.stdout)
-        self.assertTrue(os.path.exists(os.path.join(self.run_dir, 'gates', 'step_1000', 'gates.txt')))
+        out = os.path.join(self.run_dir, 'gates', 'step_1000')
+        self.assertTrue(os.path.exists(os.path.join(out, 'gates.txt')))
+        for gate in ('learned', 'closed', 'open'):
+            evaluated = subprocess.run([tla_train(), '--eval-only', self.run_dir, '--weights', checkpoint, '--episodes',
+                                        '1', '--set', 'eval_gate=' + gate], capture_output=True, text=True, timeout=600)
+            self.assertEqual(evaluated.returncode, 0, evaluated.stdout + evaluated.stderr)
+        done = self.gates(*args)  # made again: the earlier directories are replaced
+        self.assertEqual(done.returncode, 0, done.stdout + done.stderr)
+        rows = self.rows(done.stdout)
+        for gate in ('learned', 'closed', 'open'):
+            self.assertRegex(rows[gate][4], r'^-?[\d.]+ same$', done.stdout)
+        self.assertEqual(sorted(n for n in os.listdir(out) if not n.startswith('.')), ['closed', 'gates.txt', 'learned',
+                                                                                       'open'])
 
-    def test_an_evaluation_past_its_timeout_is_stopped(self):
+    def test_an_evaluation_past_its_timeout_is_stopped_with_its_nodes(self):
         out = os.path.join(self.root, 'timeout')
-        done = self.gates(self.run_dir, '--out', out, '--max-action', '2', '--timeout', '1')
+        # more episodes than the timeout lets the graph run, a timeout that lets its nodes start
+        done = self.gates(self.run_dir, '--out', out, '--max-action', '2', '--episodes', '5000', '--timeout', '30')
         self.assertEqual(done.returncode, 1, done.stdout + done.stderr)
-        self.assertIn("gate learned: the graph's evaluation took more than 1 s; stopped", done.stderr)
-        left = subprocess.run(['pgrep', '-f', out], capture_output=True, text=True)
-        self.assertEqual(left.stdout, '', 'no process of the launch is left')
+        self.assertIn("gate learned: the graph's evaluation took more than 30 s; stopped (see %s)"
+                      % os.path.join(out, 'learned.failed', 'roslaunch.log'), done.stderr)
+        with open(os.path.join(out, 'learned.failed', 'roslaunch.log')) as f:
+            started = dict(re.findall(r'process\[(\S+)\]: started with pid \[(\d+)\]', f.read()))
+        self.assertIn('tla/manager-2', started, 'the nodes had started')
+        left = [name for name, pid in started.items() if os.path.exists('/proc/%s' % pid)]
+        self.assertEqual(left, [], 'no process of the launch is left')
+        self.assertFalse(os.path.exists(os.path.join(out, 'learned')))
+
+    def test_it_replaces_only_what_it_made(self):
+        run = os.path.join(self.root, 'danger', 'open')  # a run directory named like a gate's
+        shutil.copytree(self.run_dir, run, ignore=shutil.ignore_patterns('checkpoints', 'gates'))
+        for out in (os.path.dirname(run), run, os.path.join(run, 'weights')):
+            done = self.gates(run, '--out', out, '--max-action', '2')
+            self.assertEqual(done.returncode, 1, done.stdout + done.stderr)
+            self.assertIn('--out %s: its gate directories (learned, closed, open) would hold' % out, done.stderr)
+        self.assertTrue(os.path.exists(os.path.join(run, 'weights', 'gate.bin')))
+        mine = os.path.join(self.root, 'mine')
+        os.makedirs(os.path.join(mine, 'closed'))
+        with open(os.path.join(mine, 'closed', 'notes.txt'), 'w') as f:
+            f.write('kept\n')
+        done = self.gates(self.run_dir, '--out', mine, '--max-action', '2')
+        self.assertEqual(done.returncode, 1, done.stdout + done.stderr)
+        self.assertIn('%s is there and was not made by campaign gates' % os.path.join(mine, 'closed'), done.stderr)
+        with open(os.path.join(mine, 'closed', 'notes.txt')) as f:
+            self.assertEqual(f.read(), 'kept\n')
+        self.assertEqual(os.listdir(mine), ['closed'], 'refused before any evaluation')
 
     def test_inputs_it_cannot_read_are_named(self):
         td3 = os.path.join(self.root, 'td3run')
@@ -132,10 +175,23 @@ class Gates(unittest.TestCase):
         self.assertIn('nowhere: no such run directory', done.stderr)
         done = self.gates(self.run_dir)  # Pendulum's config charges a consistency penalty
         self.assertEqual(done.returncode, 1, done.stdout + done.stderr)
-        self.assertIn('consistency_penalty is 1, which gate_values charges per unit of |a - a_slow| / max_action: '
-                      'give --max-action', done.stderr)
-        self.assertFalse(os.path.exists(os.path.join(self.run_dir, 'gates', 'weights', 'learned')),
-                         'refused before any evaluation')
+        self.assertIn('consistency_penalty is 1, which is charged per unit of |a - a_slow| / max_action: give '
+                      '--max-action', done.stderr)
+        self.assertFalse(os.path.exists(os.path.join(self.run_dir, 'gates', 'weights')), 'refused before any evaluation')
+        bad = os.path.join(self.root, 'bad', 'Pendulum-v1', 'tla', 'seed0')
+        shutil.copytree(self.run_dir, bad, ignore=shutil.ignore_patterns('checkpoints', 'gates'))
+        with open(os.path.join(self.run_dir, 'config.yaml')) as f:
+            config = f.read()
+        for line, message in (('consistency_penalty: [1]', 'config.yaml: consistency_penalty is [1], expected a number'),
+                              ('eval_episodes: abc', "config.yaml: eval_episodes is 'abc', expected a whole number >= 1"),
+                              ('eval_episodes: 2.5', 'config.yaml: eval_episodes is 2.5, expected a whole number >= 1')):
+            key = line.split(':')[0]
+            with open(os.path.join(bad, 'config.yaml'), 'w') as f:
+                f.write(re.sub(r'^%s:.*$' % key, line, config, flags=re.M))
+            done = self.gates(bad, '--max-action', '2')
+            self.assertEqual(done.returncode, 1, done.stdout + done.stderr)
+            self.assertIn(message, done.stderr)
+            self.assertNotIn('Traceback', done.stderr)
         done = self.gates(unfinished, '--weights', os.path.join(self.root, 'nowhere'))
         self.assertEqual(done.returncode, 1)
         self.assertIn('no slow.bin, fast.bin, gate.bin', done.stderr)

@@ -51,7 +51,7 @@ def check(run, work_dir, tla_train, steps, timeout):
     if done.returncode != 0:
         return ['tla_train failed (exit %d): %s' % (done.returncode, done.stdout[-2000:] + done.stderr[-2000:])]
     with open(os.path.join(work_dir, 'roslaunch.log'), 'w') as log:
-        launch = roslaunch.start('tla_ros', 'train.launch', [
+        launch = roslaunch.Launch('tla_ros', 'train.launch', [
             'env:=' + run.env, 'algo:=' + run.algo, 'seed:=%d' % run.seed, 'steps:=%d' % steps,
             'config_file:=' + os.path.join(trainer, 'config.yaml'), 'run_dir:=' + graph, 'required:=false'], log)
     deadline = time.time() + timeout
@@ -61,7 +61,7 @@ def check(run, work_dir, tla_train, steps, timeout):
                 return ['the graph run did not finish (see %s)' % os.path.join(work_dir, 'roslaunch.log')]
             time.sleep(0.5)
     finally:
-        roslaunch.stop(launch)
+        launch.stop()
     differences = []
     graph_rows, trainer_rows = read_rows(os.path.join(graph, 'episodes.csv')), read_rows(os.path.join(trainer, 'episodes.csv'))
     if graph_rows != trainer_rows:

@@ -231,14 +231,15 @@ def read_run(run_dir, args):
         replace_directory(made, directory)
         opened, q_chosen, realized, q_gap, windows = gate_values(directory, args.max_action, args.timeout)
         trainer_path, trainer = tables[gate] or (None, None)
+        differences = differing(graph, trainer) if trainer and trainer['episodes'] == graph['episodes'] else []
         lines.append('%-8s %8d %20s %20s %6.1f %7d %10.2f %10.2f %6.3f %10.2f' % (
             gate, graph['episodes'], '%.2f ± %.2f' % (graph['return'], graph['std']), compared_text(graph, trainer),
             opened, windows, q_chosen, realized, q_chosen / realized if realized else float('nan'), q_gap))
-        if trainer is not None and trainer['episodes'] == graph['episodes'] and differing(graph, trainer):
+        if differences:
             differs = True
             lines.append('  gate %s: the graph\'s %s and tla_train\'s %s differ in %s' % (
                 gate, os.path.join(directory, table_of(gate)), trainer_path, ', '.join(
-                    '%s (%g against %g)' % (c, graph[c], trainer[c]) for c in differing(graph, trainer))))
+                    '%s (%g against %g)' % (c, graph[c], trainer[c]) for c in differences)))
     with open(os.path.join(out, SUMMARY), 'w') as f:
         f.write('\n'.join(lines) + '\n')
     return lines, differs, out

@@ -33,6 +33,7 @@ catkin_package(
 
 add_library(tla_core
   src/common/rng.cpp
+  src/common/data_directory.cpp
   src/common/gym_random_state.cpp
   src/common/archive.cpp
   src/common/durable_file.cpp
@@ -122,7 +123,8 @@ set_source_files_properties(src/nn/fused_passes.cpp PROPERTIES COMPILE_OPTIONS -
 # Adam's fused loop vectorises only if sqrt need not set errno (its argument is never negative).
 set_source_files_properties(src/nn/adam.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
 target_link_libraries(tla_core PUBLIC Eigen3::Eigen ${OPENBLAS_LIBRARY} yaml-cpp Threads::Threads PRIVATE mujoco::mujoco box2d::box2d OpenSSL::Crypto ZLIB::ZLIB ${DNNL_LIBRARY} ${OpenMP_CXX_LIBRARIES})
-# The project's MJCF models; TLA_MODEL_DIR in the environment overrides the path.
+# The project's MJCF models (an installed executable reads the installed copy: common/data_directory.h);
+# TLA_MODEL_DIR in the environment overrides the path.
 target_compile_definitions(tla_core PRIVATE TLA_MODEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")
 
 add_executable(tla_train apps/tla_train.cpp)
@@ -150,9 +152,10 @@ install(TARGETS tla_core tla_train pendulum_optimum env_benchmark learner_benchm
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/tla_core DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY models DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  set(TLA_CORE_TESTS common/rng common/gym_random_state common/archive common/durable_file common/handoff common/worker_thread common/flush_denormals common/finite envs/env envs/pendulum envs/mountain_car envs/decision_budget envs/gridworld envs/inverted_pendulum envs/inverted_double_pendulum envs/hopper envs/walker2d envs/half_cheetah envs/ant envs/lunar_lander envs/c_api nn/gemm nn/mlp nn/fused_passes nn/packed_mlp nn/adam nn/network_file replay/replay_buffer agents/td3 agents/gate_q
+  set(TLA_CORE_TESTS common/rng common/data_directory common/gym_random_state common/archive common/durable_file common/handoff common/worker_thread common/flush_denormals common/finite envs/env envs/pendulum envs/mountain_car envs/decision_budget envs/gridworld envs/inverted_pendulum envs/inverted_double_pendulum envs/hopper envs/walker2d envs/half_cheetah envs/ant envs/lunar_lander envs/c_api nn/gemm nn/mlp nn/fused_passes nn/packed_mlp nn/adam nn/network_file replay/replay_buffer agents/td3 agents/gate_q
       agents/actor_policy agents/gate_policy agents/q_table agents/tabular_policy tla/algorithm tla/network_use tla/switch tla/window_rule tla/transition_builder tla/repetition_builder tla/tla_learner tla/tabular_learner metrics/decisions metrics/episode_metrics metrics/evaluation metrics/policy_lag
       run/sim_driver run/train_config run/trainer run/run_recorder run/run_state run/checkpoint_store run/checkpoint_assembly run/progress_line run/run_directory run/run_journal run/sync_training run/async_training run/learner_run sync/handshake sync/update_budget run/async_learner run/control_clock run/clocked_sim deploy/observation_adapter deploy/command_watchdog deploy/robot_bridge metrics/latency analysis/pendulum_optimum)
   # Its reference chains, like the passes, keep a product and an add apart.

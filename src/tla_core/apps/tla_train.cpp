@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "tla_core/common/data_directory.h"
 #include "tla_core/common/error.h"
 #include "tla_core/common/process.h"
 #include "tla_core/run/crash_point.h"
@@ -59,7 +60,7 @@ int main(int argc, char** argv) {
   std::string algo = "tla";
   std::uint64_t seed = 0;
   std::string config_file;
-  std::string config_dir = TLA_CONFIG_DIR;
+  std::string config_dir = tla::data_directory("tla_ros", "config", TLA_CONFIG_DIR);
   std::string run_dir;
   std::uint64_t steps = 0;
   std::vector<std::string> overrides;

@@ -13,6 +13,7 @@
 #include <string>
 #include <thread>
 
+#include "tla_core/common/data_directory.h"
 #include "tla_core/common/rng.h"
 #include "tla_core/envs/registry.h"
 #include "tla_core/run/checkpoint_store.h"
@@ -82,7 +83,7 @@ int main(int argc, char** argv) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   // Hopper's TLA config, with learning held off: only the buffers and the networks matter here.
-  const tla::TrainConfig config = tla::resolve_config(std::string(TLA_CONFIG_DIR) + "/Hopper-v2.yaml", {"start_steps=100000000"});
+  const tla::TrainConfig config = tla::resolve_config(tla::data_directory("tla_ros", "config", TLA_CONFIG_DIR) + "/Hopper-v2.yaml", {"start_steps=100000000"});
   const auto env = tla::make_env(config.env);
   const int state_dim = env->observation_spec().size(), action_dim = env->action_spec().size();
   auto learner = tla::make_learner(config);

@@ -6,13 +6,14 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "tla_core/common/data_directory.h"
 #include "tla_core/common/error.h"
 
 namespace tla {
 
 std::string model_directory() {
   if (const char* dir = std::getenv("TLA_MODEL_DIR")) return dir;
-  return TLA_MODEL_DIR;
+  return data_directory("tla_core", "models", TLA_MODEL_DIR);
 }
 
 void MujocoEnv::ModelDeleter::operator()(mjModel_* model) const { mj_deleteModel(model); }

@@ -20,13 +20,13 @@ import time
 from . import launch as roslaunch
 from . import layers as layer_tables
 from . import run_dir as rd
+from .paths import SCRIPTS
 
 PROG = 'campaign gates'
 GATES = ('learned', 'closed', 'open')  # the order of the readings: the run's own, then each layer alone
 SUMMARY = 'gates.txt'
 # In each gate's directory: it was made by this command, which may replace it (and nothing else).
 MARKER = '.campaign_gates'
-SCRIPTS = os.path.dirname(os.path.dirname(os.path.realpath(__file__)))
 GATE_VALUES = os.path.join(SCRIPTS, 'gate_values')
 # The figures of an evaluation, each printed by tla_core's format_table, so equal evaluations print
 # equal numbers. Not the AUC: it is the area under the training run's curve, which a run's tables

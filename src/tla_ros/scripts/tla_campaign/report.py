@@ -17,9 +17,9 @@ import yaml
 from . import layers as layer_tables
 from . import run_dir as rd
 
-HERE = os.path.dirname(os.path.realpath(__file__))
-PAPER = os.path.normpath(os.path.join(HERE, '..', '..', 'campaigns', 'paper_results.yaml'))
-PLOT_RUN = os.path.normpath(os.path.join(HERE, '..', 'plot_run'))
+from .paths import PAPER, SCRIPTS
+
+PLOT_RUN = os.path.join(SCRIPTS, 'plot_run')
 ALGOS = ['tla', 'td3', 'td3_ea', 'temporl', 'q', 'q_ea', 'tla_tabular']
 # The paper's order: its tables' tasks, then the decision-bounded ones, then the gridworlds.
 ENV_ORDER = ['Pendulum-v1', 'MountainCarContinuous-v0-unbounded', 'InvertedPendulum-v2', 'InvertedDoublePendulum-v2',

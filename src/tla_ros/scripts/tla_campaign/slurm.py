@@ -11,6 +11,7 @@ import sys
 import time
 
 from . import run_dir as rd
+from .paths import SCRIPTS
 from .process import ALREADY_FINISHED, RunProcess
 
 PROG = 'campaign'
@@ -58,7 +59,7 @@ def submit(spec_path, name, runs, todo, runs_dir, results_dir, tla_train, jobs, 
     with open(runs_file, 'w') as f:
         f.write(''.join(run.name + '\n' for run in todo))
     script = os.path.join(slurm_dir, stamp + '.sbatch')
-    task = [sys.executable, os.path.join(os.path.dirname(os.path.dirname(os.path.realpath(__file__))), 'campaign'),
+    task = [sys.executable, os.path.join(SCRIPTS, 'campaign'),
             'slurm-task', os.path.abspath(spec_path), '--runs-file', runs_file, '--runs-dir', runs_dir,
             '--results-dir', results_dir, '--tla-train', tla_train, '--commit', commit,
             '--cpus-per-task', str(cpus)]

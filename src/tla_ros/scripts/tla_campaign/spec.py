@@ -3,8 +3,8 @@ import os
 
 import yaml
 
-HERE = os.path.dirname(os.path.realpath(__file__))
-CONFIG_DIR = os.path.normpath(os.path.join(HERE, '..', '..', 'config'))
+from .paths import CONFIG_DIR
+
 GROUP_KEYS = ('envs', 'algos', 'seeds', 'config', 'variant', 'overrides')
 # tla_train's --algo names (tla_core/src/tla/algorithm.cpp): a typo fails here, not hours into a campaign.
 ALGOS = ('tla', 'td3', 'td3_ea', 'temporl', 'q', 'q_ea', 'tla_tabular')

@@ -1,0 +1,28 @@
+"""Where the campaign's files are. Run from the source tree (src/tla_ros/scripts, through the devel
+space's relay), the package is src/tla_ros and the workspace, whose results/ and docs/ it writes by
+default, is the checkout. Run from an install space (<prefix>/lib/tla_ros), the package's files are
+in <prefix>/share/tla_ros and the workspace is the current directory."""
+import os
+import shutil
+
+HERE = os.path.dirname(os.path.realpath(__file__))
+SCRIPTS = os.path.dirname(HERE)  # campaign, plot_run, gate_values, ...
+_SOURCE_PACKAGE = os.path.dirname(SCRIPTS)
+FROM_SOURCE = os.path.exists(os.path.join(_SOURCE_PACKAGE, 'package.xml'))
+PACKAGE = _SOURCE_PACKAGE if FROM_SOURCE else os.path.join(os.path.dirname(_SOURCE_PACKAGE), 'share', 'tla_ros')
+CONFIG_DIR = os.path.join(PACKAGE, 'config')
+PAPER = os.path.join(PACKAGE, 'campaigns', 'paper_results.yaml')
+
+
+def workspace():
+    return os.path.dirname(os.path.dirname(_SOURCE_PACKAGE)) if FROM_SOURCE else os.getcwd()
+
+
+def default_tla_train():
+    """tla_train on PATH, else the workspace's build of it (devel space) or the one installed beside
+    this package (<prefix>/lib/tla_core)."""
+    if FROM_SOURCE:
+        built = os.path.join(workspace(), 'devel', 'lib', 'tla_core', 'tla_train')
+    else:
+        built = os.path.join(os.path.dirname(SCRIPTS), 'tla_core', 'tla_train')
+    return shutil.which('tla_train') or built

@@ -122,7 +122,7 @@ set_source_files_properties(src/common/gym_random_state.cpp PROPERTIES COMPILE_O
 set_source_files_properties(src/nn/fused_passes.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 # Adam's fused loop vectorises only if sqrt need not set errno (its argument is never negative).
 set_source_files_properties(src/nn/adam.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
-target_link_libraries(tla_core PUBLIC Eigen3::Eigen ${OPENBLAS_LIBRARY} yaml-cpp Threads::Threads PRIVATE mujoco::mujoco box2d::box2d OpenSSL::Crypto ZLIB::ZLIB ${DNNL_LIBRARY} ${OpenMP_CXX_LIBRARIES})
+target_link_libraries(tla_core PUBLIC Eigen3::Eigen ${OPENBLAS_LIBRARY} yaml-cpp Threads::Threads PRIVATE mujoco::mujoco box2d::box2d OpenSSL::Crypto ZLIB::ZLIB ${DNNL_LIBRARY} ${OpenMP_CXX_LIBRARIES} ${CMAKE_DL_LIBS})
 # The project's MJCF models (an installed executable reads the installed copy: common/data_directory.h);
 # TLA_MODEL_DIR in the environment overrides the path.
 target_compile_definitions(tla_core PRIVATE TLA_MODEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")

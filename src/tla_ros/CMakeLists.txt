@@ -17,6 +17,7 @@ add_library(tla_ros_common src/conversions.cpp src/node_config.cpp src/weights_c
 target_include_directories(tla_ros_common PUBLIC include ${catkin_INCLUDE_DIRS})
 target_link_libraries(tla_ros_common PUBLIC ${catkin_LIBRARIES})
 add_dependencies(tla_ros_common ${catkin_EXPORTED_TARGETS})
+install(TARGETS tla_ros_common LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 
 foreach(node sim slow_policy fast_policy switch learner recorder robot_bridge)
   add_executable(${node} src/nodes/${node}_node.cpp)
@@ -48,6 +49,7 @@ target_link_libraries(tla_render PUBLIC ${catkin_LIBRARIES} mujoco::mujoco ${OSM
 add_executable(render_episode apps/render_episode.cpp)
 target_link_libraries(render_episode tla_render CLI11::CLI11)
 install(TARGETS render_episode RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS tla_render LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 
 install(DIRECTORY launch config campaigns DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 catkin_install_python(PROGRAMS scripts/plot_run scripts/graph_benchmark scripts/async_benchmark scripts/deploy_benchmark scripts/monitor scripts/campaign scripts/actor_output scripts/gate_values DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -55,6 +57,13 @@ catkin_install_python(PROGRAMS scripts/plot_run scripts/graph_benchmark scripts/
 install(FILES scripts/tla_bags.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 # and the package campaign imports from its own directory (tla_campaign/paths.py: where it is)
 install(DIRECTORY scripts/tla_campaign DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION} FILES_MATCHING PATTERN "*.py")
+# The commit installed, which a campaign run from the install records in each run's history.
+install(CODE "execute_process(COMMAND git -C \"${CMAKE_CURRENT_SOURCE_DIR}\" describe --always --dirty --abbrev=12
+  OUTPUT_VARIABLE tla_commit OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT tla_commit)
+  set(tla_commit unknown)
+endif()
+file(WRITE \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${CATKIN_PACKAGE_SHARE_DESTINATION}/commit\" \"\${tla_commit}\\n\")")
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
@@ -100,6 +109,6 @@ if(CATKIN_ENABLE_TESTING)
   add_test(NAME campaign_process_test COMMAND ${CATKIN_ENV} ${PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test/test_campaign_process.py)
   add_test(NAME campaign_run_dir_test COMMAND ${CATKIN_ENV} ${PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test/test_campaign_run_dir.py)
   add_test(NAME campaign_describe_test COMMAND ${CATKIN_ENV} ${PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test/test_campaign_describe.py)
-  add_test(NAME install_space_test COMMAND ${CATKIN_ENV} ${PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test/test_install_space.py ${CMAKE_BINARY_DIR})
+  add_test(NAME install_space_test COMMAND ${CATKIN_ENV} ${PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test/test_install_space.py ${CMAKE_COMMAND} ${CMAKE_BINARY_DIR})
   add_test(NAME campaign_slurm_test COMMAND ${CATKIN_ENV} ${PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test/test_campaign_slurm.py)
 endif()

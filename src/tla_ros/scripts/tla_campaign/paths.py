@@ -12,10 +12,25 @@ FROM_SOURCE = os.path.exists(os.path.join(_SOURCE_PACKAGE, 'package.xml'))
 PACKAGE = _SOURCE_PACKAGE if FROM_SOURCE else os.path.join(os.path.dirname(_SOURCE_PACKAGE), 'share', 'tla_ros')
 CONFIG_DIR = os.path.join(PACKAGE, 'config')
 PAPER = os.path.join(PACKAGE, 'campaigns', 'paper_results.yaml')
+# The installed MJCF models, for a campaign's snapshot of tla_train (which, outside lib/, reads the
+# source tree's): None from the source tree.
+MODELS_DIR = None if FROM_SOURCE else os.path.join(os.path.dirname(PACKAGE), 'tla_core', 'models')
 
 
 def workspace():
     return os.path.dirname(os.path.dirname(_SOURCE_PACKAGE)) if FROM_SOURCE else os.getcwd()
+
+
+def commit(commit_of):
+    """The commit of the code this campaign runs: the checkout's (commit_of, git describe), or the
+    one the install recorded (share/tla_ros/commit)."""
+    if FROM_SOURCE:
+        return commit_of(SCRIPTS)
+    try:
+        with open(os.path.join(PACKAGE, 'commit')) as f:
+            return f.read().strip() or 'unknown'
+    except OSError:
+        return 'unknown'
 
 
 def default_tla_train():

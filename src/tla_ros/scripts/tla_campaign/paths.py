@@ -13,7 +13,7 @@ PACKAGE = _SOURCE_PACKAGE if FROM_SOURCE else os.path.join(os.path.dirname(_SOUR
 CONFIG_DIR = os.path.join(PACKAGE, 'config')
 PAPER = os.path.join(PACKAGE, 'campaigns', 'paper_results.yaml')
 # The installed MJCF models, for a campaign's snapshot of tla_train (which, outside lib/, reads the
-# source tree's): None from the source tree.
+# source tree's; a TLA_MODEL_DIR already set wins): None from the source tree.
 MODELS_DIR = None if FROM_SOURCE else os.path.join(os.path.dirname(PACKAGE), 'tla_core', 'models')
 
 

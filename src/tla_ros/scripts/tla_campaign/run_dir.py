@@ -351,6 +351,6 @@ def snapshot_env(bin_dir):
     """The environment in which a binary of bin_dir loads the libraries copied beside it."""
     env = dict(os.environ)
     env['LD_LIBRARY_PATH'] = bin_dir + (':' + env['LD_LIBRARY_PATH'] if env.get('LD_LIBRARY_PATH') else '')
-    if paths.MODELS_DIR and 'TLA_MODEL_DIR' not in env:
+    if paths.MODELS_DIR and os.path.isdir(paths.MODELS_DIR) and 'TLA_MODEL_DIR' not in env:
         env['TLA_MODEL_DIR'] = paths.MODELS_DIR
     return env
